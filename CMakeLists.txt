@@ -1,0 +1,89 @@
+cmake_minimum_required(VERSION 3.25)
+project(vkmorph VERSION 0.1.0 LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE RelWithDebInfo CACHE STRING "Build type" FORCE)
+endif()
+
+option(VKMORPH_BUILD_TESTS "Build the test suite" ON)
+option(VKMORPH_WERROR "Treat compiler warnings as errors" OFF)
+
+find_program(CCACHE_PROGRAM ccache)
+if(CCACHE_PROGRAM)
+  set(CMAKE_CXX_COMPILER_LAUNCHER ${CCACHE_PROGRAM})
+endif()
+
+find_package(Vulkan REQUIRED)
+find_package(glm REQUIRED)
+find_package(tinyobjloader REQUIRED)
+find_package(CLI11 REQUIRED)
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(SPNG REQUIRED IMPORTED_TARGET spng)
+find_program(GLSLANG_VALIDATOR glslangValidator REQUIRED)
+# Vulkan clip space: depth in [0, 1].
+add_compile_definitions(GLM_FORCE_DEPTH_ZERO_TO_ONE)
+
+# Designated initialisers leave the other members zero on purpose; GCC 12 warns about that anyway.
+add_compile_options(-Wall -Wextra -Wno-missing-field-initializers)
+if(VKMORPH_WERROR)
+  add_compile_options(-Werror)
+endif()
+
+# --- Shaders: GLSL -> SPIR-V at build time, embedded as uint32_t arrays (glslangValidator --vn) ---------------
+set(SHADER_SOURCES
+  shaders/morph.comp
+  shaders/surface.vert
+  shaders/surface.frag)
+set(SHADER_HEADERS)
+file(MAKE_DIRECTORY ${CMAKE_BINARY_DIR}/generated/shaders)
+foreach(src IN LISTS SHADER_SOURCES)
+  get_filename_component(name ${src} NAME)
+  string(REPLACE "." "_" var ${name})
+  set(out ${CMAKE_BINARY_DIR}/generated/shaders/${name}.spv.h)
+  add_custom_command(
+    OUTPUT ${out}
+    COMMAND ${GLSLANG_VALIDATOR} --quiet -V --target-env vulkan1.3 -I${CMAKE_SOURCE_DIR}/shaders
+            --vn spv_${var} -o ${out} ${CMAKE_SOURCE_DIR}/${src}
+    DEPENDS ${CMAKE_SOURCE_DIR}/${src} ${CMAKE_SOURCE_DIR}/shaders/shared.h
+    COMMENT "Compiling ${src} to SPIR-V"
+    VERBATIM)
+  list(APPEND SHADER_HEADERS ${out})
+endforeach()
+add_custom_target(vkmorph_shaders DEPENDS ${SHADER_HEADERS})
+
+# --- The library --------------------------------------------------------------------------------------------
+# Meshes (no Vulkan): an object library of its own so that mesh tests build without the GPU code.
+file(GLOB VKMORPH_MESH_SOURCES CONFIGURE_DEPENDS src/core/*.cpp src/mesh/*.cpp)
+add_library(vkmorph_mesh OBJECT ${VKMORPH_MESH_SOURCES})
+target_include_directories(vkmorph_mesh PUBLIC ${CMAKE_SOURCE_DIR}/src)
+target_link_libraries(vkmorph_mesh PUBLIC glm::glm PRIVATE tinyobjloader::tinyobjloader)
+set_target_properties(vkmorph_mesh PROPERTIES POSITION_INDEPENDENT_CODE ON)
+
+file(GLOB VKMORPH_LIB_SOURCES CONFIGURE_DEPENDS
+  src/gpu/*.cpp src/morph/*.cpp src/render/*.cpp src/io/*.cpp)
+add_library(vkmorph STATIC ${VKMORPH_LIB_SOURCES} $<TARGET_OBJECTS:vkmorph_mesh>)
+add_library(vkmorph::vkmorph ALIAS vkmorph)
+add_dependencies(vkmorph vkmorph_shaders)
+target_include_directories(vkmorph
+  PUBLIC ${CMAKE_SOURCE_DIR}/src ${CMAKE_SOURCE_DIR}/shaders
+  PRIVATE ${CMAKE_BINARY_DIR}/generated)
+target_compile_definitions(vkmorph PRIVATE VKMORPH_VERSION_STRING="${PROJECT_VERSION}")
+target_link_libraries(vkmorph
+  PUBLIC vkmorph_mesh Vulkan::Vulkan glm::glm
+  PRIVATE tinyobjloader::tinyobjloader PkgConfig::SPNG)
+
+# --- The command-line tool ----------------------------------------------------------------------------------
+file(GLOB VKMORPH_CLI_SOURCES CONFIGURE_DEPENDS src/cli/*.cpp)
+add_executable(vkmorph_cli ${VKMORPH_CLI_SOURCES})
+set_target_properties(vkmorph_cli PROPERTIES OUTPUT_NAME vkmorph)
+target_link_libraries(vkmorph_cli PRIVATE vkmorph CLI11::CLI11)
+target_compile_definitions(vkmorph_cli PRIVATE VKMORPH_VERSION_STRING="${PROJECT_VERSION}")
+
+# --- Tests --------------------------------------------------------------------------------------------------
+if(VKMORPH_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()

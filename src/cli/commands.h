@@ -1,0 +1,17 @@
+// The subcommands of the `vkmorph` executable. Each adds itself to the CLI11 app and, when chosen, sets `run`
+// to the action that returns the exit code (0 ok, 1 runtime failure, 2 usage or input error).
+#pragma once
+
+#include <functional>
+
+namespace CLI { class App; }
+
+namespace vkmorph::cli {
+
+using Action = std::function<int()>;
+
+void addRenderCommand(CLI::App& app, Action& run);
+void addInfoCommand(CLI::App& app, Action& run);
+void addDevicesCommand(CLI::App& app, Action& run);
+
+} // namespace vkmorph::cli

@@ -1,0 +1,45 @@
+#include <cstdio>
+#include <exception>
+
+#include <CLI/CLI.hpp>
+
+#include "cli/commands.h"
+#include "core/error.h"
+
+int main(int argc, char** argv) {
+    CLI::App app{"vkmorph: headless Vulkan renderer that morphs 3D models", "vkmorph"};
+    app.set_version_flag("--version", std::string("vkmorph ") + VKMORPH_VERSION_STRING);
+    app.require_subcommand(1);
+
+    vkmorph::cli::Action run;
+    vkmorph::cli::addRenderCommand(app, run);
+    vkmorph::cli::addInfoCommand(app, run);
+    vkmorph::cli::addDevicesCommand(app, run);
+
+    // CLI11 would only say "A subcommand is required" for a misspelt one.
+    auto known = [&](const char* name) {
+        for (const CLI::App* sub : app.get_subcommands([](CLI::App*) { return true; }))
+            if (sub->get_name() == name) return true;
+        return false;
+    };
+    if (argc > 1 && argv[1][0] != '-' && !known(argv[1])) {
+        std::fprintf(stderr, "vkmorph: error: unknown command '%s'; commands: render, info, devices "
+                             "(vkmorph --help)\n", argv[1]);
+        return 2;
+    }
+    try {
+        app.parse(argc, argv);
+    } catch (const CLI::ParseError& e) {
+        int code = app.exit(e); // prints help, version or the error
+        return code == 0 ? 0 : 2;
+    }
+    try {
+        return run ? run() : 2;
+    } catch (const vkmorph::Error& e) {
+        std::fprintf(stderr, "vkmorph: error: %s\n", e.what());
+        return e.exitCode();
+    } catch (const std::exception& e) {
+        std::fprintf(stderr, "vkmorph: error: %s\n", e.what());
+        return 1;
+    }
+}

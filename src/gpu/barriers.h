@@ -1,0 +1,15 @@
+// One-line synchronization2 barriers: the passes say what they wait for, not how VkDependencyInfo is filled.
+#pragma once
+
+#include <vulkan/vulkan.h>
+
+namespace vkmorph::gpu {
+
+void bufferBarrier(VkCommandBuffer cmd, VkBuffer buffer, VkPipelineStageFlags2 srcStage, VkAccessFlags2 srcAccess,
+                   VkPipelineStageFlags2 dstStage, VkAccessFlags2 dstAccess);
+
+void imageBarrier(VkCommandBuffer cmd, VkImage image, VkImageAspectFlags aspect, VkImageLayout oldLayout,
+                  VkImageLayout newLayout, VkPipelineStageFlags2 srcStage, VkAccessFlags2 srcAccess,
+                  VkPipelineStageFlags2 dstStage, VkAccessFlags2 dstAccess);
+
+} // namespace vkmorph::gpu

@@ -1,0 +1,123 @@
+#include "gpu/buffer.h"
+
+#include <cstring>
+#include <utility>
+
+#include "gpu/barriers.h"
+#include "gpu/check.h"
+#include "gpu/context.h"
+
+namespace vkmorph::gpu {
+
+Buffer::Buffer(Context& context, VkDeviceSize size, VkBufferUsageFlags usage, MemoryUse use)
+    : device_(context.device()), size_(size) {
+    VkBufferCreateInfo info{
+        .sType = VK_STRUCTURE_TYPE_BUFFER_CREATE_INFO,
+        .size = size,
+        .usage = usage,
+        .sharingMode = VK_SHARING_MODE_EXCLUSIVE,
+    };
+    check(vkCreateBuffer(device_, &info, nullptr, &buffer_), "vkCreateBuffer");
+    try {
+        VkMemoryRequirements requirements;
+        vkGetBufferMemoryRequirements(device_, buffer_, &requirements);
+
+        VkMemoryPropertyFlags required = 0, preferred = 0;
+        switch (use) {
+        case MemoryUse::DeviceLocal: preferred = VK_MEMORY_PROPERTY_DEVICE_LOCAL_BIT; break;
+        case MemoryUse::Upload:
+            required = VK_MEMORY_PROPERTY_HOST_VISIBLE_BIT | VK_MEMORY_PROPERTY_HOST_COHERENT_BIT;
+            break;
+        case MemoryUse::Readback:
+            required = VK_MEMORY_PROPERTY_HOST_VISIBLE_BIT;
+            preferred = VK_MEMORY_PROPERTY_HOST_CACHED_BIT;
+            break;
+        }
+        std::uint32_t type = context.findMemoryType(requirements.memoryTypeBits, required, preferred);
+        VkMemoryAllocateInfo alloc{
+            .sType = VK_STRUCTURE_TYPE_MEMORY_ALLOCATE_INFO,
+            .allocationSize = requirements.size,
+            .memoryTypeIndex = type,
+        };
+        check(vkAllocateMemory(device_, &alloc, nullptr, &memory_), "vkAllocateMemory");
+        check(vkBindBufferMemory(device_, buffer_, memory_, 0), "vkBindBufferMemory");
+        if (use != MemoryUse::DeviceLocal) {
+            check(vkMapMemory(device_, memory_, 0, VK_WHOLE_SIZE, 0, &mapped_), "vkMapMemory");
+            VkPhysicalDeviceMemoryProperties props;
+            vkGetPhysicalDeviceMemoryProperties(context.physicalDevice(), &props);
+            coherent_ = props.memoryTypes[type].propertyFlags & VK_MEMORY_PROPERTY_HOST_COHERENT_BIT;
+        }
+    } catch (...) {
+        release();
+        throw;
+    }
+}
+
+Buffer::~Buffer() { release(); }
+
+Buffer::Buffer(Buffer&& other) noexcept { *this = std::move(other); }
+
+Buffer& Buffer::operator=(Buffer&& other) noexcept {
+    if (this != &other) {
+        release();
+        device_ = std::exchange(other.device_, VK_NULL_HANDLE);
+        buffer_ = std::exchange(other.buffer_, VK_NULL_HANDLE);
+        memory_ = std::exchange(other.memory_, VK_NULL_HANDLE);
+        size_ = std::exchange(other.size_, 0);
+        mapped_ = std::exchange(other.mapped_, nullptr);
+        coherent_ = other.coherent_;
+    }
+    return *this;
+}
+
+void Buffer::release() {
+    if (buffer_) vkDestroyBuffer(device_, buffer_, nullptr);
+    if (memory_) vkFreeMemory(device_, memory_, nullptr); // unmaps implicitly
+    buffer_ = VK_NULL_HANDLE;
+    memory_ = VK_NULL_HANDLE;
+    mapped_ = nullptr;
+}
+
+void Buffer::invalidate() const {
+    if (coherent_ || !mapped_) return;
+    VkMappedMemoryRange range{
+        .sType = VK_STRUCTURE_TYPE_MAPPED_MEMORY_RANGE,
+        .memory = memory_,
+        .offset = 0,
+        .size = VK_WHOLE_SIZE,
+    };
+    check(vkInvalidateMappedMemoryRanges(device_, 1, &range), "vkInvalidateMappedMemoryRanges");
+}
+
+Buffer uploadBuffer(Context& context, const void* data, VkDeviceSize size, VkBufferUsageFlags usage) {
+    Buffer staging(context, size, VK_BUFFER_USAGE_TRANSFER_SRC_BIT, MemoryUse::Upload);
+    std::memcpy(staging.mapped(), data, size);
+    Buffer buffer(context, size, usage | VK_BUFFER_USAGE_TRANSFER_DST_BIT, MemoryUse::DeviceLocal);
+    context.submitOnce([&](VkCommandBuffer cmd) {
+        VkBufferCopy region{.srcOffset = 0, .dstOffset = 0, .size = size};
+        vkCmdCopyBuffer(cmd, staging.handle(), buffer.handle(), 1, &region);
+        // Whatever reads it next (compute, vertex input) comes after this submit's wait, but a barrier keeps
+        // the dependency explicit for synchronization validation.
+        bufferBarrier(cmd, buffer.handle(), VK_PIPELINE_STAGE_2_COPY_BIT, VK_ACCESS_2_TRANSFER_WRITE_BIT,
+                      VK_PIPELINE_STAGE_2_ALL_COMMANDS_BIT, VK_ACCESS_2_MEMORY_READ_BIT);
+    });
+    return buffer;
+}
+
+std::vector<std::byte> downloadBuffer(Context& context, const Buffer& buffer) {
+    Buffer staging(context, buffer.size(), VK_BUFFER_USAGE_TRANSFER_DST_BIT, MemoryUse::Readback);
+    context.submitOnce([&](VkCommandBuffer cmd) {
+        bufferBarrier(cmd, buffer.handle(), VK_PIPELINE_STAGE_2_ALL_COMMANDS_BIT, VK_ACCESS_2_MEMORY_WRITE_BIT,
+                      VK_PIPELINE_STAGE_2_COPY_BIT, VK_ACCESS_2_TRANSFER_READ_BIT);
+        VkBufferCopy region{.srcOffset = 0, .dstOffset = 0, .size = buffer.size()};
+        vkCmdCopyBuffer(cmd, buffer.handle(), staging.handle(), 1, &region);
+        bufferBarrier(cmd, staging.handle(), VK_PIPELINE_STAGE_2_COPY_BIT, VK_ACCESS_2_TRANSFER_WRITE_BIT,
+                      VK_PIPELINE_STAGE_2_HOST_BIT, VK_ACCESS_2_HOST_READ_BIT);
+    });
+    staging.invalidate();
+    std::vector<std::byte> bytes(buffer.size());
+    std::memcpy(bytes.data(), staging.mapped(), bytes.size());
+    return bytes;
+}
+
+} // namespace vkmorph::gpu

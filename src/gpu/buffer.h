@@ -1,0 +1,51 @@
+// A VkBuffer with its own memory. Few, large buffers live for a whole render, so one allocation each is fine.
+#pragma once
+
+#include <cstddef>
+#include <vector>
+
+#include <vulkan/vulkan.h>
+
+namespace vkmorph::gpu {
+
+class Context;
+
+enum class MemoryUse {
+    DeviceLocal, // the GPU reads and writes it; the host reaches it only through copies
+    Upload,      // the host writes it (mapped, coherent)
+    Readback,    // the GPU writes it and the host reads it (mapped, cached where possible)
+};
+
+class Buffer {
+public:
+    Buffer() = default;
+    Buffer(Context& context, VkDeviceSize size, VkBufferUsageFlags usage, MemoryUse use);
+    ~Buffer();
+    Buffer(Buffer&& other) noexcept;
+    Buffer& operator=(Buffer&& other) noexcept;
+
+    VkBuffer handle() const { return buffer_; }
+    VkDeviceSize size() const { return size_; }
+    // Host pointer of an Upload or Readback buffer, null for DeviceLocal ones.
+    void* mapped() const { return mapped_; }
+    // Makes GPU writes visible to the host for non-coherent memory; call after the GPU work is waited for.
+    void invalidate() const;
+
+private:
+    void release();
+
+    VkDevice device_ = VK_NULL_HANDLE;
+    VkBuffer buffer_ = VK_NULL_HANDLE;
+    VkDeviceMemory memory_ = VK_NULL_HANDLE;
+    VkDeviceSize size_ = 0;
+    void* mapped_ = nullptr;
+    bool coherent_ = true;
+};
+
+// A DeviceLocal buffer holding `size` bytes from `data`, copied through a staging buffer (waits for the copy).
+Buffer uploadBuffer(Context& context, const void* data, VkDeviceSize size, VkBufferUsageFlags usage);
+
+// The whole content of a buffer made with VK_BUFFER_USAGE_TRANSFER_SRC_BIT (waits for the copy).
+std::vector<std::byte> downloadBuffer(Context& context, const Buffer& buffer);
+
+} // namespace vkmorph::gpu

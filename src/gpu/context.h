@@ -1,0 +1,88 @@
+// The Vulkan instance, the chosen physical device, its logical device and the one queue vkmorph uses.
+// Headless: no surface and no window-system extensions are ever requested.
+#pragma once
+
+#include <atomic>
+#include <cstdint>
+#include <functional>
+#include <string>
+#include <vector>
+
+#include <vulkan/vulkan.h>
+
+namespace vkmorph::gpu {
+
+struct ContextOptions {
+    // Enable VK_LAYER_KHRONOS_validation (with synchronization validation) and count its messages.
+    // Also turned on by the environment variable VKMORPH_VALIDATE=1.
+    bool validation = false;
+    // Device by index (as `vkmorph devices` lists them) or by a case-insensitive part of its name.
+    // Empty: the environment variable VKMORPH_DEVICE, else the first discrete, integrated, virtual, then CPU device.
+    std::string device;
+    // Print each validation message to stderr as it comes (the count is kept either way).
+    bool printValidationMessages = true;
+};
+
+struct DeviceInfo {
+    std::uint32_t index = 0;
+    std::string name;
+    std::string type;        // "discrete", "integrated", "virtual", "cpu", "other"
+    std::string driver;      // driver name and version info, e.g. "llvmpipe Mesa 22.3.6 (LLVM 15.0.6)"
+    std::uint32_t apiVersion = 0;
+    bool usable = false;     // supports Vulkan 1.3 with the features vkmorph needs
+    std::string whyNotUsable;
+};
+
+// The Vulkan devices this machine has, whether or not vkmorph can use them.
+std::vector<DeviceInfo> listDevices();
+
+std::string apiVersionString(std::uint32_t version);
+
+class Context {
+public:
+    explicit Context(const ContextOptions& options = {});
+    ~Context();
+    Context(const Context&) = delete;
+    Context& operator=(const Context&) = delete;
+
+    VkInstance instance() const { return instance_; }
+    VkPhysicalDevice physicalDevice() const { return physical_; }
+    VkDevice device() const { return device_; }
+    VkQueue queue() const { return queue_; }
+    std::uint32_t queueFamily() const { return queueFamily_; }
+    const DeviceInfo& info() const { return info_; }
+    const VkPhysicalDeviceLimits& limits() const { return limits_; }
+    bool validationEnabled() const { return messenger_ != VK_NULL_HANDLE; }
+
+    // Validation messages of severity warning or error since the context was made.
+    std::uint32_t validationMessageCount() const { return validationMessages_.load(); }
+
+    // A memory type among `typeBits` with all of `required`; among those, one with `preferred` if any.
+    std::uint32_t findMemoryType(std::uint32_t typeBits, VkMemoryPropertyFlags required,
+                                 VkMemoryPropertyFlags preferred = 0) const;
+
+    // Records with `record` into a fresh command buffer, submits it and waits: for uploads and set-up, not frames.
+    void submitOnce(const std::function<void(VkCommandBuffer)>& record);
+
+private:
+    void release();
+    static VKAPI_ATTR VkBool32 VKAPI_CALL onValidationMessage(VkDebugUtilsMessageSeverityFlagBitsEXT severity,
+                                                              VkDebugUtilsMessageTypeFlagsEXT type,
+                                                              const VkDebugUtilsMessengerCallbackDataEXT* data,
+                                                              void* self);
+
+    VkInstance instance_ = VK_NULL_HANDLE;
+    VkDebugUtilsMessengerEXT messenger_ = VK_NULL_HANDLE;
+    VkPhysicalDevice physical_ = VK_NULL_HANDLE;
+    VkDevice device_ = VK_NULL_HANDLE;
+    VkQueue queue_ = VK_NULL_HANDLE;
+    std::uint32_t queueFamily_ = 0;
+    VkCommandPool setupPool_ = VK_NULL_HANDLE;
+    DeviceInfo info_;
+    VkPhysicalDeviceLimits limits_{};
+    VkPhysicalDeviceMemoryProperties memory_{};
+    bool printMessages_ = true;
+    std::atomic<std::uint32_t> validationMessages_{0};
+};
+
+} // namespace vkmorph::gpu

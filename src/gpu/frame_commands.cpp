@@ -1,0 +1,63 @@
+#include "gpu/frame_commands.h"
+
+#include <cstdint>
+
+#include "gpu/check.h"
+#include "gpu/context.h"
+
+namespace vkmorph::gpu {
+
+FrameCommands::FrameCommands(Context& context) : context_(context) {
+    VkDevice device = context.device();
+    VkCommandPoolCreateInfo poolInfo{
+        .sType = VK_STRUCTURE_TYPE_COMMAND_POOL_CREATE_INFO,
+        .flags = VK_COMMAND_POOL_CREATE_RESET_COMMAND_BUFFER_BIT,
+        .queueFamilyIndex = context.queueFamily(),
+    };
+    check(vkCreateCommandPool(device, &poolInfo, nullptr, &pool_), "vkCreateCommandPool");
+    VkCommandBufferAllocateInfo allocInfo{
+        .sType = VK_STRUCTURE_TYPE_COMMAND_BUFFER_ALLOCATE_INFO,
+        .commandPool = pool_,
+        .level = VK_COMMAND_BUFFER_LEVEL_PRIMARY,
+        .commandBufferCount = 1,
+    };
+    VkFenceCreateInfo fenceInfo{.sType = VK_STRUCTURE_TYPE_FENCE_CREATE_INFO};
+    VkResult result = vkAllocateCommandBuffers(device, &allocInfo, &cmd_);
+    if (result == VK_SUCCESS) result = vkCreateFence(device, &fenceInfo, nullptr, &fence_);
+    if (result != VK_SUCCESS) {
+        vkDestroyCommandPool(device, pool_, nullptr);
+        throwVkError(result, "creating the frame command buffer");
+    }
+}
+
+FrameCommands::~FrameCommands() {
+    VkDevice device = context_.device();
+    vkDestroyFence(device, fence_, nullptr);
+    vkDestroyCommandPool(device, pool_, nullptr);
+}
+
+VkCommandBuffer FrameCommands::begin() {
+    check(vkResetCommandBuffer(cmd_, 0), "vkResetCommandBuffer");
+    VkCommandBufferBeginInfo info{
+        .sType = VK_STRUCTURE_TYPE_COMMAND_BUFFER_BEGIN_INFO,
+        .flags = VK_COMMAND_BUFFER_USAGE_ONE_TIME_SUBMIT_BIT,
+    };
+    check(vkBeginCommandBuffer(cmd_, &info), "vkBeginCommandBuffer");
+    return cmd_;
+}
+
+void FrameCommands::submitAndWait() {
+    check(vkEndCommandBuffer(cmd_), "vkEndCommandBuffer");
+    VkCommandBufferSubmitInfo cmdInfo{.sType = VK_STRUCTURE_TYPE_COMMAND_BUFFER_SUBMIT_INFO, .commandBuffer = cmd_};
+    VkSubmitInfo2 submit{
+        .sType = VK_STRUCTURE_TYPE_SUBMIT_INFO_2,
+        .commandBufferInfoCount = 1,
+        .pCommandBufferInfos = &cmdInfo,
+    };
+    VkDevice device = context_.device();
+    check(vkResetFences(device, 1, &fence_), "vkResetFences");
+    check(vkQueueSubmit2(context_.queue(), 1, &submit, fence_), "vkQueueSubmit2");
+    check(vkWaitForFences(device, 1, &fence_, VK_TRUE, UINT64_MAX), "vkWaitForFences");
+}
+
+} // namespace vkmorph::gpu

@@ -1,0 +1,95 @@
+#include "gpu/image.h"
+
+#include <utility>
+
+#include "gpu/check.h"
+#include "gpu/context.h"
+
+namespace vkmorph::gpu {
+
+Image::Image(Context& context, std::uint32_t width, std::uint32_t height, VkFormat format, VkImageUsageFlags usage,
+             VkImageAspectFlags aspect)
+    : device_(context.device()), format_(format), aspect_(aspect), width_(width), height_(height) {
+    std::uint32_t maxSize = context.limits().maxImageDimension2D;
+    if (width == 0 || height == 0 || width > maxSize || height > maxSize)
+        throw Error(ErrorKind::Input, "image size " + std::to_string(width) + "x" + std::to_string(height) +
+                                          " is outside 1.." + std::to_string(maxSize) +
+                                          " (maxImageDimension2D of " + context.info().name + ")");
+    VkImageCreateInfo info{
+        .sType = VK_STRUCTURE_TYPE_IMAGE_CREATE_INFO,
+        .imageType = VK_IMAGE_TYPE_2D,
+        .format = format,
+        .extent = {width, height, 1},
+        .mipLevels = 1,
+        .arrayLayers = 1,
+        .samples = VK_SAMPLE_COUNT_1_BIT,
+        .tiling = VK_IMAGE_TILING_OPTIMAL,
+        .usage = usage,
+        .sharingMode = VK_SHARING_MODE_EXCLUSIVE,
+        .initialLayout = VK_IMAGE_LAYOUT_UNDEFINED,
+    };
+    check(vkCreateImage(device_, &info, nullptr, &image_), "vkCreateImage");
+    try {
+        VkMemoryRequirements requirements;
+        vkGetImageMemoryRequirements(device_, image_, &requirements);
+        VkMemoryAllocateInfo alloc{
+            .sType = VK_STRUCTURE_TYPE_MEMORY_ALLOCATE_INFO,
+            .allocationSize = requirements.size,
+            .memoryTypeIndex = context.findMemoryType(requirements.memoryTypeBits, 0,
+                                                      VK_MEMORY_PROPERTY_DEVICE_LOCAL_BIT),
+        };
+        check(vkAllocateMemory(device_, &alloc, nullptr, &memory_), "vkAllocateMemory (image)");
+        check(vkBindImageMemory(device_, image_, memory_, 0), "vkBindImageMemory");
+        VkImageViewCreateInfo viewInfo{
+            .sType = VK_STRUCTURE_TYPE_IMAGE_VIEW_CREATE_INFO,
+            .image = image_,
+            .viewType = VK_IMAGE_VIEW_TYPE_2D,
+            .format = format,
+            .subresourceRange = {.aspectMask = aspect, .baseMipLevel = 0, .levelCount = 1, .baseArrayLayer = 0,
+                                 .layerCount = 1},
+        };
+        check(vkCreateImageView(device_, &viewInfo, nullptr, &view_), "vkCreateImageView");
+    } catch (...) {
+        release();
+        throw;
+    }
+}
+
+Image::~Image() { release(); }
+
+Image::Image(Image&& other) noexcept { *this = std::move(other); }
+
+Image& Image::operator=(Image&& other) noexcept {
+    if (this != &other) {
+        release();
+        device_ = std::exchange(other.device_, VK_NULL_HANDLE);
+        image_ = std::exchange(other.image_, VK_NULL_HANDLE);
+        memory_ = std::exchange(other.memory_, VK_NULL_HANDLE);
+        view_ = std::exchange(other.view_, VK_NULL_HANDLE);
+        format_ = other.format_;
+        aspect_ = other.aspect_;
+        width_ = other.width_;
+        height_ = other.height_;
+    }
+    return *this;
+}
+
+void Image::release() {
+    if (view_) vkDestroyImageView(device_, view_, nullptr);
+    if (image_) vkDestroyImage(device_, image_, nullptr);
+    if (memory_) vkFreeMemory(device_, memory_, nullptr);
+    view_ = VK_NULL_HANDLE;
+    image_ = VK_NULL_HANDLE;
+    memory_ = VK_NULL_HANDLE;
+}
+
+VkFormat chooseDepthFormat(const Context& context) {
+    for (VkFormat format : {VK_FORMAT_D32_SFLOAT, VK_FORMAT_D24_UNORM_S8_UINT, VK_FORMAT_D16_UNORM}) {
+        VkFormatProperties props;
+        vkGetPhysicalDeviceFormatProperties(context.physicalDevice(), format, &props);
+        if (props.optimalTilingFeatures & VK_FORMAT_FEATURE_DEPTH_STENCIL_ATTACHMENT_BIT) return format;
+    }
+    throw Error(ErrorKind::Device, "the device supports no depth attachment format");
+}
+
+} // namespace vkmorph::gpu

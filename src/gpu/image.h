@@ -1,0 +1,44 @@
+// A 2D image with its own memory and one view: the colour and depth attachments of an offscreen frame.
+#pragma once
+
+#include <cstdint>
+
+#include <vulkan/vulkan.h>
+
+namespace vkmorph::gpu {
+
+class Context;
+
+class Image {
+public:
+    Image() = default;
+    Image(Context& context, std::uint32_t width, std::uint32_t height, VkFormat format, VkImageUsageFlags usage,
+          VkImageAspectFlags aspect);
+    ~Image();
+    Image(Image&& other) noexcept;
+    Image& operator=(Image&& other) noexcept;
+
+    VkImage handle() const { return image_; }
+    VkImageView view() const { return view_; }
+    VkFormat format() const { return format_; }
+    VkImageAspectFlags aspect() const { return aspect_; }
+    std::uint32_t width() const { return width_; }
+    std::uint32_t height() const { return height_; }
+
+private:
+    void release();
+
+    VkDevice device_ = VK_NULL_HANDLE;
+    VkImage image_ = VK_NULL_HANDLE;
+    VkDeviceMemory memory_ = VK_NULL_HANDLE;
+    VkImageView view_ = VK_NULL_HANDLE;
+    VkFormat format_ = VK_FORMAT_UNDEFINED;
+    VkImageAspectFlags aspect_ = 0;
+    std::uint32_t width_ = 0;
+    std::uint32_t height_ = 0;
+};
+
+// The first of D32_SFLOAT, D24_UNORM_S8_UINT, D16_UNORM that the device can render depth into.
+VkFormat chooseDepthFormat(const Context& context);
+
+} // namespace vkmorph::gpu

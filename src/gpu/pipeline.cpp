@@ -1,0 +1,191 @@
+#include "gpu/pipeline.h"
+
+#include <utility>
+
+#include "gpu/check.h"
+#include "gpu/context.h"
+
+namespace vkmorph::gpu {
+namespace {
+
+// Shader modules are only needed while the pipeline is created.
+struct ShaderModule {
+    VkDevice device;
+    VkShaderModule module = VK_NULL_HANDLE;
+    ShaderModule(VkDevice d, std::span<const std::uint32_t> spirv) : device(d) {
+        VkShaderModuleCreateInfo info{
+            .sType = VK_STRUCTURE_TYPE_SHADER_MODULE_CREATE_INFO,
+            .codeSize = spirv.size_bytes(),
+            .pCode = spirv.data(),
+        };
+        check(vkCreateShaderModule(device, &info, nullptr, &module), "vkCreateShaderModule");
+    }
+    ~ShaderModule() { vkDestroyShaderModule(device, module, nullptr); }
+};
+
+VkPipelineLayout createLayout(VkDevice device, VkDescriptorSetLayout setLayout, std::uint32_t pushSize,
+                              VkShaderStageFlags pushStages) {
+    VkPushConstantRange range{.stageFlags = pushStages, .offset = 0, .size = pushSize};
+    VkPipelineLayoutCreateInfo info{
+        .sType = VK_STRUCTURE_TYPE_PIPELINE_LAYOUT_CREATE_INFO,
+        .setLayoutCount = setLayout ? 1u : 0u,
+        .pSetLayouts = setLayout ? &setLayout : nullptr,
+        .pushConstantRangeCount = pushSize ? 1u : 0u,
+        .pPushConstantRanges = pushSize ? &range : nullptr,
+    };
+    VkPipelineLayout layout = VK_NULL_HANDLE;
+    check(vkCreatePipelineLayout(device, &info, nullptr, &layout), "vkCreatePipelineLayout");
+    return layout;
+}
+
+} // namespace
+
+Pipeline::Pipeline(VkDevice device, VkPipeline pipeline, VkPipelineLayout layout, VkPipelineBindPoint bindPoint)
+    : device_(device), pipeline_(pipeline), layout_(layout), bindPoint_(bindPoint) {}
+
+Pipeline::~Pipeline() { release(); }
+
+Pipeline::Pipeline(Pipeline&& other) noexcept { *this = std::move(other); }
+
+Pipeline& Pipeline::operator=(Pipeline&& other) noexcept {
+    if (this != &other) {
+        release();
+        device_ = std::exchange(other.device_, VK_NULL_HANDLE);
+        pipeline_ = std::exchange(other.pipeline_, VK_NULL_HANDLE);
+        layout_ = std::exchange(other.layout_, VK_NULL_HANDLE);
+        bindPoint_ = other.bindPoint_;
+    }
+    return *this;
+}
+
+void Pipeline::release() {
+    if (pipeline_) vkDestroyPipeline(device_, pipeline_, nullptr);
+    if (layout_) vkDestroyPipelineLayout(device_, layout_, nullptr);
+    pipeline_ = VK_NULL_HANDLE;
+    layout_ = VK_NULL_HANDLE;
+}
+
+Pipeline createComputePipeline(Context& context, std::span<const std::uint32_t> spirv,
+                               VkDescriptorSetLayout setLayout, std::uint32_t pushConstantSize) {
+    VkDevice device = context.device();
+    ShaderModule shader(device, spirv);
+    VkPipelineLayout layout = createLayout(device, setLayout, pushConstantSize, VK_SHADER_STAGE_COMPUTE_BIT);
+    VkComputePipelineCreateInfo info{
+        .sType = VK_STRUCTURE_TYPE_COMPUTE_PIPELINE_CREATE_INFO,
+        .stage = {.sType = VK_STRUCTURE_TYPE_PIPELINE_SHADER_STAGE_CREATE_INFO,
+                  .stage = VK_SHADER_STAGE_COMPUTE_BIT,
+                  .module = shader.module,
+                  .pName = "main"},
+        .layout = layout,
+    };
+    VkPipeline pipeline = VK_NULL_HANDLE;
+    VkResult result = vkCreateComputePipelines(device, VK_NULL_HANDLE, 1, &info, nullptr, &pipeline);
+    if (result != VK_SUCCESS) {
+        vkDestroyPipelineLayout(device, layout, nullptr);
+        throwVkError(result, "vkCreateComputePipelines");
+    }
+    return Pipeline(device, pipeline, layout, VK_PIPELINE_BIND_POINT_COMPUTE);
+}
+
+Pipeline createGraphicsPipeline(Context& context, const GraphicsPipelineDesc& desc) {
+    VkDevice device = context.device();
+    ShaderModule vertex(device, desc.vertexShader);
+    ShaderModule fragment(device, desc.fragmentShader);
+    VkPipelineLayout layout = createLayout(device, VK_NULL_HANDLE, desc.pushConstantSize,
+                                           VK_SHADER_STAGE_VERTEX_BIT | VK_SHADER_STAGE_FRAGMENT_BIT);
+
+    VkPipelineShaderStageCreateInfo stages[] = {
+        {.sType = VK_STRUCTURE_TYPE_PIPELINE_SHADER_STAGE_CREATE_INFO,
+         .stage = VK_SHADER_STAGE_VERTEX_BIT,
+         .module = vertex.module,
+         .pName = "main"},
+        {.sType = VK_STRUCTURE_TYPE_PIPELINE_SHADER_STAGE_CREATE_INFO,
+         .stage = VK_SHADER_STAGE_FRAGMENT_BIT,
+         .module = fragment.module,
+         .pName = "main"},
+    };
+    VkVertexInputBindingDescription binding{
+        .binding = 0, .stride = desc.vertexStride, .inputRate = VK_VERTEX_INPUT_RATE_VERTEX};
+    std::vector<VkVertexInputAttributeDescription> attributes;
+    for (const VertexAttribute& a : desc.attributes)
+        attributes.push_back({.location = a.location, .binding = 0, .format = a.format, .offset = a.offset});
+    VkPipelineVertexInputStateCreateInfo vertexInput{
+        .sType = VK_STRUCTURE_TYPE_PIPELINE_VERTEX_INPUT_STATE_CREATE_INFO,
+        .vertexBindingDescriptionCount = 1,
+        .pVertexBindingDescriptions = &binding,
+        .vertexAttributeDescriptionCount = std::uint32_t(attributes.size()),
+        .pVertexAttributeDescriptions = attributes.data(),
+    };
+    VkPipelineInputAssemblyStateCreateInfo inputAssembly{
+        .sType = VK_STRUCTURE_TYPE_PIPELINE_INPUT_ASSEMBLY_STATE_CREATE_INFO,
+        .topology = desc.topology,
+    };
+    VkPipelineViewportStateCreateInfo viewport{
+        .sType = VK_STRUCTURE_TYPE_PIPELINE_VIEWPORT_STATE_CREATE_INFO,
+        .viewportCount = 1,
+        .scissorCount = 1,
+    };
+    VkPipelineRasterizationStateCreateInfo raster{
+        .sType = VK_STRUCTURE_TYPE_PIPELINE_RASTERIZATION_STATE_CREATE_INFO,
+        .polygonMode = VK_POLYGON_MODE_FILL,
+        .cullMode = desc.cullMode,
+        .frontFace = VK_FRONT_FACE_COUNTER_CLOCKWISE,
+        .lineWidth = 1.0f,
+    };
+    VkPipelineMultisampleStateCreateInfo multisample{
+        .sType = VK_STRUCTURE_TYPE_PIPELINE_MULTISAMPLE_STATE_CREATE_INFO,
+        .rasterizationSamples = VK_SAMPLE_COUNT_1_BIT,
+    };
+    VkPipelineDepthStencilStateCreateInfo depth{
+        .sType = VK_STRUCTURE_TYPE_PIPELINE_DEPTH_STENCIL_STATE_CREATE_INFO,
+        .depthTestEnable = desc.depthTest,
+        .depthWriteEnable = desc.depthWrite,
+        .depthCompareOp = VK_COMPARE_OP_LESS,
+    };
+    VkPipelineColorBlendAttachmentState blendAttachment{
+        .blendEnable = VK_FALSE,
+        .colorWriteMask = VK_COLOR_COMPONENT_R_BIT | VK_COLOR_COMPONENT_G_BIT | VK_COLOR_COMPONENT_B_BIT |
+                          VK_COLOR_COMPONENT_A_BIT,
+    };
+    VkPipelineColorBlendStateCreateInfo blend{
+        .sType = VK_STRUCTURE_TYPE_PIPELINE_COLOR_BLEND_STATE_CREATE_INFO,
+        .attachmentCount = 1,
+        .pAttachments = &blendAttachment,
+    };
+    VkDynamicState dynamicStates[] = {VK_DYNAMIC_STATE_VIEWPORT, VK_DYNAMIC_STATE_SCISSOR};
+    VkPipelineDynamicStateCreateInfo dynamic{
+        .sType = VK_STRUCTURE_TYPE_PIPELINE_DYNAMIC_STATE_CREATE_INFO,
+        .dynamicStateCount = 2,
+        .pDynamicStates = dynamicStates,
+    };
+    VkPipelineRenderingCreateInfo rendering{
+        .sType = VK_STRUCTURE_TYPE_PIPELINE_RENDERING_CREATE_INFO,
+        .colorAttachmentCount = 1,
+        .pColorAttachmentFormats = &desc.colorFormat,
+        .depthAttachmentFormat = desc.depthFormat,
+    };
+    VkGraphicsPipelineCreateInfo info{
+        .sType = VK_STRUCTURE_TYPE_GRAPHICS_PIPELINE_CREATE_INFO,
+        .pNext = &rendering,
+        .stageCount = 2,
+        .pStages = stages,
+        .pVertexInputState = &vertexInput,
+        .pInputAssemblyState = &inputAssembly,
+        .pViewportState = &viewport,
+        .pRasterizationState = &raster,
+        .pMultisampleState = &multisample,
+        .pDepthStencilState = desc.depthFormat != VK_FORMAT_UNDEFINED ? &depth : nullptr,
+        .pColorBlendState = &blend,
+        .pDynamicState = &dynamic,
+        .layout = layout,
+    };
+    VkPipeline pipeline = VK_NULL_HANDLE;
+    VkResult result = vkCreateGraphicsPipelines(device, VK_NULL_HANDLE, 1, &info, nullptr, &pipeline);
+    if (result != VK_SUCCESS) {
+        vkDestroyPipelineLayout(device, layout, nullptr);
+        throwVkError(result, "vkCreateGraphicsPipelines");
+    }
+    return Pipeline(device, pipeline, layout, VK_PIPELINE_BIND_POINT_GRAPHICS);
+}
+
+} // namespace vkmorph::gpu

@@ -1,0 +1,61 @@
+// Compute and graphics pipelines built from embedded SPIR-V, with their layouts.
+// Graphics pipelines use dynamic rendering (no render pass objects) and dynamic viewport and scissor.
+#pragma once
+
+#include <cstdint>
+#include <span>
+#include <vector>
+
+#include <vulkan/vulkan.h>
+
+namespace vkmorph::gpu {
+
+class Context;
+
+class Pipeline {
+public:
+    Pipeline() = default;
+    Pipeline(VkDevice device, VkPipeline pipeline, VkPipelineLayout layout, VkPipelineBindPoint bindPoint);
+    ~Pipeline();
+    Pipeline(Pipeline&& other) noexcept;
+    Pipeline& operator=(Pipeline&& other) noexcept;
+
+    VkPipeline handle() const { return pipeline_; }
+    VkPipelineLayout layout() const { return layout_; }
+    VkPipelineBindPoint bindPoint() const { return bindPoint_; }
+
+private:
+    void release();
+
+    VkDevice device_ = VK_NULL_HANDLE;
+    VkPipeline pipeline_ = VK_NULL_HANDLE;
+    VkPipelineLayout layout_ = VK_NULL_HANDLE;
+    VkPipelineBindPoint bindPoint_ = VK_PIPELINE_BIND_POINT_GRAPHICS;
+};
+
+Pipeline createComputePipeline(Context& context, std::span<const std::uint32_t> spirv,
+                               VkDescriptorSetLayout setLayout, std::uint32_t pushConstantSize);
+
+struct VertexAttribute {
+    std::uint32_t location;
+    VkFormat format;
+    std::uint32_t offset;
+};
+
+struct GraphicsPipelineDesc {
+    std::span<const std::uint32_t> vertexShader;
+    std::span<const std::uint32_t> fragmentShader;
+    std::uint32_t vertexStride = 0;
+    std::vector<VertexAttribute> attributes;
+    VkPrimitiveTopology topology = VK_PRIMITIVE_TOPOLOGY_TRIANGLE_LIST;
+    VkCullModeFlags cullMode = VK_CULL_MODE_NONE;
+    VkFormat colorFormat = VK_FORMAT_R8G8B8A8_UNORM;
+    VkFormat depthFormat = VK_FORMAT_UNDEFINED; // UNDEFINED: no depth attachment
+    bool depthTest = true;
+    bool depthWrite = true;
+    std::uint32_t pushConstantSize = 0;         // visible to the vertex and fragment stages
+};
+
+Pipeline createGraphicsPipeline(Context& context, const GraphicsPipelineDesc& desc);
+
+} // namespace vkmorph::gpu

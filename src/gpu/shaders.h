@@ -1,0 +1,13 @@
+// The SPIR-V of every shader, compiled at build time and embedded in the binary.
+#pragma once
+
+#include <cstdint>
+#include <span>
+
+namespace vkmorph::gpu::shaders {
+
+std::span<const std::uint32_t> morphCompute();
+std::span<const std::uint32_t> surfaceVertex();
+std::span<const std::uint32_t> surfaceFragment();
+
+} // namespace vkmorph::gpu::shaders

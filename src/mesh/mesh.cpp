@@ -1,0 +1,52 @@
+#include "mesh/mesh.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include <glm/common.hpp>
+#include <glm/geometric.hpp>
+#include <glm/vec3.hpp>
+
+namespace vkmorph {
+
+float Bounds::diagonal() const { return glm::length(extent()); }
+
+Bounds computeBounds(const Mesh& mesh) {
+    if (mesh.positions.empty()) return {};
+    Bounds b{mesh.positions.front(), mesh.positions.front()};
+    for (const glm::vec3& p : mesh.positions) {
+        b.min = glm::min(b.min, p);
+        b.max = glm::max(b.max, p);
+    }
+    return b;
+}
+
+Bounds merge(const Bounds& a, const Bounds& b) { return {glm::min(a.min, b.min), glm::max(a.max, b.max)}; }
+
+std::vector<glm::vec3> computeNormals(const std::vector<glm::vec3>& positions,
+                                      const std::vector<std::uint32_t>& triangles) {
+    // Doubles, so that tiny or huge models neither underflow nor lose the small faces next to big ones.
+    std::vector<glm::dvec3> sums(positions.size(), glm::dvec3(0.0));
+    for (std::size_t t = 0; t + 2 < triangles.size(); t += 3) {
+        const std::uint32_t i0 = triangles[t], i1 = triangles[t + 1], i2 = triangles[t + 2];
+        const glm::dvec3 p0(positions[i0]), p1(positions[i1]), p2(positions[i2]);
+        // Unnormalised: its length is twice the triangle's area, which is the weight we want.
+        const glm::dvec3 n = glm::cross(p1 - p0, p2 - p0);
+        sums[i0] += n;
+        sums[i1] += n;
+        sums[i2] += n;
+    }
+
+    std::vector<glm::vec3> normals(positions.size());
+    for (std::size_t i = 0; i < sums.size(); ++i) {
+        const double len = glm::length(sums[i]);
+        normals[i] = len > 0.0 && std::isfinite(len) ? glm::vec3(sums[i] / len) : glm::vec3(0.0f, 0.0f, 1.0f);
+    }
+    return normals;
+}
+
+bool sameTopology(const Mesh& a, const Mesh& b) {
+    return a.positions.size() == b.positions.size() && a.triangles == b.triangles;
+}
+
+} // namespace vkmorph

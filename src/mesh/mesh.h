@@ -1,0 +1,57 @@
+// The project's own triangle mesh: what every loader produces and what the morph and render passes consume.
+#pragma once
+
+#include <array>
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include <glm/vec2.hpp>
+#include <glm/vec3.hpp>
+
+namespace vkmorph {
+
+using Edge = std::array<std::uint32_t, 2>; // always edge[0] < edge[1]
+
+struct Mesh {
+    std::string source;                 // file path or built-in name, for messages
+
+    // One entry per vertex. For OBJ files a vertex is an OBJ position (`v` line), in file order, so two exports
+    // of the same mesh correspond vertex by vertex.
+    std::vector<glm::vec3> positions;
+    std::vector<glm::vec3> normals;     // unit length, same size as positions
+    std::vector<glm::vec2> texcoords;   // empty, or same size as positions
+    std::vector<glm::vec3> colors;      // empty, or same size as positions (OBJ `v x y z r g b`)
+
+    std::vector<std::uint32_t> triangles; // triangle list, 3 indices each, counter-clockwise from outside
+    std::vector<Edge> edges;            // unique undirected edges of the original polygons and `l` elements
+    std::vector<std::uint32_t> points;  // vertices named by OBJ `p` elements
+
+    bool normalsFromFile = false;       // false: computed area-weighted from the triangles
+
+    std::size_t vertexCount() const { return positions.size(); }
+    std::size_t triangleCount() const { return triangles.size() / 3; }
+};
+
+struct Bounds {
+    glm::vec3 min{0.0f};
+    glm::vec3 max{0.0f};
+
+    glm::vec3 center() const { return (min + max) * 0.5f; }
+    glm::vec3 extent() const { return max - min; }
+    float diagonal() const;
+};
+
+// Axis-aligned bounds of all positions; {0,0} for an empty mesh.
+Bounds computeBounds(const Mesh& mesh);
+// Smallest box holding both.
+Bounds merge(const Bounds& a, const Bounds& b);
+
+// Area-weighted vertex normals from the triangles; vertices no triangle uses get (0, 0, 1).
+std::vector<glm::vec3> computeNormals(const std::vector<glm::vec3>& positions,
+                                      const std::vector<std::uint32_t>& triangles);
+
+// True when b can be morphed from a vertex by vertex: same vertex count and the same triangles.
+bool sameTopology(const Mesh& a, const Mesh& b);
+
+} // namespace vkmorph

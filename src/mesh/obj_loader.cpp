@@ -1,0 +1,161 @@
+#include "mesh/obj_loader.h"
+
+#include <algorithm>
+#include <cerrno>
+#include <cstring>
+#include <fstream>
+#include <istream>
+#include <map>
+#include <new>
+#include <optional>
+#include <streambuf>
+
+#include <tiny_obj_loader.h>
+
+#include "core/error.h"
+#include "mesh/obj_build.h"
+#include "mesh/obj_scan.h"
+#include "mesh/obj_text.h"
+
+namespace vkmorph {
+namespace {
+
+namespace fs = std::filesystem;
+
+void addWarning(std::vector<std::string>& warnings, std::string warning) {
+    if (std::find(warnings.begin(), warnings.end(), warning) == warnings.end()) warnings.push_back(std::move(warning));
+}
+
+// Reads `mtllib` files beside the OBJ file. Materials are not used yet, so a missing or broken one is a warning.
+class MaterialsBeside : public tinyobj::MaterialReader {
+public:
+    MaterialsBeside(std::optional<fs::path> directory, const std::string& source, std::vector<std::string>& warnings)
+        : directory_(std::move(directory)), source_(source), warnings_(warnings) {}
+
+    bool operator()(const std::string& name, std::vector<tinyobj::material_t>* materials,
+                    std::map<std::string, int>* materialMap, std::string*, std::string*) override {
+        if (!directory_) {
+            addWarning(warnings_, source_ + ": material library '" + name + "' not read (no directory to look in)");
+            return false;
+        }
+        const fs::path path = *directory_ / name;
+        std::error_code ec;
+        std::ifstream in;
+        if (fs::is_regular_file(path, ec)) in.open(path);
+        if (!in) {
+            addWarning(warnings_, source_ + ": material library '" + name + "' not found beside it; materials ignored");
+            return false;
+        }
+        std::string mtlWarnings, mtlErrors; // about materials, which are not used
+        tinyobj::LoadMtl(materialMap, materials, &in, &mtlWarnings, &mtlErrors);
+        return true;
+    }
+
+private:
+    std::optional<fs::path> directory_;
+    const std::string& source_;
+    std::vector<std::string>& warnings_;
+};
+
+// tinyobjloader reads from a stream; this one reads the text in place instead of copying it into a stringstream.
+class ViewStreamBuf : public std::streambuf {
+public:
+    explicit ViewStreamBuf(std::string_view text) {
+        char* begin = const_cast<char*>(text.data()); // only ever read
+        setg(begin, begin, begin + text.size());
+    }
+};
+
+// tinyobjloader's own warnings that say nothing to a user of vkmorph: materials are not used, and the checking
+// pass has already rejected what tinyobjloader would warn about otherwise.
+bool ignorable(std::string_view warning) {
+    return warning.size() < 2 || warning.find("aterial") != std::string_view::npos ||
+           warning.starts_with("Empty group name");
+}
+
+void keepWarnings(const std::string& tinyobjWarnings, const std::string& source, std::vector<std::string>& warnings) {
+    std::string_view rest = tinyobjWarnings;
+    while (!rest.empty()) {
+        const std::size_t end = std::min(rest.find('\n'), rest.size());
+        std::string_view line = rest.substr(0, end);
+        rest.remove_prefix(std::min(end + 1, rest.size()));
+        while (!line.empty() && (line.back() == '\r' || line.back() == ' ')) line.remove_suffix(1);
+        if (!ignorable(line)) addWarning(warnings, source + ": " + std::string(line));
+    }
+}
+
+Mesh parse(std::string_view bytes, const std::string& source, std::optional<fs::path> directory,
+           std::vector<std::string>* warningsOut) {
+    std::vector<std::string> warnings;
+    Mesh mesh;
+    try {
+        std::string decoded;
+        const std::string_view text = decodeObjText(bytes, source, decoded);
+        const ObjScan scan = scanObj(text, source);
+
+        const std::string clean = scan.needsCleanText ? cleanObjText(text) : std::string();
+        ViewStreamBuf buffer(scan.needsCleanText ? std::string_view(clean) : text);
+        std::istream stream(&buffer);
+
+        tinyobj::attrib_t attrib;
+        std::vector<tinyobj::shape_t> shapes;
+        std::vector<tinyobj::material_t> materials;
+        std::string tinyobjWarnings, tinyobjErrors;
+        MaterialsBeside materialReader(std::move(directory), source, warnings);
+        // No triangulation: tinyobjloader's own splits concave polygons wrongly.
+        const bool ok = tinyobj::LoadObj(&attrib, &shapes, &materials, &tinyobjWarnings, &tinyobjErrors, &stream,
+                                         &materialReader, /*triangulate=*/false, /*default_vcols_fallback=*/false);
+        if (!ok || !tinyobjErrors.empty())
+            throw inputError(source, 0, "tinyobjloader: " + tinyobjErrors.substr(0, tinyobjErrors.find('\n')));
+        keepWarnings(tinyobjWarnings, source, warnings);
+
+        mesh = buildObjMesh(attrib, shapes, scan, source);
+    } catch (const Error&) {
+        throw;
+    } catch (const std::bad_alloc&) {
+        throw Error(ErrorKind::Runtime, source + ": out of memory while loading");
+    } catch (const std::exception& e) {
+        throw Error(ErrorKind::Runtime, source + ": " + e.what());
+    }
+    if (warningsOut) warningsOut->insert(warningsOut->end(), warnings.begin(), warnings.end());
+    return mesh;
+}
+
+std::string readFile(const fs::path& path, const std::string& name) {
+    std::error_code ec;
+    const fs::file_status status = fs::status(path, ec);
+    if (status.type() == fs::file_type::not_found) throw inputError(name, 0, "no such file");
+    if (ec) throw inputError(name, 0, "cannot be read: " + ec.message());
+    if (fs::is_directory(status)) throw inputError(name, 0, "is a directory, not an OBJ file");
+    // A FIFO is fine; a device such as /dev/zero would never end.
+    if (!fs::is_regular_file(status) && status.type() != fs::file_type::fifo)
+        throw inputError(name, 0, "is not a regular file");
+
+    errno = 0;
+    std::ifstream in(path, std::ios::binary);
+    if (!in) throw inputError(name, 0, std::string("cannot be read: ") + (errno ? std::strerror(errno) : "open failed"));
+    std::string bytes;
+    char chunk[1 << 16];
+    while (in.read(chunk, sizeof chunk) || in.gcount() > 0) bytes.append(chunk, static_cast<std::size_t>(in.gcount()));
+    if (in.bad()) throw inputError(name, 0, std::string("cannot be read: ") + (errno ? std::strerror(errno) : "read failed"));
+    return bytes;
+}
+
+} // namespace
+
+Mesh loadObj(const fs::path& path, std::vector<std::string>* warnings) {
+    const std::string name = path.string();
+    std::string bytes;
+    try {
+        bytes = readFile(path, name);
+    } catch (const std::bad_alloc&) {
+        throw Error(ErrorKind::Runtime, name + ": out of memory while reading");
+    }
+    return parse(bytes, name, path.parent_path().empty() ? fs::path(".") : path.parent_path(), warnings);
+}
+
+Mesh parseObj(std::string_view bytes, const std::string& sourceName, std::vector<std::string>* warnings) {
+    return parse(bytes, sourceName, std::nullopt, warnings);
+}
+
+} // namespace vkmorph

@@ -1,0 +1,40 @@
+// Where a frame is drawn: an RGBA8 colour image, a depth image, and the host buffer the colour is copied into.
+#pragma once
+
+#include <cstdint>
+
+#include <glm/vec4.hpp>
+#include <vulkan/vulkan.h>
+
+#include "core/image.h"
+#include "gpu/buffer.h"
+#include "gpu/image.h"
+
+namespace vkmorph {
+
+namespace gpu { class Context; }
+
+class OffscreenTarget {
+public:
+    static constexpr VkFormat kColorFormat = VK_FORMAT_R8G8B8A8_UNORM;
+
+    OffscreenTarget(gpu::Context& context, std::uint32_t width, std::uint32_t height);
+
+    // Transitions both attachments, clears them (colour to `background`, depth to 1) and begins rendering.
+    void beginRendering(VkCommandBuffer cmd, const glm::vec4& background) const;
+    // Ends rendering and copies the colour image into the readback buffer, visible to the host afterwards.
+    void endRenderingAndCopy(VkCommandBuffer cmd) const;
+    // The copied frame; call after the frame's commands have been waited for.
+    void read(RgbaImage& into) const;
+
+    std::uint32_t width() const { return color_.width(); }
+    std::uint32_t height() const { return color_.height(); }
+    VkFormat depthFormat() const { return depth_.format(); }
+
+private:
+    gpu::Image color_;
+    gpu::Image depth_;
+    gpu::Buffer readback_;
+};
+
+} // namespace vkmorph

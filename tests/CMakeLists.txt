@@ -1,0 +1,30 @@
+find_package(Catch2 2 REQUIRED)
+include(Catch)
+
+# Catch2's main lives in one translation unit, compiled once.
+add_library(vkmorph_catch_main OBJECT main.cpp)
+target_link_libraries(vkmorph_catch_main PUBLIC Catch2::Catch2)
+
+set(TEST_DATA_DIR ${CMAKE_CURRENT_SOURCE_DIR}/data)
+
+# Mesh tests: no Vulkan needed.
+file(GLOB MESH_TEST_SOURCES CONFIGURE_DEPENDS mesh/*.cpp)
+add_executable(vkmorph_mesh_tests ${MESH_TEST_SOURCES})
+target_link_libraries(vkmorph_mesh_tests PRIVATE vkmorph_mesh vkmorph_catch_main)
+target_compile_definitions(vkmorph_mesh_tests PRIVATE VKMORPH_TEST_DATA_DIR="${TEST_DATA_DIR}")
+catch_discover_tests(vkmorph_mesh_tests TEST_PREFIX "mesh: ")
+
+# GPU tests: every one runs on the default Vulkan device (lavapipe in CI) under VK_LAYER_KHRONOS_validation with
+# synchronization validation, and fails on any validation message.
+file(GLOB GPU_TEST_SOURCES CONFIGURE_DEPENDS support/*.cpp gpu/*.cpp morph/*.cpp render/*.cpp cli/*.cpp)
+add_executable(vkmorph_gpu_tests ${GPU_TEST_SOURCES})
+target_include_directories(vkmorph_gpu_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(vkmorph_gpu_tests PRIVATE vkmorph vkmorph_catch_main)
+target_compile_definitions(vkmorph_gpu_tests PRIVATE
+  VKMORPH_TEST_DATA_DIR="${TEST_DATA_DIR}"
+  VKMORPH_GOLDEN_DIR="${CMAKE_CURRENT_SOURCE_DIR}/golden"
+  VKMORPH_TEST_OUTPUT_DIR="${CMAKE_CURRENT_BINARY_DIR}/output"
+  VKMORPH_CLI_PATH="$<TARGET_FILE:vkmorph_cli>")
+add_dependencies(vkmorph_gpu_tests vkmorph_cli)
+catch_discover_tests(vkmorph_gpu_tests TEST_PREFIX "gpu: "
+  PROPERTIES ENVIRONMENT "VK_LOADER_DEBUG=;VKMORPH_VALIDATE=1")
