@@ -55,8 +55,8 @@ endforeach()
 add_custom_target(vkmorph_shaders DEPENDS ${SHADER_HEADERS})
 
 # --- The library --------------------------------------------------------------------------------------------
-# Meshes (no Vulkan): an object library of its own so that mesh tests build without the GPU code.
-file(GLOB VKMORPH_MESH_SOURCES CONFIGURE_DEPENDS src/core/*.cpp src/mesh/*.cpp)
+# Meshes and correspondence (no Vulkan): an object library of its own so that their tests build without the GPU code.
+file(GLOB VKMORPH_MESH_SOURCES CONFIGURE_DEPENDS src/core/*.cpp src/mesh/*.cpp src/correspond/*.cpp)
 add_library(vkmorph_mesh OBJECT ${VKMORPH_MESH_SOURCES})
 target_include_directories(vkmorph_mesh PUBLIC ${CMAKE_SOURCE_DIR}/src)
 target_link_libraries(vkmorph_mesh PUBLIC glm::glm PRIVATE tinyobjloader::tinyobjloader)

@@ -8,10 +8,12 @@ target_link_libraries(vkmorph_catch_main PUBLIC Catch2::Catch2)
 set(TEST_DATA_DIR ${CMAKE_CURRENT_SOURCE_DIR}/data)
 
 # Mesh tests: no Vulkan needed.
-file(GLOB MESH_TEST_SOURCES CONFIGURE_DEPENDS mesh/*.cpp)
+file(GLOB MESH_TEST_SOURCES CONFIGURE_DEPENDS mesh/*.cpp correspond/*.cpp)
 add_executable(vkmorph_mesh_tests ${MESH_TEST_SOURCES})
+target_include_directories(vkmorph_mesh_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(vkmorph_mesh_tests PRIVATE vkmorph_mesh vkmorph_catch_main)
-target_compile_definitions(vkmorph_mesh_tests PRIVATE VKMORPH_TEST_DATA_DIR="${TEST_DATA_DIR}")
+target_compile_definitions(vkmorph_mesh_tests PRIVATE VKMORPH_TEST_DATA_DIR="${TEST_DATA_DIR}"
+  VKMORPH_MODELS_DIR="${CMAKE_SOURCE_DIR}/data/models")
 catch_discover_tests(vkmorph_mesh_tests TEST_PREFIX "mesh: ")
 
 # GPU tests: every one runs on the default Vulkan device (lavapipe in CI) under VK_LAYER_KHRONOS_validation with
@@ -22,6 +24,7 @@ target_include_directories(vkmorph_gpu_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}
 target_link_libraries(vkmorph_gpu_tests PRIVATE vkmorph vkmorph_catch_main)
 target_compile_definitions(vkmorph_gpu_tests PRIVATE
   VKMORPH_TEST_DATA_DIR="${TEST_DATA_DIR}"
+  VKMORPH_MODELS_DIR="${CMAKE_SOURCE_DIR}/data/models"
   VKMORPH_GOLDEN_DIR="${CMAKE_CURRENT_SOURCE_DIR}/golden"
   VKMORPH_TEST_OUTPUT_DIR="${CMAKE_CURRENT_BINARY_DIR}/output"
   VKMORPH_CLI_PATH="$<TARGET_FILE:vkmorph_cli>")

@@ -1,6 +1,5 @@
 #include "mesh/mesh.h"
 
-#include <algorithm>
 #include <cmath>
 
 #include <glm/common.hpp>

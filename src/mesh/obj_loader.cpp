@@ -42,7 +42,7 @@ public:
         std::error_code ec;
         std::ifstream in;
         if (fs::is_regular_file(path, ec)) in.open(path);
-        if (!in) {
+        if (!in.is_open()) {
             addWarning(warnings_, source_ + ": material library '" + name + "' not found beside it; materials ignored");
             return false;
         }

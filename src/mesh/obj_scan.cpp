@@ -6,9 +6,14 @@
 namespace vkmorph {
 namespace {
 
+bool isComment(std::string_view line) {
+    const std::size_t first = line.find_first_not_of(" \t");
+    return first != std::string_view::npos && line[first] == '#';
+}
+
 // Calls f(line, number) for each logical line: "\n", "\r\n" and a lone "\r" end a line (as for tinyobjloader),
-// and a line ending in `\` goes on in the next one; `number` is where the logical line starts. Returns whether a
-// line was continued.
+// and a line ending in `\` goes on in the next one unless it is a comment; `number` is where the logical line
+// starts. Returns whether a line was continued.
 template <class F>
 bool forEachLine(std::string_view text, F&& f) {
     std::string joined;
@@ -21,7 +26,8 @@ bool forEachLine(std::string_view text, F&& f) {
         ++number;
         pos = end + (text.substr(end, 2) == "\r\n" ? 2 : 1);
 
-        if (line.ends_with('\\')) {
+        // A comment ending in a backslash (a Windows path, say) does not swallow the next line.
+        if (line.ends_with('\\') && (joining || !isComment(line))) {
             if (!joining) joinedNumber = number;
             joining = anyJoined = true;
             joined.append(line.substr(0, line.size() - 1)).push_back(' ');

@@ -22,9 +22,9 @@ struct CliResult {
 };
 
 // Runs the vkmorph executable with validation on (VKMORPH_VALIDATE=1: any message makes it exit non-zero).
-CliResult runCli(const std::string& args, const fs::path& workDir) {
+CliResult runCli(const std::string& args, const fs::path& workDir, const std::string& environment = "") {
     fs::path log = workDir / "cli-output.txt";
-    std::string command = "cd '" + workDir.string() + "' && VKMORPH_VALIDATE=1 '" VKMORPH_CLI_PATH "' " + args +
+    std::string command = "cd '" + workDir.string() + "' && " + environment + " VKMORPH_VALIDATE=1 '" VKMORPH_CLI_PATH "' " + args +
                           " > '" + log.string() + "' 2>&1";
     int status = std::system(command.c_str());
     std::ifstream in(log);
@@ -96,6 +96,17 @@ TEST_CASE("vkmorph reports bad input with exit code 2 and writes nothing", "[cli
         INFO(c.args << "\n" << r.output);
         CHECK(r.exitCode == 2);
         CHECK_THAT(r.output, Catch::Contains(c.message));
+        CHECK_FALSE(fs::exists(dir / "never-written"));
+    }
+}
+
+TEST_CASE("without a Vulkan driver vkmorph says what to install, exits 1 and writes nothing", "[cli]") {
+    fs::path dir = test::testOutputDir("cli-no-device");
+    for (std::string command : {"render --out never-written", "devices"}) {
+        CliResult r = runCli(command, dir, "VK_ICD_FILENAMES=/nonexistent/icd.json VK_DRIVER_FILES=/nonexistent/icd.json");
+        INFO(command << "\n" << r.output);
+        CHECK(r.exitCode == 1);
+        CHECK_THAT(r.output, Catch::Contains("no Vulkan") && Catch::Contains("mesa-vulkan-drivers"));
         CHECK_FALSE(fs::exists(dir / "never-written"));
     }
 }

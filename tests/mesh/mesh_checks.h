@@ -13,7 +13,8 @@
 namespace meshtest {
 
 inline std::string objFile(const std::string& name) { return std::string(VKMORPH_TEST_DATA_DIR) + "/obj/" + name; }
-inline std::string realFile(const std::string& name) { return std::string(VKMORPH_TEST_DATA_DIR) + "/real/" + name; }
+// The real meshes shipped in data/models (credits there).
+inline std::string realFile(const std::string& name) { return std::string(VKMORPH_MODELS_DIR) + "/" + name; }
 
 // Sizes agree, indices are in range, edges sorted and unique with edge[0] < edge[1], normals unit length.
 inline void checkWellFormed(const vkmorph::Mesh& m) {

@@ -213,11 +213,13 @@ TEST_CASE("a v line needs three coordinates", "[obj]") {
     CHECK_THAT(parseError(kTriangle + "v 1 2 3 x\n"), Contains("'x'"));
 }
 
-TEST_CASE("concave_polygon.obj: the 64-gon is ear-clipped, never fanned", "[obj][triangulate]") {
+TEST_CASE("concave_polygon.obj: the ring-shaped polygon is ear-clipped, never fanned", "[obj][triangulate]") {
+    // Not a simple 64-gon: one face of 66 corners over 64 vertices, an outer and an inner loop joined by the seam
+    // 31-32, walked there and back. So n - 2 = 64 triangles (as for any ring of 64 vertices), and 65 edges.
     const Mesh m = load("concave_polygon.obj");
     REQUIRE(m.vertexCount() == 64);
-    REQUIRE(m.triangleCount() == 62);
-    CHECK(m.edges.size() == 64);
+    REQUIRE(m.triangleCount() == 64);
+    CHECK(m.edges.size() == 65);
     CHECK(m.normalsFromFile);
     for (const auto& n : m.normals) CHECK(n == glm::vec3(1, 0, 0)); // `vn 1 0 -0` on every corner
 
@@ -233,13 +235,15 @@ TEST_CASE("concave_polygon.obj: the 64-gon is ear-clipped, never fanned", "[obj]
                 for (std::string t; tokens >> t;) polygon.push_back(static_cast<std::uint32_t>(std::stoul(t) - 1));
             }
     }
-    REQUIRE(polygon.size() == 64);
+    REQUIRE(polygon.size() == 66);
+    // The seam cancels out of both the area and the crossing count, so the walk is the ring for these tests.
     auto yz = [&](std::uint32_t i) { return glm::dvec2(m.positions[i].y, m.positions[i].z); };
     double polygonArea = 0.0;
     for (std::size_t i = 0; i < polygon.size(); ++i) {
         const glm::dvec2 p = yz(polygon[i]), q = yz(polygon[(i + 1) % polygon.size()]);
         polygonArea += (p.x * q.y - q.x * p.y) / 2.0;
     }
+    CHECK(polygonArea > 0.0); // counter-clockwise about +x, as its `vn 1 0 -0` says
     auto inside = [&](glm::dvec2 p) {
         bool in = false;
         for (std::size_t i = 0, j = polygon.size() - 1; i < polygon.size(); j = i++) {
@@ -280,7 +284,7 @@ TEST_CASE("regr01.obj: 2,108 vertices, materials and many groups", "[obj][materi
     CHECK(warnings.empty());
     CHECK(m.vertexCount() == 2108);
     CHECK(m.triangleCount() == 2710); // all its faces are triangles
-    CHECK(m.texcoords.empty());       // 688 `vt` lines, but no face uses them
+    CHECK(m.texcoords.size() == 2108); // some faces use its 688 `vt` lines
 }
 
 TEST_CASE("cube_with_vertexcolors.obj: v x y z r g b", "[obj]") {
@@ -398,7 +402,7 @@ TEST_CASE("files without vertices are errors", "[obj][errors]") {
 }
 
 TEST_CASE("every parse error is of kind Input", "[obj][errors]") {
-    for (const std::string text : {std::string(""), std::string("v 1 2 x\n"), kTriangle + "f 1 2 0\n",
+    for (const std::string& text : {std::string(""), std::string("v 1 2 x\n"), kTriangle + "f 1 2 0\n",
                                    std::string("\0", 1), kTriangle + "f 1 2\n", std::string("\xFF\xFE\x00\xD8", 4)}) {
         const meshtest::Failure f = failureOf([&] { vkmorph::parseObj(text, "mem.obj"); });
         CHECK(f.kind == ErrorKind::Input);
@@ -411,6 +415,18 @@ TEST_CASE("a missing file, a directory: Input errors naming the path", "[obj][er
     CHECK_THAT(loadError(missing), Contains(missing) && Contains("no such file"));
     const std::string directory = std::string(VKMORPH_TEST_DATA_DIR) + "/obj";
     CHECK_THAT(loadError(directory), Contains(directory) && Contains("directory"));
+}
+
+TEST_CASE("an unreadable file: an Input error naming the path", "[obj][errors]") {
+    const auto path = std::filesystem::temp_directory_path() / "vkmorph_mesh_test_unreadable.obj";
+    std::ofstream(path) << kTriangle << "f 1 2 3\n";
+    std::filesystem::permissions(path, std::filesystem::perms::none);
+    if (std::ifstream(path).is_open()) {
+        WARN("running with the rights to read any file (root?): unreadable files not tested");
+    } else {
+        CHECK_THAT(loadError(path.string()), Contains(path.string()) && Contains("cannot be read"));
+    }
+    std::filesystem::remove(path);
 }
 
 // --- What is tolerated ----------------------------------------------------------------------------------------
@@ -444,6 +460,12 @@ TEST_CASE("whitespace, line endings, comments, continuations, unknown keywords",
          "f 1 2 4 3\ns off\n");
     same("\xEF\xBB\xBF" + kTriangle + "v 1 1 0\nf 1 2 4 3\n"); // UTF-8 byte-order mark
     same("v +0 -0 0\nv 1 0 0\nv 0 1 0\nv 1 1 0\nf +1 +2 +4 +3\n");
+    same("# C:\\models\\\n" + kTriangle + "v 1 1 0\nf 1 2 4 3\n"); // a comment's backslash continues nothing
+}
+
+TEST_CASE("an error in a continued line names the line it starts on", "[obj][errors]") {
+    CHECK_THAT(parseError(kTriangle + "f 1 2 \\\n 0\n"), Contains("mem.obj:4: face index 0"));
+    CHECK_THAT(parseError(kTriangle + "v 1 \\\n2 \\\n3\nv x 1 1\n"), Contains("mem.obj:7:"));
 }
 
 TEST_CASE("UTF-16 little- and big-endian with a BOM are transcoded", "[obj][encoding]") {
