@@ -36,7 +36,9 @@ endif()
 set(SHADER_SOURCES
   shaders/morph.comp
   shaders/surface.vert
-  shaders/surface.frag)
+  shaders/surface.frag
+  shaders/overlay.vert
+  shaders/overlay.frag)
 set(SHADER_HEADERS)
 file(MAKE_DIRECTORY ${CMAKE_BINARY_DIR}/generated/shaders)
 foreach(src IN LISTS SHADER_SOURCES)

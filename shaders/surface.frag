@@ -2,12 +2,32 @@
 #extension GL_GOOGLE_include_directive : require
 #include "shared.h"
 
-layout(location = 0) in vec3 shade;
+layout(constant_id = SPEC_SHADING) const uint shading = SHADING_GOURAUD;
+
+layout(location = 0) in vec3 worldPosition;
+layout(location = 1) in vec3 worldNormal;
+layout(location = 2) in vec3 vertexAlbedo;
+layout(location = 3) in vec3 gouraud;
 
 layout(push_constant) uniform Push { RasterParams params; };
 
 layout(location = 0) out vec4 color;
 
+vec3 lit(vec3 n) {
+    vec3 toLight = normalize(params.lightPosition.xyz - worldPosition);
+    float diffuse = max(dot(n, toLight), 0.0);
+    return min(vertexAlbedo * (params.lighting.x + params.lighting.y * diffuse * params.lightColor.rgb), vec3(1.0));
+}
+
 void main() {
-    color = vec4(shade, params.baseColor.a);
+    vec3 rgb = gouraud;
+    if (shading == SHADING_FLAT) {
+        // The triangle's own plane; its sign follows the vertex normals so that the outside stays the outside.
+        vec3 n = normalize(cross(dFdx(worldPosition), dFdy(worldPosition)));
+        if (dot(n, worldNormal) < 0.0) n = -n;
+        rgb = lit(n);
+    } else if (shading == SHADING_PHONG) {
+        rgb = lit(normalize(worldNormal));
+    }
+    color = vec4(rgb, params.baseColor.a);
 }

@@ -8,7 +8,7 @@
 namespace vkmorph::gpu {
 
 Image::Image(Context& context, std::uint32_t width, std::uint32_t height, VkFormat format, VkImageUsageFlags usage,
-             VkImageAspectFlags aspect)
+             VkImageAspectFlags aspect, VkSampleCountFlagBits samples)
     : device_(context.device()), format_(format), aspect_(aspect), width_(width), height_(height) {
     std::uint32_t maxSize = context.limits().maxImageDimension2D;
     if (width == 0 || height == 0 || width > maxSize || height > maxSize)
@@ -22,7 +22,7 @@ Image::Image(Context& context, std::uint32_t width, std::uint32_t height, VkForm
         .extent = {width, height, 1},
         .mipLevels = 1,
         .arrayLayers = 1,
-        .samples = VK_SAMPLE_COUNT_1_BIT,
+        .samples = samples,
         .tiling = VK_IMAGE_TILING_OPTIMAL,
         .usage = usage,
         .sharingMode = VK_SHARING_MODE_EXCLUSIVE,
@@ -81,6 +81,17 @@ void Image::release() {
     view_ = VK_NULL_HANDLE;
     image_ = VK_NULL_HANDLE;
     memory_ = VK_NULL_HANDLE;
+}
+
+bool supportsSampleCount(const Context& context, std::uint32_t samples, std::string* supported) {
+    VkSampleCountFlags counts =
+        context.limits().framebufferColorSampleCounts & context.limits().framebufferDepthSampleCounts;
+    if (supported) {
+        supported->clear();
+        for (std::uint32_t n = 1; n <= 64; n *= 2)
+            if (counts & n) *supported += (supported->empty() ? "" : ", ") + std::to_string(n);
+    }
+    return samples >= 1 && samples <= 64 && (samples & (samples - 1)) == 0 && (counts & samples);
 }
 
 VkFormat chooseDepthFormat(const Context& context) {

@@ -2,6 +2,7 @@
 #pragma once
 
 #include <cstdint>
+#include <string>
 
 #include <vulkan/vulkan.h>
 
@@ -13,7 +14,7 @@ class Image {
 public:
     Image() = default;
     Image(Context& context, std::uint32_t width, std::uint32_t height, VkFormat format, VkImageUsageFlags usage,
-          VkImageAspectFlags aspect);
+          VkImageAspectFlags aspect, VkSampleCountFlagBits samples = VK_SAMPLE_COUNT_1_BIT);
     ~Image();
     Image(Image&& other) noexcept;
     Image& operator=(Image&& other) noexcept;
@@ -37,6 +38,10 @@ private:
     std::uint32_t width_ = 0;
     std::uint32_t height_ = 0;
 };
+
+// Whether colour and depth attachments with `samples` samples per pixel are supported; `supported` lists the counts
+// that are, e.g. "1, 4".
+bool supportsSampleCount(const Context& context, std::uint32_t samples, std::string* supported = nullptr);
 
 // The first of D32_SFLOAT, D24_UNORM_S8_UINT, D16_UNORM that the device can render depth into.
 VkFormat chooseDepthFormat(const Context& context);

@@ -91,28 +91,44 @@ Pipeline createGraphicsPipeline(Context& context, const GraphicsPipelineDesc& de
     VkDevice device = context.device();
     ShaderModule vertex(device, desc.vertexShader);
     ShaderModule fragment(device, desc.fragmentShader);
-    VkPipelineLayout layout = createLayout(device, VK_NULL_HANDLE, desc.pushConstantSize,
+    VkPipelineLayout layout = createLayout(device, desc.setLayout, desc.pushConstantSize,
                                            VK_SHADER_STAGE_VERTEX_BIT | VK_SHADER_STAGE_FRAGMENT_BIT);
+
+    std::vector<VkSpecializationMapEntry> entries;
+    std::vector<std::uint32_t> values;
+    for (const SpecializationConstant& c : desc.constants) {
+        entries.push_back({.constantID = c.id, .offset = std::uint32_t(values.size() * 4), .size = 4});
+        values.push_back(c.value);
+    }
+    VkSpecializationInfo specialization{
+        .mapEntryCount = std::uint32_t(entries.size()),
+        .pMapEntries = entries.data(),
+        .dataSize = values.size() * 4,
+        .pData = values.data(),
+    };
 
     VkPipelineShaderStageCreateInfo stages[] = {
         {.sType = VK_STRUCTURE_TYPE_PIPELINE_SHADER_STAGE_CREATE_INFO,
          .stage = VK_SHADER_STAGE_VERTEX_BIT,
          .module = vertex.module,
-         .pName = "main"},
+         .pName = "main",
+         .pSpecializationInfo = &specialization},
         {.sType = VK_STRUCTURE_TYPE_PIPELINE_SHADER_STAGE_CREATE_INFO,
          .stage = VK_SHADER_STAGE_FRAGMENT_BIT,
          .module = fragment.module,
-         .pName = "main"},
+         .pName = "main",
+         .pSpecializationInfo = &specialization},
     };
-    VkVertexInputBindingDescription binding{
-        .binding = 0, .stride = desc.vertexStride, .inputRate = VK_VERTEX_INPUT_RATE_VERTEX};
+    std::vector<VkVertexInputBindingDescription> bindings;
+    for (std::uint32_t i = 0; i < desc.vertexStrides.size(); ++i)
+        bindings.push_back({.binding = i, .stride = desc.vertexStrides[i], .inputRate = VK_VERTEX_INPUT_RATE_VERTEX});
     std::vector<VkVertexInputAttributeDescription> attributes;
     for (const VertexAttribute& a : desc.attributes)
-        attributes.push_back({.location = a.location, .binding = 0, .format = a.format, .offset = a.offset});
+        attributes.push_back({.location = a.location, .binding = a.binding, .format = a.format, .offset = a.offset});
     VkPipelineVertexInputStateCreateInfo vertexInput{
         .sType = VK_STRUCTURE_TYPE_PIPELINE_VERTEX_INPUT_STATE_CREATE_INFO,
-        .vertexBindingDescriptionCount = 1,
-        .pVertexBindingDescriptions = &binding,
+        .vertexBindingDescriptionCount = std::uint32_t(bindings.size()),
+        .pVertexBindingDescriptions = bindings.data(),
         .vertexAttributeDescriptionCount = std::uint32_t(attributes.size()),
         .pVertexAttributeDescriptions = attributes.data(),
     };
@@ -134,18 +150,19 @@ Pipeline createGraphicsPipeline(Context& context, const GraphicsPipelineDesc& de
     };
     VkPipelineMultisampleStateCreateInfo multisample{
         .sType = VK_STRUCTURE_TYPE_PIPELINE_MULTISAMPLE_STATE_CREATE_INFO,
-        .rasterizationSamples = VK_SAMPLE_COUNT_1_BIT,
+        .rasterizationSamples = desc.samples,
     };
     VkPipelineDepthStencilStateCreateInfo depth{
         .sType = VK_STRUCTURE_TYPE_PIPELINE_DEPTH_STENCIL_STATE_CREATE_INFO,
         .depthTestEnable = desc.depthTest,
         .depthWriteEnable = desc.depthWrite,
-        .depthCompareOp = VK_COMPARE_OP_LESS,
+        .depthCompareOp = desc.depthCompare,
     };
     VkPipelineColorBlendAttachmentState blendAttachment{
         .blendEnable = VK_FALSE,
-        .colorWriteMask = VK_COLOR_COMPONENT_R_BIT | VK_COLOR_COMPONENT_G_BIT | VK_COLOR_COMPONENT_B_BIT |
-                          VK_COLOR_COMPONENT_A_BIT,
+        .colorWriteMask = desc.colorWrite ? VK_COLOR_COMPONENT_R_BIT | VK_COLOR_COMPONENT_G_BIT |
+                                                VK_COLOR_COMPONENT_B_BIT | VK_COLOR_COMPONENT_A_BIT
+                                          : 0u,
     };
     VkPipelineColorBlendStateCreateInfo blend{
         .sType = VK_STRUCTURE_TYPE_PIPELINE_COLOR_BLEND_STATE_CREATE_INFO,

@@ -38,21 +38,33 @@ Pipeline createComputePipeline(Context& context, std::span<const std::uint32_t> 
 
 struct VertexAttribute {
     std::uint32_t location;
+    std::uint32_t binding;
     VkFormat format;
     std::uint32_t offset;
+};
+
+// Specialization constant `id` = `value`, for both shader stages: variants of one shader instead of copies.
+struct SpecializationConstant {
+    std::uint32_t id;
+    std::uint32_t value;
 };
 
 struct GraphicsPipelineDesc {
     std::span<const std::uint32_t> vertexShader;
     std::span<const std::uint32_t> fragmentShader;
-    std::uint32_t vertexStride = 0;
+    std::vector<std::uint32_t> vertexStrides;      // one per vertex binding, binding i = vertexStrides[i]
     std::vector<VertexAttribute> attributes;
+    std::vector<SpecializationConstant> constants;
+    VkDescriptorSetLayout setLayout = VK_NULL_HANDLE; // optional: storage buffers read by the shaders
     VkPrimitiveTopology topology = VK_PRIMITIVE_TOPOLOGY_TRIANGLE_LIST;
     VkCullModeFlags cullMode = VK_CULL_MODE_NONE;
     VkFormat colorFormat = VK_FORMAT_R8G8B8A8_UNORM;
     VkFormat depthFormat = VK_FORMAT_UNDEFINED; // UNDEFINED: no depth attachment
     bool depthTest = true;
     bool depthWrite = true;
+    VkCompareOp depthCompare = VK_COMPARE_OP_LESS;
+    bool colorWrite = true;                     // false: a depth-only pass
+    VkSampleCountFlagBits samples = VK_SAMPLE_COUNT_1_BIT;
     std::uint32_t pushConstantSize = 0;         // visible to the vertex and fragment stages
 };
 

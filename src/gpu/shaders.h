@@ -9,5 +9,7 @@ namespace vkmorph::gpu::shaders {
 std::span<const std::uint32_t> morphCompute();
 std::span<const std::uint32_t> surfaceVertex();
 std::span<const std::uint32_t> surfaceFragment();
+std::span<const std::uint32_t> overlayVertex();
+std::span<const std::uint32_t> overlayFragment();
 
 } // namespace vkmorph::gpu::shaders

@@ -12,6 +12,10 @@ namespace vkmorph {
 namespace {
 
 constexpr VkBufferUsageFlags kInputUsage = VK_BUFFER_USAGE_STORAGE_BUFFER_BIT;
+// The surface pass fetches the morphed vertices as vertex attributes, the overlay passes read them in the vertex
+// shader as a storage buffer.
+constexpr VkPipelineStageFlags2 kReaders =
+    VK_PIPELINE_STAGE_2_VERTEX_ATTRIBUTE_INPUT_BIT | VK_PIPELINE_STAGE_2_VERTEX_SHADER_BIT;
 
 gpu::Buffer uploadVec3(gpu::Context& context, const std::vector<glm::vec3>& values) {
     return gpu::uploadBuffer(context, values.data(), values.size() * sizeof(glm::vec3), kInputUsage);
@@ -57,8 +61,8 @@ MorphPass::MorphPass(gpu::Context& context, const Mesh& start, const Mesh& end) 
 
 void MorphPass::record(VkCommandBuffer cmd, float t) const {
     // Write-after-read: the previous frame's vertex fetch must be done before this frame overwrites the buffer.
-    gpu::bufferBarrier(cmd, morphed_.handle(), VK_PIPELINE_STAGE_2_VERTEX_ATTRIBUTE_INPUT_BIT, 0,
-                       VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT, VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT);
+    gpu::bufferBarrier(cmd, morphed_.handle(), kReaders, 0, VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT,
+                       VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT);
 
     shader::MorphParams params{.t = t, .vertexCount = vertexCount_};
     VkDescriptorSet set = descriptors_.set();
@@ -68,8 +72,8 @@ void MorphPass::record(VkCommandBuffer cmd, float t) const {
     vkCmdDispatch(cmd, (vertexCount_ + MORPH_WORKGROUP_SIZE - 1) / MORPH_WORKGROUP_SIZE, 1, 1);
 
     gpu::bufferBarrier(cmd, morphed_.handle(), VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT,
-                       VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT, VK_PIPELINE_STAGE_2_VERTEX_ATTRIBUTE_INPUT_BIT,
-                       VK_ACCESS_2_VERTEX_ATTRIBUTE_READ_BIT);
+                       VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT, kReaders,
+                       VK_ACCESS_2_VERTEX_ATTRIBUTE_READ_BIT | VK_ACCESS_2_SHADER_STORAGE_READ_BIT);
 }
 
 } // namespace vkmorph

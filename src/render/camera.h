@@ -5,13 +5,9 @@
 #include <glm/vec3.hpp>
 
 #include "mesh/mesh.h"
+#include "render/render_settings.h"
 
 namespace vkmorph {
-
-struct ViewAngles {
-    float yawDegrees = 30.0f;   // turn about the vertical (y) axis; 0 looks along -z
-    float pitchDegrees = 20.0f; // look down from above
-};
 
 struct CameraSetup {
     glm::mat4 viewProjection{1.0f}; // world to Vulkan clip space (y down, depth 0..1)
@@ -19,9 +15,11 @@ struct CameraSetup {
     glm::vec3 lightPosition{0.0f};
 };
 
-// An orthographic camera fitted to the sphere around `bounds` (so the model never leaves the frame whatever it
-// does inside them), looking at its centre from `angles`, with a point light above, left of and in front of the
-// camera. `aspect` is width / height.
-CameraSetup fitOrthographic(const Bounds& bounds, float aspect, const ViewAngles& angles);
+// A camera fitted to the sphere around `bounds`, so the model never leaves the frame whatever it does inside them:
+// orthographic (the frame just holds the sphere) or perspective (far enough that the sphere fills the field of
+// view), looking at the centre from `camera.view` or from `camera.eye`, turned `camera.orbitDegrees *
+// sequenceFraction` about the vertical axis through the centre. `aspect` is width / height.
+CameraSetup setupCamera(const Bounds& bounds, float aspect, const CameraSettings& camera, const LightSettings& light,
+                        float sequenceFraction = 0.0f);
 
 } // namespace vkmorph

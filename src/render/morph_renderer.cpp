@@ -1,59 +1,156 @@
 #include "render/morph_renderer.h"
 
+#include <algorithm>
+#include <numeric>
+#include <optional>
+
+#include "core/error.h"
 #include "gpu/context.h"
 #include "gpu/frame_commands.h"
+#include "mesh/transform.h"
 #include "morph/morph_pass.h"
 #include "render/offscreen_target.h"
+#include "render/overlay_pass.h"
 #include "render/surface_pass.h"
 
 namespace vkmorph {
+namespace {
+
+std::vector<std::uint32_t> edgeElements(const Mesh& mesh) {
+    std::vector<std::uint32_t> elements;
+    elements.reserve(mesh.edges.size() * 2);
+    for (const Edge& e : mesh.edges) elements.insert(elements.end(), {e[0], e[1]});
+    return elements;
+}
+
+// The OBJ `p` elements when there are any, else every vertex.
+std::vector<std::uint32_t> pointElements(const Mesh& mesh) {
+    if (!mesh.points.empty()) return mesh.points;
+    std::vector<std::uint32_t> all(mesh.vertexCount());
+    std::iota(all.begin(), all.end(), 0u);
+    return all;
+}
+
+void checkSettings(const RenderSettings& s, const Mesh& mesh) {
+    const RenderModes& m = s.modes;
+    if (!m.surface && !m.wire && !m.points && !m.hiddenLine)
+        throw Error(ErrorKind::Usage, "--mode: nothing to draw");
+    if ((m.wire || m.hiddenLine) && mesh.edges.empty())
+        throw Error(ErrorKind::Input, mesh.source + ": the mesh has no edges to draw in wire or hidden-line mode; "
+                                                    "use --mode points");
+    if (m.points && s.vertexShape == VertexShape::None)
+        throw Error(ErrorKind::Usage, "--mode points with --vertex-shape none draws nothing");
+    if (!(s.edgeWidth > 0.0f && s.edgeWidth <= 64.0f))
+        throw Error(ErrorKind::Usage, "--edge-width must be in (0, 64] pixels");
+    if (!(s.vertexSize > 0.0f && s.vertexSize <= 256.0f))
+        throw Error(ErrorKind::Usage, "--vertex-size must be in (0, 256] pixels");
+}
+
+} // namespace
 
 struct MorphRenderer::Passes {
     MorphPass morph;
     OffscreenTarget target;
-    SurfacePass surface;
+    std::optional<SurfacePass> surface;
+    std::optional<OverlayPass> edges;
+    std::optional<OverlayPass> points;
     gpu::FrameCommands commands;
 };
 
 MorphRenderer::MorphRenderer(gpu::Context& context, const Mesh& start, const Mesh& end,
                              const RenderSettings& settings)
-    : context_(context), settings_(settings) {
+    : settings_(settings) {
+    checkSettings(settings, start);
+    Mesh a = start, b = end;
+    applyTransform(a, settings.models[0], computeBounds(a).center());
+    applyTransform(b, settings.models[1], computeBounds(b).center());
     // Each vertex moves on a straight line between its two ends, so the union of the two boxes holds every frame
-    // and the camera fitted to it never has to move.
-    Bounds bounds = merge(computeBounds(start), computeBounds(end));
-    camera_ = fitOrthographic(bounds, float(settings.width) / float(settings.height), settings.view);
-    OffscreenTarget target(context, settings.width, settings.height);
-    VkFormat depthFormat = target.depthFormat();
-    passes_.reset(new Passes{
-        .morph = MorphPass(context, start, end),
-        .target = std::move(target),
-        .surface = SurfacePass(context, start, OffscreenTarget::kColorFormat, depthFormat),
+    // and the camera fitted to it never has to move. The scene transform then moves the model within that view.
+    bounds_ = merge(computeBounds(a), computeBounds(b));
+    applyTransform(a, settings.scene, bounds_.center());
+    applyTransform(b, settings.scene, bounds_.center());
+
+    auto passes = std::unique_ptr<Passes>(new Passes{
+        .morph = MorphPass(context, a, b),
+        .target = OffscreenTarget(context, settings.width, settings.height, settings.samples),
+        .surface = std::nullopt,
+        .edges = std::nullopt,
+        .points = std::nullopt,
         .commands = gpu::FrameCommands(context),
     });
+    const RenderModes& modes = settings.modes;
+    VkFormat color = OffscreenTarget::kColorFormat, depth = passes->target.depthFormat();
+    VkSampleCountFlagBits samples = passes->target.samples();
+    if (modes.surface || modes.hiddenLine)
+        passes->surface.emplace(context, a,
+                                SurfacePassConfig{.shading = settings.shading,
+                                                  .depthOnly = !modes.surface,
+                                                  .vertexColors = settings.vertexColors,
+                                                  .baseColor = settings.baseColor,
+                                                  .colorFormat = color,
+                                                  .depthFormat = depth,
+                                                  .samples = samples});
+    if (modes.wire || modes.hiddenLine)
+        passes->edges.emplace(context, OverlayKind::Edges, edgeElements(a), passes->morph.output(), color, depth,
+                              samples);
+    if (modes.points)
+        passes->points.emplace(context, OverlayKind::Points, pointElements(a), passes->morph.output(), color, depth,
+                               samples);
+    passes_ = std::move(passes);
 }
 
 MorphRenderer::~MorphRenderer() = default;
 
-void MorphRenderer::renderFrame(float t, RgbaImage& into) {
-    shader::RasterParams params{
-        .viewProjection = camera_.viewProjection,
-        .lightPosition = glm::vec4(camera_.lightPosition, 1.0f),
-        .baseColor = glm::vec4(settings_.baseColor, 1.0f),
-        .lighting = glm::vec4(settings_.ambient, settings_.diffuse, 0.0f, 0.0f),
-    };
+void MorphRenderer::renderFrame(float t, RgbaImage& into, float sequenceFraction) {
+    const RenderSettings& s = settings_;
     Passes& p = *passes_;
+    std::uint32_t width = p.target.width(), height = p.target.height();
+    CameraSetup camera = setupCamera(bounds_, float(width) / float(height), s.camera, s.light, sequenceFraction);
+
     VkCommandBuffer cmd = p.commands.begin();
     p.morph.record(cmd, t);
-    p.target.beginRendering(cmd, settings_.background);
-    p.surface.record(cmd, p.morph.output(), params, p.target.width(), p.target.height());
+    p.target.beginRendering(cmd, s.background);
+    if (p.surface) {
+        shader::RasterParams params{
+            .viewProjection = camera.viewProjection,
+            .lightPosition = glm::vec4(camera.lightPosition, 1.0f),
+            .lightColor = glm::vec4(s.light.color, 1.0f),
+            .baseColor = glm::vec4(s.baseColor, 1.0f),
+            .lighting = glm::vec4(s.light.ambient, s.light.intensity, 0.0f, 0.0f),
+        };
+        p.surface->record(cmd, p.morph.output(), params, width, height);
+    }
+    // Enough depth bias for an edge to win over the surface it lies on across its own width, in a frame whose
+    // depth range is about 1.4 times its height in world units (see setupCamera).
+    float bias = (0.5f * s.edgeWidth + 1.5f) * 0.7f / float(std::min(width, height));
+    glm::vec4 viewport{0.0f, 0.0f, float(width), float(height)};
+    if (p.edges) {
+        float dash = s.edgeStyle == EdgeStyle::Dotted ? std::max(3.0f, 2.0f * s.edgeWidth) : 0.0f;
+        shader::OverlayParams params{
+            .viewProjection = camera.viewProjection,
+            .color = s.effectiveEdgeColor(),
+            .sizing = glm::vec4(s.edgeWidth, dash, viewport.z, viewport.w),
+            .options = glm::vec4(bias, 0.0f, 0.0f, 0.0f),
+        };
+        p.edges->record(cmd, params, width, height);
+    }
+    if (p.points) {
+        shader::OverlayParams params{
+            .viewProjection = camera.viewProjection,
+            .color = s.vertexColor,
+            .sizing = glm::vec4(s.vertexSize, 0.0f, viewport.z, viewport.w),
+            .options = glm::vec4(2.0f * bias, s.vertexShape == VertexShape::Circle ? 1.0f : 0.0f, 0.0f, 0.0f),
+        };
+        p.points->record(cmd, params, width, height);
+    }
     p.target.endRenderingAndCopy(cmd);
     p.commands.submitAndWait();
     p.target.read(into);
 }
 
-RgbaImage MorphRenderer::renderFrame(float t) {
+RgbaImage MorphRenderer::renderFrame(float t, float sequenceFraction) {
     RgbaImage image;
-    renderFrame(t, image);
+    renderFrame(t, image, sequenceFraction);
     return image;
 }
 

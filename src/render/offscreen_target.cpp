@@ -1,7 +1,9 @@
 #include "render/offscreen_target.h"
 
 #include <cstring>
+#include <string>
 
+#include "core/error.h"
 #include "gpu/barriers.h"
 #include "gpu/context.h"
 
@@ -15,12 +17,23 @@ VkImageAspectFlags depthAspect(VkFormat format) {
 
 } // namespace
 
-OffscreenTarget::OffscreenTarget(gpu::Context& context, std::uint32_t width, std::uint32_t height)
-    : color_(context, width, height, kColorFormat,
-             VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT | VK_IMAGE_USAGE_TRANSFER_SRC_BIT, VK_IMAGE_ASPECT_COLOR_BIT) {
+OffscreenTarget::OffscreenTarget(gpu::Context& context, std::uint32_t width, std::uint32_t height,
+                                 std::uint32_t samples) {
+    std::string supported;
+    if (!gpu::supportsSampleCount(context, samples, &supported))
+        throw Error(ErrorKind::Usage, "--msaa " + std::to_string(samples) + ": " + context.info().name +
+                                          " supports " + supported + " samples per pixel");
+    samples_ = VkSampleCountFlagBits(samples);
+    color_ = gpu::Image(context, width, height, kColorFormat,
+                        VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT | VK_IMAGE_USAGE_TRANSFER_SRC_BIT,
+                        VK_IMAGE_ASPECT_COLOR_BIT);
+    if (samples > 1)
+        multisampled_ = gpu::Image(context, width, height, kColorFormat,
+                                   VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT | VK_IMAGE_USAGE_TRANSIENT_ATTACHMENT_BIT,
+                                   VK_IMAGE_ASPECT_COLOR_BIT, samples_);
     VkFormat depthFormat = gpu::chooseDepthFormat(context);
     depth_ = gpu::Image(context, width, height, depthFormat, VK_IMAGE_USAGE_DEPTH_STENCIL_ATTACHMENT_BIT,
-                        depthAspect(depthFormat));
+                        depthAspect(depthFormat), samples_);
     readback_ = gpu::Buffer(context, VkDeviceSize(width) * height * 4, VK_BUFFER_USAGE_TRANSFER_DST_BIT,
                             gpu::MemoryUse::Readback);
 }
@@ -30,18 +43,28 @@ void OffscreenTarget::beginRendering(VkCommandBuffer cmd, const glm::vec4& backg
     gpu::imageBarrier(cmd, color_.handle(), VK_IMAGE_ASPECT_COLOR_BIT, VK_IMAGE_LAYOUT_UNDEFINED,
                       VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL, VK_PIPELINE_STAGE_2_COPY_BIT, 0,
                       VK_PIPELINE_STAGE_2_COLOR_ATTACHMENT_OUTPUT_BIT, VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT);
+    if (multisampled_.handle())
+        gpu::imageBarrier(cmd, multisampled_.handle(), VK_IMAGE_ASPECT_COLOR_BIT, VK_IMAGE_LAYOUT_UNDEFINED,
+                          VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL, VK_PIPELINE_STAGE_2_COLOR_ATTACHMENT_OUTPUT_BIT,
+                          VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT, VK_PIPELINE_STAGE_2_COLOR_ATTACHMENT_OUTPUT_BIT,
+                          VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT);
     gpu::imageBarrier(cmd, depth_.handle(), depth_.aspect(), VK_IMAGE_LAYOUT_UNDEFINED,
                       VK_IMAGE_LAYOUT_DEPTH_ATTACHMENT_OPTIMAL, VK_PIPELINE_STAGE_2_LATE_FRAGMENT_TESTS_BIT,
                       VK_ACCESS_2_DEPTH_STENCIL_ATTACHMENT_WRITE_BIT,
                       VK_PIPELINE_STAGE_2_EARLY_FRAGMENT_TESTS_BIT | VK_PIPELINE_STAGE_2_LATE_FRAGMENT_TESTS_BIT,
                       VK_ACCESS_2_DEPTH_STENCIL_ATTACHMENT_READ_BIT | VK_ACCESS_2_DEPTH_STENCIL_ATTACHMENT_WRITE_BIT);
 
+    bool msaa = multisampled_.handle() != VK_NULL_HANDLE;
     VkRenderingAttachmentInfo colorAttachment{
         .sType = VK_STRUCTURE_TYPE_RENDERING_ATTACHMENT_INFO,
-        .imageView = color_.view(),
+        .imageView = msaa ? multisampled_.view() : color_.view(),
         .imageLayout = VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL,
+        .resolveMode = msaa ? VK_RESOLVE_MODE_AVERAGE_BIT : VK_RESOLVE_MODE_NONE,
+        .resolveImageView = msaa ? color_.view() : VK_NULL_HANDLE,
+        .resolveImageLayout = msaa ? VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL : VK_IMAGE_LAYOUT_UNDEFINED,
         .loadOp = VK_ATTACHMENT_LOAD_OP_CLEAR,
-        .storeOp = VK_ATTACHMENT_STORE_OP_STORE,
+        // The multisampled image is only needed until it is resolved.
+        .storeOp = msaa ? VK_ATTACHMENT_STORE_OP_DONT_CARE : VK_ATTACHMENT_STORE_OP_STORE,
         .clearValue = {.color = {{background.r, background.g, background.b, background.a}}},
     };
     VkRenderingAttachmentInfo depthAttachment{

@@ -1,4 +1,6 @@
 // Where a frame is drawn: an RGBA8 colour image, a depth image, and the host buffer the colour is copied into.
+// With MSAA the colour and depth images are multisampled and the colour is resolved into a single-sample image at
+// the end of rendering, before the copy.
 #pragma once
 
 #include <cstdint>
@@ -18,7 +20,8 @@ class OffscreenTarget {
 public:
     static constexpr VkFormat kColorFormat = VK_FORMAT_R8G8B8A8_UNORM;
 
-    OffscreenTarget(gpu::Context& context, std::uint32_t width, std::uint32_t height);
+    // Throws a Usage Error when the device cannot render with `samples` samples per pixel.
+    OffscreenTarget(gpu::Context& context, std::uint32_t width, std::uint32_t height, std::uint32_t samples = 1);
 
     // Transitions both attachments, clears them (colour to `background`, depth to 1) and begins rendering.
     void beginRendering(VkCommandBuffer cmd, const glm::vec4& background) const;
@@ -30,9 +33,12 @@ public:
     std::uint32_t width() const { return color_.width(); }
     std::uint32_t height() const { return color_.height(); }
     VkFormat depthFormat() const { return depth_.format(); }
+    VkSampleCountFlagBits samples() const { return samples_; }
 
 private:
-    gpu::Image color_;
+    VkSampleCountFlagBits samples_ = VK_SAMPLE_COUNT_1_BIT;
+    gpu::Image multisampled_; // only with MSAA
+    gpu::Image color_;        // single-sampled: rendered into, or resolved into with MSAA
     gpu::Image depth_;
     gpu::Buffer readback_;
 };

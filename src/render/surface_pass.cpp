@@ -1,28 +1,54 @@
 #include "render/surface_pass.h"
 
+#include <vector>
+
 #include "core/error.h"
 #include "gpu/context.h"
 #include "gpu/shaders.h"
 
 namespace vkmorph {
+namespace {
 
-SurfacePass::SurfacePass(gpu::Context& context, const Mesh& topology, VkFormat colorFormat, VkFormat depthFormat) {
+std::uint32_t shadingConstant(Shading shading) {
+    switch (shading) {
+    case Shading::Flat: return SHADING_FLAT;
+    case Shading::Phong: return SHADING_PHONG;
+    case Shading::Gouraud: break;
+    }
+    return SHADING_GOURAUD;
+}
+
+} // namespace
+
+SurfacePass::SurfacePass(gpu::Context& context, const Mesh& topology, const SurfacePassConfig& config) {
     if (topology.triangles.empty())
         throw Error(ErrorKind::Input, topology.source +
-                                          ": the mesh has no faces (only points or lines), so there is no surface "
-                                          "to render; point and wire modes are not available yet");
+                                          ": the mesh has no faces, so there is no surface to render; use "
+                                          "--mode points or --mode wire");
     indexCount_ = std::uint32_t(topology.triangles.size());
     indices_ = gpu::uploadBuffer(context, topology.triangles.data(), topology.triangles.size() * sizeof(std::uint32_t),
                                  VK_BUFFER_USAGE_INDEX_BUFFER_BIT);
+
+    // One colour per vertex, or a single colour that every vertex reads (binding stride 0).
+    bool perVertex = config.vertexColors && !topology.colors.empty();
+    std::vector<glm::vec3> colors = perVertex ? topology.colors : std::vector<glm::vec3>{config.baseColor};
+    colors_ = gpu::uploadBuffer(context, colors.data(), colors.size() * sizeof(glm::vec3),
+                                VK_BUFFER_USAGE_VERTEX_BUFFER_BIT);
+
     pipeline_ = gpu::createGraphicsPipeline(
         context, {
                      .vertexShader = gpu::shaders::surfaceVertex(),
                      .fragmentShader = gpu::shaders::surfaceFragment(),
-                     .vertexStride = MORPHED_VERTEX_FLOATS * sizeof(float),
-                     .attributes = {{0, VK_FORMAT_R32G32B32_SFLOAT, 0},
-                                    {1, VK_FORMAT_R32G32B32_SFLOAT, 3 * sizeof(float)}},
-                     .colorFormat = colorFormat,
-                     .depthFormat = depthFormat,
+                     .vertexStrides = {MORPHED_VERTEX_FLOATS * sizeof(float),
+                                       perVertex ? std::uint32_t(sizeof(glm::vec3)) : 0u},
+                     .attributes = {{0, 0, VK_FORMAT_R32G32B32_SFLOAT, 0},
+                                    {1, 0, VK_FORMAT_R32G32B32_SFLOAT, 3 * sizeof(float)},
+                                    {2, 1, VK_FORMAT_R32G32B32_SFLOAT, 0}},
+                     .constants = {{SPEC_SHADING, shadingConstant(config.shading)}},
+                     .colorFormat = config.colorFormat,
+                     .depthFormat = config.depthFormat,
+                     .colorWrite = !config.depthOnly,
+                     .samples = config.samples,
                      .pushConstantSize = sizeof(shader::RasterParams),
                  });
 }
@@ -31,14 +57,14 @@ void SurfacePass::record(VkCommandBuffer cmd, const gpu::Buffer& vertices, const
                          std::uint32_t width, std::uint32_t height) const {
     VkViewport viewport{0.0f, 0.0f, float(width), float(height), 0.0f, 1.0f};
     VkRect2D scissor{{0, 0}, {width, height}};
-    VkBuffer vertexBuffer = vertices.handle();
-    VkDeviceSize offset = 0;
+    VkBuffer buffers[] = {vertices.handle(), colors_.handle()};
+    VkDeviceSize offsets[] = {0, 0};
     vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipeline_.handle());
     vkCmdSetViewport(cmd, 0, 1, &viewport);
     vkCmdSetScissor(cmd, 0, 1, &scissor);
     vkCmdPushConstants(cmd, pipeline_.layout(), VK_SHADER_STAGE_VERTEX_BIT | VK_SHADER_STAGE_FRAGMENT_BIT, 0,
                        sizeof(params), &params);
-    vkCmdBindVertexBuffers(cmd, 0, 1, &vertexBuffer, &offset);
+    vkCmdBindVertexBuffers(cmd, 0, 2, buffers, offsets);
     vkCmdBindIndexBuffer(cmd, indices_.handle(), 0, VK_INDEX_TYPE_UINT32);
     vkCmdDrawIndexed(cmd, indexCount_, 1, 0, 0, 0);
 }

@@ -1,4 +1,5 @@
-// The raster pass for shaded surfaces: indexed triangles from the morphed vertex buffer, depth-tested.
+// The raster pass for shaded surfaces: indexed triangles from the morphed vertex buffer, depth-tested, shaded
+// Gouraud, flat or Phong. A depth-only variant fills the depth buffer for hidden-line rendering.
 #pragma once
 
 #include <cstdint>
@@ -8,16 +9,27 @@
 #include "gpu/buffer.h"
 #include "gpu/pipeline.h"
 #include "mesh/mesh.h"
+#include "render/render_settings.h"
 #include "shared.h"
 
 namespace vkmorph {
 
 namespace gpu { class Context; }
 
+struct SurfacePassConfig {
+    Shading shading = Shading::Gouraud;
+    bool depthOnly = false;
+    bool vertexColors = true;    // use topology.colors when there are any
+    glm::vec3 baseColor{1.0f};   // otherwise every vertex has this colour
+    VkFormat colorFormat = VK_FORMAT_R8G8B8A8_UNORM;
+    VkFormat depthFormat = VK_FORMAT_D32_SFLOAT;
+    VkSampleCountFlagBits samples = VK_SAMPLE_COUNT_1_BIT;
+};
+
 class SurfacePass {
 public:
-    // Uploads the triangle indices once; `depthFormat` is the target's.
-    SurfacePass(gpu::Context& context, const Mesh& topology, VkFormat colorFormat, VkFormat depthFormat);
+    // Uploads the triangle indices (and colours) once. Throws an Input Error when the mesh has no triangles.
+    SurfacePass(gpu::Context& context, const Mesh& topology, const SurfacePassConfig& config);
 
     // Draws inside an active dynamic rendering scope of a width x height target.
     void record(VkCommandBuffer cmd, const gpu::Buffer& vertices, const shader::RasterParams& params,
@@ -25,6 +37,7 @@ public:
 
 private:
     gpu::Buffer indices_;
+    gpu::Buffer colors_;
     std::uint32_t indexCount_ = 0;
     gpu::Pipeline pipeline_;
 };

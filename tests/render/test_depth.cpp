@@ -36,7 +36,7 @@ TEST_CASE("the nearer surface wins whatever the draw order", "[gpu][render]") {
     RenderSettings settings;
     settings.width = settings.height = 64;
     settings.baseColor = {1.0f, 1.0f, 1.0f};
-    settings.view = {.yawDegrees = 0.0f, .pitchDegrees = 0.0f}; // looking along -z: the +0.5 quad is nearer
+    settings.camera.view = {.yawDegrees = 0.0f, .pitchDegrees = 0.0f}; // looking along -z: the +0.5 quad is nearer
 
     for (bool nearFirst : {true, false}) {
         INFO(twoQuads(nearFirst).source);

@@ -1,0 +1,316 @@
+#include "cli/render_job.h"
+
+#include <cmath>
+#include <fstream>
+#include <functional>
+#include <limits>
+#include <sstream>
+
+#include <CLI/CLI.hpp>
+#include <nlohmann/json.hpp>
+
+#include "cli/option_values.h"
+#include "core/error.h"
+
+namespace vkmorph::cli {
+namespace {
+
+using json = nlohmann::ordered_json;
+
+// One option: how it appears on the command line, how it is read from and written to JSON, how it is copied.
+struct Field {
+    std::string key;   // the JSON key and the long option name
+    std::function<CLI::Option*(CLI::App&, RenderJob&)> addOption;
+    std::function<void(const json&, RenderJob&, const std::string& file)> read;
+    std::function<json(const RenderJob&)> write;
+    std::function<void(const RenderJob& from, RenderJob& to)> copy;
+};
+
+[[noreturn]] void wrongType(const std::string& file, const std::string& key, const json& value, const char* expected) {
+    throw Error(ErrorKind::Input, file + ": '" + key + "' must be " + expected + ", not " + value.dump());
+}
+
+void readValue(const json& v, std::string& out, const std::string& file, const std::string& key) {
+    if (!v.is_string()) wrongType(file, key, v, "a string");
+    out = v.get<std::string>();
+}
+void readValue(const json& v, std::uint32_t& out, const std::string& file, const std::string& key) {
+    if (!v.is_number_integer() || v.get<std::int64_t>() < 0 ||
+        v.get<std::int64_t>() > std::numeric_limits<std::uint32_t>::max())
+        wrongType(file, key, v, "a whole number from 0 to 4294967295");
+    out = v.get<std::uint32_t>();
+}
+void readValue(const json& v, float& out, const std::string& file, const std::string& key) {
+    if (!v.is_number() || !std::isfinite(v.get<double>())) wrongType(file, key, v, "a number");
+    out = v.get<float>();
+}
+void readValue(const json& v, bool& out, const std::string& file, const std::string& key) {
+    if (!v.is_boolean()) wrongType(file, key, v, "true or false");
+    out = v.get<bool>();
+}
+void readValue(const json& v, std::vector<std::string>& out, const std::string& file, const std::string& key) {
+    if (!v.is_array()) wrongType(file, key, v, "a list of strings");
+    out.clear();
+    for (const json& item : v) {
+        if (!item.is_string()) wrongType(file, key, v, "a list of strings");
+        out.push_back(item.get<std::string>());
+    }
+}
+void readValue(const json& v, std::vector<float>& out, const std::string& file, const std::string& key) {
+    if (!v.is_array()) wrongType(file, key, v, "a list of numbers");
+    out.clear();
+    for (const json& item : v) {
+        if (!item.is_number() || !std::isfinite(item.get<double>())) wrongType(file, key, v, "a list of numbers");
+        out.push_back(item.get<float>());
+    }
+}
+void readValue(const json& v, std::optional<double>& out, const std::string& file, const std::string& key) {
+    if (v.is_null()) {
+        out.reset();
+        return;
+    }
+    if (!v.is_number() || !std::isfinite(v.get<double>())) wrongType(file, key, v, "a number or null");
+    out = v.get<double>();
+}
+
+json writeValue(const std::optional<double>& v) { return v ? json(*v) : json(nullptr); }
+template <class T> json writeValue(const T& v) { return json(v); }
+
+template <class T>
+Field field(std::string key, T RenderJob::*member, std::function<CLI::Option*(CLI::App&, T&)> add) {
+    return Field{
+        .key = key,
+        .addOption = [add, member](CLI::App& app, RenderJob& job) { return add(app, job.*member); },
+        .read = [key, member](const json& v, RenderJob& job, const std::string& file) {
+            readValue(v, job.*member, file, key);
+        },
+        .write = [member](const RenderJob& job) { return writeValue(job.*member); },
+        .copy = [member](const RenderJob& from, RenderJob& to) { to.*member = from.*member; },
+    };
+}
+
+// The common case: an option taking one value (or a list, for vectors), with its default shown in --help.
+template <class T> Field option(std::string key, std::string names, T RenderJob::*member, std::string help) {
+    return field<T>(key, member, [names, help](CLI::App& app, T& value) {
+        return app.add_option(names, value, help)->capture_default_str();
+    });
+}
+
+Field listOption(std::string key, std::string names, std::vector<float> RenderJob::*member, std::size_t count,
+                 std::string help) {
+    return field<std::vector<float>>(key, member, [names, count, help](CLI::App& app, std::vector<float>& value) {
+        return app.add_option(names, value, help)->delimiter(',')->expected(int(count))->capture_default_str();
+    });
+}
+
+Field flag(std::string key, std::string names, bool RenderJob::*member, std::string help) {
+    return field<bool>(key, member, [names, help](CLI::App& app, bool& value) {
+        return app.add_flag(names, value, help);
+    });
+}
+
+std::vector<Field> makeFields() {
+    std::vector<Field> f;
+    f.push_back(field<std::vector<std::string>>("meshes", &RenderJob::meshes, [](CLI::App& app, auto& value) {
+        return app.add_option("meshes", value, "START.obj END.obj (none: the built-in demo morph)")->expected(0, 2);
+    }));
+    f.push_back(option("frames", "--frames,-n", &RenderJob::frames, "Number of frames; frame i is at t = i/(N-1)"));
+    f.push_back(field<std::optional<double>>("t", &RenderJob::t, [](CLI::App& app, std::optional<double>& value) {
+        return app.add_option_function<double>("--t", [&value](const double& t) { value = t; },
+                                               "Render the single frame at this t (0..1) instead of a sequence");
+    }));
+    f.push_back(option("size", "--size,-s", &RenderJob::size, "Frame size WIDTHxHEIGHT"));
+    f.push_back(option("out", "--out,-o", &RenderJob::out,
+                       "DIR/ (DIR/frame_0000.png ...), a pattern such as out/f_%04d.png, FILE.png with --t, or - "
+                       "for a stream on stdout"));
+    f.push_back(option("format", "--format", &RenderJob::format, "auto, png, y4m or rgba (streams: y4m default)"));
+    f.push_back(option("sheet", "--sheet", &RenderJob::sheet, "Also write a contact sheet of the morph to this PNG"));
+    f.push_back(option("sheet-columns", "--sheet-columns", &RenderJob::sheetColumns,
+                       "Columns of the contact sheet (0: automatic)"));
+    f.push_back(option("mode", "--mode,-m", &RenderJob::mode,
+                       "surface, wire, points, hidden-line, or a combination joined by + (surface+wire, wire+points)"));
+    f.push_back(option("shading", "--shading", &RenderJob::shading, "gouraud, flat or phong"));
+    f.push_back(option("color", "--color", &RenderJob::color, "Surface colour (#rrggbb or r,g,b in 0..1)"));
+    f.push_back(flag("vertex-colors", "--vertex-colors,!--no-vertex-colors", &RenderJob::vertexColors,
+                     "Use the mesh's per-vertex colours when it has them (default: on)"));
+    f.push_back(option("edge-width", "--edge-width", &RenderJob::edgeWidth, "Edge width in pixels"));
+    f.push_back(option("edge-style", "--edge-style", &RenderJob::edgeStyle, "solid or dotted"));
+    f.push_back(option("edge-color", "--edge-color", &RenderJob::edgeColor,
+                       "Edge colour, or auto (dark over a surface, light over the background)"));
+    f.push_back(option("vertex-shape", "--vertex-shape", &RenderJob::vertexShape, "none, circle or square"));
+    f.push_back(option("vertex-size", "--vertex-size", &RenderJob::vertexSize, "Vertex marker size in pixels"));
+    f.push_back(option("vertex-color", "--vertex-color", &RenderJob::vertexColor, "Vertex marker colour"));
+    f.push_back(option("msaa", "--msaa", &RenderJob::msaa, "Samples per pixel: 1, 2, 4 or 8, as the device allows"));
+    f.push_back(option("background", "--background", &RenderJob::background,
+                       "Background colour: #rrggbb, #rrggbbaa, r,g,b[,a], or transparent"));
+    f.push_back(listOption("translate", "--translate", &RenderJob::translate, 3, "Move the whole scene by x,y,z"));
+    f.push_back(listOption("rotate", "--rotate", &RenderJob::rotate, 3,
+                           "Rotate the whole scene by x,y,z degrees about the centre of its bounds"));
+    f.push_back(listOption("scale", "--scale", &RenderJob::scale, 3, "Scale the whole scene by x,y,z about its centre"));
+    f.push_back(option("model-translate", "--model-translate", &RenderJob::modelTranslate,
+                       "INDEX:x,y,z moves one mesh (0 = start, 1 = end); repeatable"));
+    f.push_back(option("model-rotate", "--model-rotate", &RenderJob::modelRotate,
+                       "INDEX:x,y,z rotates one mesh about its own centre, in degrees; repeatable"));
+    f.push_back(option("model-scale", "--model-scale", &RenderJob::modelScale,
+                       "INDEX:x,y,z scales one mesh about its own centre; repeatable"));
+    f.push_back(option("projection", "--projection", &RenderJob::projection, "ortho (fitted to the bounds) or perspective"));
+    f.push_back(listOption("camera", "--camera", &RenderJob::camera, 3,
+                           "Camera position x,y,z, looking at the centre of the bounds (default: fitted from --view)"));
+    f.push_back(listOption("view", "--view", &RenderJob::view, 2, "Camera direction yaw,pitch in degrees"));
+    f.push_back(option("fov", "--fov", &RenderJob::fov, "Perspective field of view in degrees"));
+    f.push_back(option("orbit", "--orbit", &RenderJob::orbit,
+                       "Turn the camera this many degrees about the vertical axis over the sequence"));
+    f.push_back(listOption("light", "--light", &RenderJob::light, 3,
+                           "Point light at centre + x,y,z bounding radii (default: above left of the camera)"));
+    f.push_back(option("light-color", "--light-color", &RenderJob::lightColor, "Light colour"));
+    f.push_back(option("light-intensity", "--light-intensity", &RenderJob::lightIntensity, "Diffuse intensity"));
+    f.push_back(option("ambient", "--ambient", &RenderJob::ambient, "Ambient intensity"));
+    f.push_back(option("device", "--device", &RenderJob::device,
+                       "Vulkan device: index or part of its name (default: $VKMORPH_DEVICE, else the best one)"));
+    f.push_back(flag("validate", "--validate", &RenderJob::validate,
+                     "Enable VK_LAYER_KHRONOS_validation (also VKMORPH_VALIDATE=1); any message fails the run"));
+    f.push_back(flag("quiet", "--quiet,-q", &RenderJob::quiet, "Print nothing but errors"));
+    return f;
+}
+
+const std::vector<Field>& fields() {
+    static const std::vector<Field> all = makeFields();
+    return all;
+}
+
+std::string readJobFile(const std::string& path) {
+    std::ifstream in(path, std::ios::binary);
+    if (!in) throw Error(ErrorKind::Input, path + ": cannot open the job file");
+    std::stringstream text;
+    text << in.rdbuf();
+    return text.str();
+}
+
+// Line and column of a byte offset, for JSON syntax errors.
+std::string position(const std::string& text, std::size_t byte) {
+    std::size_t line = 1, column = 1;
+    for (std::size_t i = 0; i < byte && i < text.size(); ++i) {
+        if (text[i] == '\n') {
+            ++line;
+            column = 1;
+        } else {
+            ++column;
+        }
+    }
+    return std::to_string(line) + ":" + std::to_string(column);
+}
+
+Transform& modelTransform(RenderSettings& s, const std::string& option, std::uint32_t index) {
+    if (index >= s.models.size())
+        throw Error(ErrorKind::Usage, "--" + option + ": mesh index " + std::to_string(index) +
+                                          " does not exist (0 = start, 1 = end)");
+    return s.models[index];
+}
+
+} // namespace
+
+struct RenderJobOptions::Fields {
+    std::vector<CLI::Option*> options; // in the order of fields()
+};
+
+RenderJobOptions::RenderJobOptions(CLI::App& command, RenderJob& job) : job_(job), fields_(new Fields) {
+    for (const Field& f : fields()) fields_->options.push_back(f.addOption(command, job));
+    command.add_option("--job", jobFile_, "Read the options from a JSON job file; options given here override it");
+    command.add_flag("--print-job", printJob_, "Print the effective job as JSON and exit, without rendering");
+}
+
+RenderJobOptions::~RenderJobOptions() { delete fields_; }
+
+bool RenderJobOptions::printJobRequested() const { return printJob_; }
+
+void RenderJobOptions::applyJobFile() {
+    if (jobFile_.empty()) return;
+    RenderJob fromFile = jobFromJson(readJobFile(jobFile_), jobFile_);
+    const std::vector<Field>& all = fields();
+    for (std::size_t i = 0; i < all.size(); ++i)
+        if (fields_->options[i]->count() == 0) all[i].copy(fromFile, job_);
+}
+
+std::string toJson(const RenderJob& job) {
+    json out = json::object();
+    for (const Field& f : fields()) out[f.key] = f.write(job);
+    return out.dump(2) + "\n";
+}
+
+RenderJob jobFromJson(const std::string& text, const std::string& name) {
+    json in;
+    try {
+        in = json::parse(text);
+    } catch (const json::parse_error& e) {
+        std::string what = e.what();
+        std::size_t cut = what.find("syntax error");
+        throw Error(ErrorKind::Input, name + ":" + position(text, e.byte > 0 ? e.byte - 1 : 0) + ": not valid JSON: " +
+                                          (cut == std::string::npos ? what : what.substr(cut)));
+    }
+    if (!in.is_object()) throw Error(ErrorKind::Input, name + ": a job file holds one JSON object of options");
+    RenderJob job;
+    for (const auto& [key, value] : in.items()) {
+        const Field* match = nullptr;
+        for (const Field& f : fields())
+            if (f.key == key) match = &f;
+        if (!match) {
+            std::string known;
+            for (const Field& f : fields()) known += (known.empty() ? "" : ", ") + f.key;
+            throw Error(ErrorKind::Input, name + ": unknown key '" + key + "' (keys: " + known + ")");
+        }
+        match->read(value, job, name);
+    }
+    return job;
+}
+
+RenderSettings toRenderSettings(const RenderJob& job) {
+    RenderSettings s;
+    parseSize("size", job.size, s.width, s.height);
+    s.samples = job.msaa;
+    s.modes = parseModes(job.mode);
+    s.shading = Shading(parseChoice("shading", job.shading, {"gouraud", "flat", "phong"}));
+    s.baseColor = glm::vec3(parseColor("color", job.color));
+    s.vertexColors = job.vertexColors;
+    s.edgeWidth = job.edgeWidth;
+    s.edgeStyle = EdgeStyle(parseChoice("edge-style", job.edgeStyle, {"solid", "dotted"}));
+    if (job.edgeColor != "auto") s.edgeColor = parseColor("edge-color", job.edgeColor);
+    s.vertexShape = VertexShape(parseChoice("vertex-shape", job.vertexShape, {"none", "circle", "square"}));
+    s.vertexSize = job.vertexSize;
+    s.vertexColor = parseColor("vertex-color", job.vertexColor);
+    s.background = parseColor("background", job.background);
+
+    s.scene.translate = parseVec3("translate", job.translate);
+    s.scene.rotateDegrees = parseVec3("rotate", job.rotate);
+    s.scene.scale = parseVec3("scale", job.scale);
+    std::uint32_t index = 0;
+    glm::vec3 value;
+    for (const std::string& text : job.modelTranslate) {
+        parseIndexedVec3("model-translate", text, index, value);
+        modelTransform(s, "model-translate", index).translate = value;
+    }
+    for (const std::string& text : job.modelRotate) {
+        parseIndexedVec3("model-rotate", text, index, value);
+        modelTransform(s, "model-rotate", index).rotateDegrees = value;
+    }
+    for (const std::string& text : job.modelScale) {
+        parseIndexedVec3("model-scale", text, index, value);
+        modelTransform(s, "model-scale", index).scale = value;
+    }
+
+    s.camera.projection = Projection(parseChoice("projection", job.projection, {"ortho", "perspective"}));
+    if (!job.camera.empty()) s.camera.eye = parseVec3("camera", job.camera);
+    if (job.view.size() != 2) throw Error(ErrorKind::Usage, "--view: expected yaw,pitch in degrees");
+    s.camera.view = {.yawDegrees = job.view[0], .pitchDegrees = job.view[1]};
+    if (!(job.fov > 0.0f && job.fov < 180.0f)) throw Error(ErrorKind::Usage, "--fov: must be between 0 and 180 degrees");
+    s.camera.fovDegrees = job.fov;
+    s.camera.orbitDegrees = job.orbit;
+    if (!job.light.empty()) s.light.position = parseVec3("light", job.light);
+    s.light.color = glm::vec3(parseColor("light-color", job.lightColor));
+    if (job.lightIntensity < 0.0f || job.ambient < 0.0f)
+        throw Error(ErrorKind::Usage, "--light-intensity and --ambient must not be negative");
+    s.light.intensity = job.lightIntensity;
+    s.light.ambient = job.ambient;
+    return s;
+}
+
+} // namespace vkmorph::cli

@@ -1,0 +1,92 @@
+// A render job: every option of `vkmorph render`, as the user gives them, on the command line or in a JSON job
+// file (`--job job.json`; flags given on the command line override the file). `--print-job` writes the effective
+// job back as JSON, so any run can be repeated exactly.
+//
+// JSON keys are the long option names without the dashes, with the same values: strings, numbers, booleans, and
+// lists for options that take several values, e.g. {"frames": 60, "mode": "surface+wire", "rotate": [0, 30, 0]}.
+// Unknown keys and values of the wrong type are errors that name the file and the key.
+#pragma once
+
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "render/render_settings.h"
+
+namespace CLI { class App; }
+
+namespace vkmorph::cli {
+
+struct RenderJob {
+    std::vector<std::string> meshes;     // START END, or none for the built-in demo
+    std::uint32_t frames = 30;
+    std::optional<double> t;             // render one frame at this t instead of a sequence
+    std::string size = "512x512";
+    std::string out = "vkmorph-frames";
+    std::string format = "auto";
+    std::string sheet;
+    std::uint32_t sheetColumns = 0;
+
+    std::string mode = "surface";
+    std::string shading = "gouraud";
+    std::string color = "#d99e5c";
+    bool vertexColors = true;
+    float edgeWidth = 1.0f;
+    std::string edgeStyle = "solid";
+    std::string edgeColor = "auto";
+    std::string vertexShape = "circle";
+    float vertexSize = 5.0f;
+    std::string vertexColor = "#f25933";
+    std::uint32_t msaa = 1;
+    std::string background = "#1f2129";
+
+    std::vector<float> translate{0.0f, 0.0f, 0.0f}; // the whole scene
+    std::vector<float> rotate{0.0f, 0.0f, 0.0f};
+    std::vector<float> scale{1.0f, 1.0f, 1.0f};
+    std::vector<std::string> modelTranslate;         // "INDEX:x,y,z", per mesh
+    std::vector<std::string> modelRotate;
+    std::vector<std::string> modelScale;
+
+    std::string projection = "ortho";
+    std::vector<float> camera;                       // eye position; empty: fitted from `view`
+    std::vector<float> view{30.0f, 20.0f};           // yaw, pitch in degrees
+    float fov = 40.0f;
+    float orbit = 0.0f;
+    std::vector<float> light;                        // offset from the centre in bounding radii; empty: default
+    std::string lightColor = "#ffffff";
+    float lightIntensity = 0.8f;
+    float ambient = 0.2f;
+
+    std::string device;
+    bool validate = false;
+    bool quiet = false;
+};
+
+// Adds every job option to the `render` subcommand, bound to `job`, plus --job and --print-job.
+class RenderJobOptions {
+public:
+    RenderJobOptions(CLI::App& command, RenderJob& job);
+    ~RenderJobOptions();
+
+    // After parsing: merges the --job file under the options given on the command line (they win).
+    void applyJobFile();
+    bool printJobRequested() const;
+
+private:
+    struct Fields;
+    RenderJob& job_;
+    std::string jobFile_;
+    bool printJob_ = false;
+    Fields* fields_;
+};
+
+// The job as JSON (pretty-printed, keys in a fixed order): the format --job reads.
+std::string toJson(const RenderJob& job);
+// Reads a job file; `name` is used in messages. Throws an Input Error for bad JSON, unknown keys or wrong types.
+RenderJob jobFromJson(const std::string& text, const std::string& name);
+
+// The render settings the job asks for. Throws a Usage Error naming the option for values that are not valid.
+RenderSettings toRenderSettings(const RenderJob& job);
+
+} // namespace vkmorph::cli

@@ -1,0 +1,39 @@
+#include "correspond/align.h"
+
+namespace vkmorph {
+
+namespace {
+
+void transform(Mesh& m, const glm::vec3& center, float scale) {
+    for (glm::vec3& p : m.positions) p = (p - center) * scale;
+}
+
+} // namespace
+
+std::string_view alignmentName(Alignment alignment) {
+    switch (alignment) {
+    case Alignment::None: return "none";
+    case Alignment::Center: return "center";
+    case Alignment::Bounds: return "bounds";
+    }
+    return "?";
+}
+
+std::optional<Alignment> parseAlignment(std::string_view name) {
+    for (const auto a : {Alignment::None, Alignment::Center, Alignment::Bounds})
+        if (alignmentName(a) == name) return a;
+    return std::nullopt;
+}
+
+void align(Mesh& a, Mesh& b, Alignment alignment) {
+    if (alignment == Alignment::None) return;
+    const Bounds ba = computeBounds(a), bb = computeBounds(b);
+    float scale = 1.0f;
+    // a keeps its size, so a morph from A looks at A in its own units.
+    if (alignment == Alignment::Bounds && bb.diagonal() > 0.0f && ba.diagonal() > 0.0f)
+        scale = ba.diagonal() / bb.diagonal();
+    transform(a, ba.center(), 1.0f);
+    transform(b, bb.center(), scale);
+}
+
+} // namespace vkmorph

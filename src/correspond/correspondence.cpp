@@ -1,0 +1,78 @@
+#include "correspond/correspondence.h"
+
+#include <chrono>
+
+#include "core/error.h"
+#include "correspond/projection.h"
+
+namespace vkmorph {
+
+namespace {
+
+// The coursework program's mode: A's mesh, with B's vertex list repeated cyclically or cut to A's length.
+MorphTopology byIndex(const Mesh& a, const Mesh& b) {
+    MorphTopology out;
+    out.start = a;
+    out.end.source = b.source;
+    out.end.normalsFromFile = b.normalsFromFile;
+    const std::size_t na = a.vertexCount(), nb = b.vertexCount();
+    const bool uv = !b.texcoords.empty(), rgb = !b.colors.empty();
+    for (std::size_t i = 0; i < na; ++i) {
+        out.end.positions.push_back(b.positions[i % nb]);
+        out.end.normals.push_back(b.normals[i % nb]);
+        if (uv) out.end.texcoords.push_back(b.texcoords[i % nb]);
+        if (rgb) out.end.colors.push_back(b.colors[i % nb]);
+    }
+    out.end.triangles = a.triangles;
+    out.end.edges = a.edges;
+    out.end.points = a.points;
+    out.method = na == nb ? "by vertex index (same vertex count, different triangles: A's triangles)"
+                 : na < nb ? "by vertex index: the end's last " + std::to_string(nb - na) + " vertices dropped"
+                           : "by vertex index: the end's vertices repeated cyclically to " + std::to_string(na);
+    return out;
+}
+
+} // namespace
+
+std::string_view methodName(CorrespondenceMethod method) {
+    switch (method) {
+    case CorrespondenceMethod::Auto: return "auto";
+    case CorrespondenceMethod::Index: return "index";
+    case CorrespondenceMethod::Project: return "project";
+    case CorrespondenceMethod::TwoWay: return "two-way";
+    }
+    return "?";
+}
+
+std::optional<CorrespondenceMethod> parseMethod(std::string_view name) {
+    for (const auto m : {CorrespondenceMethod::Auto, CorrespondenceMethod::Index, CorrespondenceMethod::Project,
+                         CorrespondenceMethod::TwoWay})
+        if (methodName(m) == name) return m;
+    return std::nullopt;
+}
+
+MorphTopology buildCorrespondence(const Mesh& a, const Mesh& b, CorrespondenceMethod method) {
+    const auto started = std::chrono::steady_clock::now();
+    for (const Mesh* mesh : {&a, &b}) {
+        if (mesh->positions.empty()) throw inputError(mesh->source, 0, "has no vertices: there is nothing to morph");
+        if (mesh->normals.size() != mesh->positions.size())
+            throw inputError(mesh->source, 0, "does not have one normal per vertex");
+    }
+
+    MorphTopology out;
+    if (method == CorrespondenceMethod::Auto && sameTopology(a, b)) {
+        out.start = a;
+        out.end = b;
+        out.method = "same topology, vertex by vertex";
+    } else if (method == CorrespondenceMethod::Index) {
+        out = byIndex(a, b);
+    } else {
+        ProjectionOptions options;
+        options.twoWay = method != CorrespondenceMethod::Project;
+        return buildProjection(a, b, options); // times itself
+    }
+    out.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
+    return out;
+}
+
+} // namespace vkmorph

@@ -1,0 +1,34 @@
+// The mesh a morph between different topologies is built as: every vertex has a point on the start surface (t=0)
+// and one on the end surface (t=1), and every triangle is exact at one end (its vertices lie on a triangle of that
+// mesh) and projected at the other (its vertices are closest points on the other mesh). Internal to
+// src/correspond: projection.cpp builds it, refine.cpp subdivides it until it is faithful at its projected ends.
+#pragma once
+
+#include <cstddef>
+#include <cstdint>
+#include <vector>
+
+#include "correspond/surface_point.h"
+#include "correspond/triangle_bvh.h"
+#include "mesh/mesh.h"
+
+namespace vkmorph {
+
+struct TwoEndedMesh {
+    std::vector<SurfacePoint> ends[2];       // [0]: at t=0 (on A), [1]: at t=1 (on B); one entry per vertex each
+    std::vector<std::uint32_t> triangles;    // 3 indices each, counter-clockwise seen from outside at the exact end
+    std::vector<std::uint8_t> projectedEnd;  // per triangle: the end (0 or 1) at which its vertices are projected
+
+    std::size_t vertexCount() const { return ends[0].size(); }
+};
+
+// One end's surface: the mesh and the hierarchy for finding points on it.
+struct ProjectionTarget {
+    const Mesh& mesh;
+    const TriangleBvh& bvh;
+
+    // The point of the mesh nearest to p, with the attributes interpolated there. The mesh must have triangles.
+    SurfacePoint project(const glm::vec3& p) const;
+};
+
+} // namespace vkmorph

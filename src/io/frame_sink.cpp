@@ -1,0 +1,152 @@
+#include "io/frame_sink.h"
+
+#include <algorithm>
+#include <cctype>
+#include <cstdio>
+#include <filesystem>
+#include <system_error>
+#include <utility>
+#include <vector>
+
+#include "core/error.h"
+#include "io/contact_sheet.h"
+#include "io/file_pattern.h"
+#include "io/output_location.h"
+#include "io/png_sequence_sink.h"
+#include "io/stream_sink.h"
+#include "io/y4m.h"
+
+namespace vkmorph {
+namespace fs = std::filesystem;
+
+FrameSink::~FrameSink() = default;
+
+namespace {
+
+constexpr double kMaxFps = 1000;
+
+// Several sinks fed the same frames: the frames and a contact sheet of them.
+class SinkGroup : public FrameSink {
+public:
+    explicit SinkGroup(std::vector<std::unique_ptr<FrameSink>> sinks) : sinks_(std::move(sinks)) {}
+    void write(std::uint32_t index, const RgbaImage& frame) override {
+        for (auto& sink : sinks_) sink->write(index, frame);
+    }
+    void finish() override {
+        for (auto& sink : sinks_) sink->finish();
+    }
+    std::string describe() const override {
+        std::string text;
+        for (const auto& sink : sinks_) text += (text.empty() ? "" : ", ") + sink->describe();
+        return text;
+    }
+
+private:
+    std::vector<std::unique_ptr<FrameSink>> sinks_;
+};
+
+std::string lowerExtension(const fs::path& path) {
+    std::string extension = path.extension().string();
+    std::transform(extension.begin(), extension.end(), extension.begin(),
+                   [](unsigned char c) { return char(std::tolower(c)); });
+    return extension;
+}
+
+bool isDirectory(const std::string& path) {
+    std::error_code error;
+    return fs::is_directory(path, error);
+}
+
+// Names that are surely meant as a file of another kind, not as a new directory to put PNG frames in.
+bool looksLikeOtherFile(const std::string& out) {
+    static const char* const kExtensions[] = {".jpg", ".jpeg", ".gif", ".webp", ".bmp", ".tif", ".tiff", ".y4m",
+                                              ".mp4", ".mkv",  ".webm", ".mov", ".avi", ".rgba", ".raw"};
+    std::string extension = lowerExtension(out);
+    return std::find(std::begin(kExtensions), std::end(kExtensions), extension) != std::end(kExtensions);
+}
+
+std::string formatNumber(double value) {
+    char text[32];
+    std::snprintf(text, sizeof text, "%g", value);
+    return text;
+}
+
+std::string escapePercent(const std::string& text) {
+    std::string escaped;
+    for (char c : text) escaped += c == '%' ? "%%" : std::string(1, c);
+    return escaped;
+}
+
+// The file names frames go to, from --out as given (not "-", not empty).
+FilePattern framePattern(const OutputSpec& spec) {
+    const std::string& out = spec.out;
+    const bool directory = out.back() == '/' ||
+                           (out.find('%') == std::string::npos && (isDirectory(out) || lowerExtension(out) != ".png"));
+    if (directory && !isDirectory(out) && looksLikeOtherFile(out))
+        throw Error(ErrorKind::Usage,
+                    "output \"" + out + "\": frames are written as PNG files (a directory \"out/\", a pattern "
+                    "\"out/f_%04d.png\" or one \"frame.png\") or as a stream to stdout (\"-\", e.g. "
+                    "\"--out - | ffmpeg -i - morph.mp4\")");
+    if (directory) return FilePattern(escapePercent((fs::path(out) / "frame_%04d.png").string()));
+
+    FilePattern pattern(out);
+    if (!pattern.numbered() && spec.frameCount > 1)
+        throw Error(ErrorKind::Usage, "output \"" + out + "\" is one file but there are " +
+                                          std::to_string(spec.frameCount) +
+                                          " frames: give a directory (\"out/\") or a pattern with the frame number "
+                                          "(\"out/frame_%04d.png\")");
+    if (lowerExtension(pattern.expand(0)) != ".png")
+        throw Error(ErrorKind::Usage, "output \"" + out + "\": frames are PNG files, the name must end in .png");
+    return pattern;
+}
+
+std::unique_ptr<FrameSink> makeFrameOutput(const OutputSpec& spec, std::FILE* stdoutStream) {
+    const std::string& format = spec.format;
+    if (spec.out == "-") {
+        if (format == "png")
+            throw Error(ErrorKind::Usage, "PNG frames cannot go to stdout (\"-\"): use the format y4m or rgba");
+        return std::make_unique<StreamSink>(stdoutStream, "stdout", format == "rgba" ? StreamFormat::Rgba : StreamFormat::Y4m,
+                                            spec.width, spec.height, frameRateRatio(spec.fps), spec.frameCount);
+    }
+    if (format == "y4m" || format == "rgba")
+        throw Error(ErrorKind::Usage, "the format " + format + " is a stream to stdout: use the output \"-\" (and "
+                                      "redirect it, \"> morph." + format + "\"), or the format png for files");
+    FilePattern pattern = framePattern(spec);
+    checkOutputDirectory(pattern.expand(0).parent_path());
+    return std::make_unique<PngSequenceSink>(std::move(pattern), spec.frameCount);
+}
+
+std::unique_ptr<FrameSink> makeSheet(const OutputSpec& spec) {
+    const std::string& sheet = spec.sheet;
+    if (sheet == "-") throw Error(ErrorKind::Usage, "the contact sheet is a PNG file and cannot go to stdout");
+    if (lowerExtension(sheet) != ".png")
+        throw Error(ErrorKind::Usage, "contact sheet \"" + sheet + "\": the name must end in .png");
+    if (isDirectory(sheet)) throw Error(ErrorKind::Input, sheet + ": is a directory, not a contact sheet file");
+    checkOutputDirectory(fs::path(sheet).parent_path());
+    return std::make_unique<ContactSheetSink>(sheet, spec.frameCount, spec.width, spec.height, spec.sheetColumns);
+}
+
+} // namespace
+
+std::unique_ptr<FrameSink> makeFrameSink(const OutputSpec& spec, std::FILE* stdoutStream) {
+    if (spec.frameCount == 0) throw Error(ErrorKind::Usage, "the frame count must be at least 1");
+    if (spec.width == 0 || spec.height == 0) throw Error(ErrorKind::Usage, "the frame size must be at least 1x1");
+    if (!(spec.fps > 0 && spec.fps <= kMaxFps))
+        throw Error(ErrorKind::Usage, "frame rate " + formatNumber(spec.fps) + ": must be more than 0 and at most " +
+                                          formatNumber(kMaxFps));
+    const std::string& format = spec.format;
+    if (format != "auto" && format != "png" && format != "y4m" && format != "rgba")
+        throw Error(ErrorKind::Usage, "format \"" + format + "\": expected auto, png, y4m or rgba");
+    if (spec.out.empty() && spec.sheet.empty())
+        throw Error(ErrorKind::Usage, "no output and no contact sheet: nothing would be written");
+    if (spec.sheetColumns > 0 && spec.sheet.empty())
+        throw Error(ErrorKind::Usage, "contact sheet columns given, but no contact sheet");
+
+    std::vector<std::unique_ptr<FrameSink>> sinks;
+    if (!spec.out.empty()) sinks.push_back(makeFrameOutput(spec, stdoutStream));
+    if (!spec.sheet.empty()) sinks.push_back(makeSheet(spec));
+    if (sinks.size() == 1) return std::move(sinks.front());
+    return std::make_unique<SinkGroup>(std::move(sinks));
+}
+
+} // namespace vkmorph

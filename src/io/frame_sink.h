@@ -1,0 +1,54 @@
+// Where rendered frames go: numbered PNG files, a single PNG, a Y4M or raw RGBA stream on stdout, a contact sheet,
+// or a sheet beside one of the others. The renderer hands each frame to a FrameSink and does not care which.
+#pragma once
+
+#include <cstdint>
+#include <cstdio>
+#include <memory>
+#include <string>
+
+#include "core/image.h"
+
+namespace vkmorph {
+
+// Receives the frames of one run, 0 .. frameCount - 1, in order, each `width` x `height` as the run was set up.
+// Nothing is created or written before the first write(): a run that fails earlier leaves nothing behind.
+// Errors (disk full, a closed pipe) are vkmorph::Error of kind Runtime.
+class FrameSink {
+public:
+    virtual ~FrameSink();
+    // Takes frame `index`; the sink keeps no reference to `frame`.
+    virtual void write(std::uint32_t index, const RgbaImage& frame) = 0;
+    // Completes the output after the last frame (flushes a stream, writes a contact sheet). Not called when the
+    // run failed, so a sink must leave nothing half-made behind without it (every file is written atomically).
+    virtual void finish() = 0;
+    // What was written, for the final message: "out/frame_0000.png .. frame_0029.png".
+    virtual std::string describe() const = 0;
+};
+
+// What the user asked for, as given on the command line.
+struct OutputSpec {
+    // "DIR/", or "DIR" that is a directory or has no .png ending: DIR/frame_0000.png, DIR/frame_0001.png, ...
+    // "out/f_%04d.png": a pattern (see FilePattern). "frame.png": one file, only when frameCount is 1.
+    // "-": a stream on stdout. Empty: no frames, only the contact sheet.
+    std::string out;
+    // "auto" (png for files, y4m for "-"), "png", "y4m" or "rgba" (the last two on stdout only).
+    std::string format = "auto";
+    // A contact sheet PNG of frames across the morph, written at finish(); empty: none.
+    std::string sheet;
+    // Tile columns of the sheet; 0: about the square root of the tile count.
+    std::uint32_t sheetColumns = 0;
+    std::uint32_t frameCount = 0;
+    std::uint32_t width = 0;
+    std::uint32_t height = 0;
+    // Frames per second of a Y4M stream (> 0, at most 1000); 29.97 is written as 30000:1001.
+    double fps = 30;
+};
+
+// Validates `spec` entirely and returns the sink, creating no file or directory. Bad options (an unknown format,
+// a bad pattern, several frames into one file, nothing to write) are vkmorph::Error of kind Usage; a path that
+// cannot be used (a file where a directory must be, no permission) is of kind Input. A stream goes to
+// `stdoutStream`, which the sink does not close.
+std::unique_ptr<FrameSink> makeFrameSink(const OutputSpec& spec, std::FILE* stdoutStream = stdout);
+
+} // namespace vkmorph
