@@ -8,13 +8,14 @@ layout(location = 0) in vec3 worldPosition;
 layout(location = 1) in vec3 worldNormal;
 layout(location = 2) in vec3 vertexAlbedo;
 layout(location = 3) in vec3 gouraud;
+layout(location = 4) flat in vec3 provokingPosition;
 
 layout(push_constant) uniform Push { RasterParams params; };
 
 layout(location = 0) out vec4 color;
 
-vec3 lit(vec3 n) {
-    vec3 toLight = normalize(params.lightPosition.xyz - worldPosition);
+vec3 lit(vec3 n, vec3 p) {
+    vec3 toLight = normalize(params.lightPosition.xyz - p);
     float diffuse = max(dot(n, toLight), 0.0);
     return min(vertexAlbedo * (params.lighting.x + params.lighting.y * diffuse * params.lightColor.rgb), vec3(1.0));
 }
@@ -22,12 +23,13 @@ vec3 lit(vec3 n) {
 void main() {
     vec3 rgb = gouraud;
     if (shading == SHADING_FLAT) {
-        // The triangle's own plane; its sign follows the vertex normals so that the outside stays the outside.
+        // The triangle's own plane, lit as seen from one corner, so one colour per face (as OpenGL's flat shade
+        // model gives); the normal's sign follows the vertex normals so that the outside stays the outside.
         vec3 n = normalize(cross(dFdx(worldPosition), dFdy(worldPosition)));
         if (dot(n, worldNormal) < 0.0) n = -n;
-        rgb = lit(n);
+        rgb = lit(n, provokingPosition);
     } else if (shading == SHADING_PHONG) {
-        rgb = lit(normalize(worldNormal));
+        rgb = lit(normalize(worldNormal), worldPosition);
     }
     color = vec4(rgb, params.baseColor.a);
 }

@@ -14,12 +14,14 @@ layout(location = 0) out vec3 worldPosition;
 layout(location = 1) out vec3 worldNormal;
 layout(location = 2) out vec3 vertexAlbedo;
 layout(location = 3) out vec3 gouraud;
+layout(location = 4) flat out vec3 provokingPosition; // flat shading lights a face from one of its corners
 
 void main() {
     gl_Position = params.viewProjection * vec4(position, 1.0);
     worldPosition = position;
     worldNormal = normal;
     vertexAlbedo = albedo;
+    provokingPosition = position;
     if (shading == SHADING_GOURAUD) {
         // The lighting of the original program: ambient + diffuse * max(0, N.L), evaluated per vertex.
         vec3 toLight = normalize(params.lightPosition.xyz - position);

@@ -19,7 +19,7 @@ OverlayPass::OverlayPass(gpu::Context& context, OverlayKind kind, const std::vec
         context, {
                      .vertexShader = gpu::shaders::overlayVertex(),
                      .fragmentShader = gpu::shaders::overlayFragment(),
-                     .constants = {{SPEC_OVERLAY_KIND, kind == OverlayKind::Edges ? OVERLAY_EDGES : OVERLAY_POINTS}},
+                     .constants = {{SPEC_OVERLAY_KIND, std::uint32_t(kind == OverlayKind::Edges ? OVERLAY_EDGES : OVERLAY_POINTS)}},
                      .setLayout = descriptors_.layout(),
                      .colorFormat = colorFormat,
                      .depthFormat = depthFormat,

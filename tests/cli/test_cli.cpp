@@ -1,39 +1,21 @@
 #include <catch2/catch.hpp>
 
-#include <cstdlib>
 #include <filesystem>
-#include <fstream>
-#include <sstream>
-
-#include <sys/wait.h>
 
 #include "io/png.h"
+#include "support/cli_runner.h"
 #include "support/image_compare.h"
 #include "support/validated_context.h"
 
 using namespace vkmorph;
 namespace fs = std::filesystem;
 
+using test::CliResult;
+using test::runCli;
+
 namespace {
 
-struct CliResult {
-    int exitCode = -1;
-    std::string output; // stdout and stderr together
-};
-
-// Runs the vkmorph executable with validation on (VKMORPH_VALIDATE=1: any message makes it exit non-zero).
-CliResult runCli(const std::string& args, const fs::path& workDir, const std::string& environment = "") {
-    fs::path log = workDir / "cli-output.txt";
-    std::string command = "cd '" + workDir.string() + "' && " + environment + " VKMORPH_VALIDATE=1 '" VKMORPH_CLI_PATH "' " + args +
-                          " > '" + log.string() + "' 2>&1";
-    int status = std::system(command.c_str());
-    std::ifstream in(log);
-    std::stringstream text;
-    text << in.rdbuf();
-    return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, text.str()};
-}
-
-std::string data(const std::string& relative) { return std::string(VKMORPH_TEST_DATA_DIR) + "/" + relative; }
+std::string data(const std::string& relative) { return test::testData(relative); }
 
 std::size_t fileCount(const fs::path& dir) {
     if (!fs::exists(dir)) return 0;

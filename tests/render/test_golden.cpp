@@ -26,6 +26,44 @@ TEST_CASE("the demo morph at t = 0.5 matches its golden image", "[gpu][render][g
     REQUIRE(validation.messages() == 0);
 }
 
+TEST_CASE("every mode and shading of the demo at t = 0.5 matches its golden image", "[gpu][render][golden]") {
+    gpu::Context& context = test::validatedContext();
+    test::ValidationScope validation(context);
+    struct Style {
+        const char* name;
+        const char* mode;
+        Shading shading;
+        std::uint32_t samples;
+        EdgeStyle edges;
+    };
+    const Style styles[] = {
+        {"flat", "surface", Shading::Flat, 1, EdgeStyle::Solid},
+        {"phong", "surface", Shading::Phong, 1, EdgeStyle::Solid},
+        {"wire", "wire", Shading::Gouraud, 1, EdgeStyle::Solid},
+        {"points", "points", Shading::Gouraud, 1, EdgeStyle::Solid},
+        {"surface+wire", "surface+wire", Shading::Gouraud, 1, EdgeStyle::Solid},
+        {"wire+points", "wire+points", Shading::Gouraud, 1, EdgeStyle::Solid},
+        {"hidden-line", "hidden-line", Shading::Gouraud, 1, EdgeStyle::Solid},
+        {"dotted-msaa4", "surface+wire", Shading::Gouraud, 4, EdgeStyle::Dotted},
+    };
+    for (const Style& style : styles) {
+        RenderSettings settings;
+        settings.width = settings.height = 128;
+        settings.modes = parseModes(style.mode);
+        settings.shading = style.shading;
+        settings.samples = style.samples;
+        settings.edgeStyle = style.edges;
+        settings.vertexSize = 3.0f;
+        MorphRenderer renderer(context, demoSphere(8), demoCube(8), settings);
+        RgbaImage frame = renderer.renderFrame(0.5f);
+        test::GoldenResult result = test::compareWithGolden(frame, std::string("demo_") + style.name + "_t0.50_128x128.png",
+                                                            kChannelTolerance, kMaxFailingFraction);
+        INFO(result.report);
+        CHECK(result.matches);
+    }
+    REQUIRE(validation.messages() == 0);
+}
+
 TEST_CASE("the same frame renders to the same bytes twice, and t changes the picture", "[gpu][render]") {
     gpu::Context& context = test::validatedContext();
     test::ValidationScope validation(context);

@@ -1,0 +1,270 @@
+// Measurable properties of the render styles, rather than eyeballing alone.
+#include <catch2/catch.hpp>
+
+#include <set>
+
+#include "mesh/demo_shapes.h"
+#include "render/morph_renderer.h"
+#include "support/image_compare.h"
+#include "support/validated_context.h"
+
+using namespace vkmorph;
+
+namespace {
+
+// A square outline (four edges, two triangles) in the z = 0 plane, seen head on.
+Mesh square(float half) {
+    Mesh m;
+    m.source = "square";
+    m.positions = {{-half, -half, 0}, {half, -half, 0}, {half, half, 0}, {-half, half, 0}};
+    m.normals.assign(4, glm::vec3(0, 0, 1));
+    m.triangles = {0, 1, 2, 0, 2, 3};
+    m.edges = {{0, 1}, {0, 3}, {1, 2}, {2, 3}};
+    return m;
+}
+
+RenderSettings headOn(std::uint32_t size) {
+    RenderSettings s;
+    s.width = s.height = size;
+    s.camera.view = {.yawDegrees = 0.0f, .pitchDegrees = 0.0f};
+    s.background = {0.0f, 0.0f, 0.0f, 1.0f};
+    return s;
+}
+
+RgbaImage render(const Mesh& mesh, const RenderSettings& settings) {
+    gpu::Context& context = test::validatedContext();
+    MorphRenderer renderer(context, mesh, mesh, settings);
+    return renderer.renderFrame(0.0f);
+}
+
+std::size_t lit(const RgbaImage& image) {
+    const std::uint8_t black[3] = {0, 0, 0};
+    return test::pixelsDifferentFrom(image, black, 0);
+}
+
+} // namespace
+
+TEST_CASE("dotted edges light about half the pixels of solid ones", "[gpu][render][styles]") {
+    test::ValidationScope validation(test::validatedContext());
+    RenderSettings s = headOn(128);
+    s.modes = parseModes("wire");
+    s.edgeWidth = 2.0f;
+    std::size_t solid = lit(render(square(0.5f), s));
+    s.edgeStyle = EdgeStyle::Dotted;
+    std::size_t dotted = lit(render(square(0.5f), s));
+    INFO("solid " << solid << ", dotted " << dotted);
+    CHECK(solid > 200);
+    CHECK(double(dotted) / double(solid) == Approx(0.5).margin(0.12));
+    REQUIRE(validation.messages() == 0);
+}
+
+TEST_CASE("edge width scales the lit pixels", "[gpu][render][styles]") {
+    test::ValidationScope validation(test::validatedContext());
+    RenderSettings s = headOn(128);
+    s.modes = parseModes("wire");
+    s.edgeWidth = 1.0f;
+    std::size_t one = lit(render(square(0.5f), s));
+    s.edgeWidth = 4.0f;
+    std::size_t four = lit(render(square(0.5f), s));
+    INFO("width 1: " << one << ", width 4: " << four);
+    CHECK(double(four) / double(one) == Approx(4.0).margin(0.6));
+    REQUIRE(validation.messages() == 0);
+}
+
+TEST_CASE("round vertex markers are round and square ones are square", "[gpu][render][styles]") {
+    test::ValidationScope validation(test::validatedContext());
+    Mesh point;
+    point.source = "one point";
+    point.positions = {{0, 0, 0}, {1, 1, 0}, {-1, -1, 0}}; // the outer two only set the bounds
+    point.normals.assign(3, glm::vec3(0, 0, 1));
+    point.points = {0};
+    RenderSettings s = headOn(64);
+    s.modes = parseModes("points");
+    s.vertexSize = 30.0f;
+    s.vertexColor = {1, 1, 1, 1};
+    for (VertexShape shape : {VertexShape::Circle, VertexShape::Square}) {
+        s.vertexShape = shape;
+        RgbaImage image = render(point, s);
+        bool round = shape == VertexShape::Circle;
+        INFO((round ? "circle" : "square"));
+        CHECK(image.pixel(32, 32)[0] == 255);      // centre
+        CHECK(image.pixel(32 + 12, 32)[0] == 255); // on the axis, inside both shapes
+        // Near a corner of the 30 px box: outside the circle (distance 17 > 15), inside the square.
+        CHECK(image.pixel(32 + 12, 32 + 12)[0] == (round ? 0 : 255));
+        CHECK(image.pixel(32 - 13, 32 - 13)[0] == (round ? 0 : 255));
+        std::size_t area = lit(image);
+        CHECK(double(area) == Approx(round ? 3.14159 * 15 * 15 : 30.0 * 30.0).epsilon(0.08));
+    }
+    REQUIRE(validation.messages() == 0);
+}
+
+TEST_CASE("hidden-line hides the edges behind the surface", "[gpu][render][styles]") {
+    test::ValidationScope validation(test::validatedContext());
+    RenderSettings s;
+    s.width = s.height = 128;
+    s.background = {0, 0, 0, 1};
+    s.edgeColor = glm::vec4(1.0f);
+    Mesh sphere = demoSphere(6);
+    s.modes = parseModes("wire");
+    RgbaImage wire = render(sphere, s);
+    s.modes = parseModes("hidden-line");
+    RgbaImage hidden = render(sphere, s);
+    std::size_t onlyInWire = 0, onlyInHidden = 0;
+    for (std::size_t i = 0; i < wire.pixels.size(); i += 4) {
+        bool w = wire.pixels[i] > 0, h = hidden.pixels[i] > 0;
+        onlyInWire += w && !h;
+        onlyInHidden += h && !w;
+    }
+    INFO("wire " << lit(wire) << ", hidden-line " << lit(hidden));
+    CHECK(lit(hidden) < lit(wire) * 3 / 4); // about half the sphere's edges face away
+    CHECK(onlyInWire > 300);
+    CHECK(onlyInHidden == 0);              // every edge hidden-line shows, wire shows too
+    REQUIRE(validation.messages() == 0);
+}
+
+TEST_CASE("MSAA gives intermediate values along edges", "[gpu][render][styles]") {
+    test::ValidationScope validation(test::validatedContext());
+    RenderSettings s = headOn(64);
+    s.baseColor = glm::vec3(1.0f);
+    s.light.ambient = 1.0f; // a flat white surface: only coverage can make grey pixels
+    s.light.intensity = 0.0f;
+    s.scene.rotateDegrees = {0.0f, 0.0f, 20.0f}; // slanted edges
+    auto greys = [](const RgbaImage& image) {
+        std::size_t n = 0;
+        for (std::size_t i = 0; i < image.pixels.size(); i += 4) n += image.pixels[i] > 0 && image.pixels[i] < 255;
+        return n;
+    };
+    RgbaImage aliased = render(square(0.5f), s);
+    s.samples = 4; // every Vulkan device supports 4 samples for colour and depth
+    RgbaImage smooth = render(square(0.5f), s);
+    CHECK(greys(aliased) == 0);
+    CHECK(greys(smooth) > 40);
+    CHECK(lit(smooth) == Approx(double(lit(aliased))).epsilon(0.1));
+
+    s.samples = 3;
+    CHECK_THROWS_WITH(render(square(0.5f), s), Catch::Contains("--msaa 3") && Catch::Contains("supports"));
+    REQUIRE(validation.messages() == 0);
+}
+
+TEST_CASE("a transparent background has alpha 0 and the surface alpha 255", "[gpu][render][styles]") {
+    test::ValidationScope validation(test::validatedContext());
+    RenderSettings s = headOn(32);
+    s.background = glm::vec4(0.0f);
+    RgbaImage image = render(square(0.5f), s);
+    CHECK(image.pixel(0, 0)[3] == 0);
+    CHECK(image.pixel(16, 16)[3] == 255);
+    REQUIRE(validation.messages() == 0);
+}
+
+TEST_CASE("per-vertex colours are used when the mesh has them, and can be turned off", "[gpu][render][styles]") {
+    test::ValidationScope validation(test::validatedContext());
+    Mesh m = square(0.5f);
+    m.colors.assign(4, glm::vec3(0.0f, 1.0f, 0.0f));
+    RenderSettings s = headOn(32);
+    s.baseColor = {1.0f, 0.0f, 0.0f};
+    RgbaImage colored = render(m, s);
+    CHECK(colored.pixel(16, 16)[0] == 0);
+    CHECK(colored.pixel(16, 16)[1] > 100);
+    s.vertexColors = false;
+    RgbaImage plain = render(m, s);
+    CHECK(plain.pixel(16, 16)[0] > 100);
+    CHECK(plain.pixel(16, 16)[1] == 0);
+    REQUIRE(validation.messages() == 0);
+}
+
+TEST_CASE("flat, Gouraud and Phong shading differ on a coarse sphere; flat is constant per face", "[gpu][render][styles]") {
+    test::ValidationScope validation(test::validatedContext());
+    RenderSettings s;
+    s.width = s.height = 96;
+    Mesh sphere = demoSphere(3);
+    std::vector<RgbaImage> images;
+    for (Shading shading : {Shading::Gouraud, Shading::Flat, Shading::Phong}) {
+        s.shading = shading;
+        images.push_back(render(sphere, s));
+    }
+    CHECK(images[0].pixels != images[1].pixels);
+    CHECK(images[0].pixels != images[2].pixels);
+    CHECK(images[1].pixels != images[2].pixels);
+    // Few distinct shades when each face has one, many when they vary across faces.
+    auto shades = [](const RgbaImage& image) {
+        std::set<std::uint32_t> distinct;
+        for (std::size_t i = 0; i < image.pixels.size(); i += 4)
+            distinct.insert(image.pixels[i] << 16 | image.pixels[i + 1] << 8 | image.pixels[i + 2]);
+        return distinct.size();
+    };
+    INFO("shades: gouraud " << shades(images[0]) << ", flat " << shades(images[1]) << ", phong " << shades(images[2]));
+    CHECK(shades(images[1]) < 80); // 3x3 quads per cube face: 108 triangles, about half of them visible
+    CHECK(shades(images[0]) > 3 * shades(images[1]));
+    CHECK(shades(images[2]) > 3 * shades(images[1]));
+    REQUIRE(validation.messages() == 0);
+}
+
+TEST_CASE("scene transforms move the model within the fitted view", "[gpu][render][styles]") {
+    test::ValidationScope validation(test::validatedContext());
+    RenderSettings s = headOn(64);
+    auto centroidX = [](const RgbaImage& image) {
+        double sum = 0, n = 0;
+        for (std::uint32_t y = 0; y < image.height; ++y)
+            for (std::uint32_t x = 0; x < image.width; ++x)
+                if (image.pixel(x, y)[0] > 0) {
+                    sum += x;
+                    n += 1;
+                }
+        return sum / n;
+    };
+    double before = centroidX(render(square(0.25f), s));
+    s.scene.translate = {0.2f, 0.0f, 0.0f};
+    double after = centroidX(render(square(0.25f), s));
+    CHECK(before == Approx(31.5).margin(0.6));
+    CHECK(after > before + 5.0);
+    s.scene.translate = {0.0f, 0.0f, 0.0f};
+    s.models[0].scale = {2.0f, 2.0f, 2.0f};
+    std::size_t scaled = lit(render(square(0.25f), s));
+    s.models[0].scale = {1.0f, 1.0f, 1.0f};
+    // The camera is fitted to the scaled model, so its size in the frame stays; the scene scale is not refitted.
+    s.scene.scale = {0.5f, 0.5f, 0.5f};
+    std::size_t shrunk = lit(render(square(0.25f), s));
+    s.scene.scale = {1.0f, 1.0f, 1.0f};
+    std::size_t plain = lit(render(square(0.25f), s));
+    CHECK(double(scaled) == Approx(double(plain)).epsilon(0.05));
+    CHECK(double(shrunk) == Approx(double(plain) / 4).epsilon(0.1));
+    REQUIRE(validation.messages() == 0);
+}
+
+TEST_CASE("perspective differs from orthographic, and an orbit turns the camera over the sequence", "[gpu][render][styles]") {
+    test::ValidationScope validation(test::validatedContext());
+    gpu::Context& context = test::validatedContext();
+    RenderSettings s;
+    s.width = s.height = 64;
+    Mesh cube = demoCube(2);
+    RgbaImage ortho = render(cube, s);
+    s.camera.projection = Projection::Perspective;
+    RgbaImage perspective = render(cube, s);
+    CHECK(ortho.pixels != perspective.pixels);
+    CHECK(lit(perspective) > 64 * 64 / 10);
+
+    s.camera.projection = Projection::Orthographic;
+    s.camera.orbitDegrees = 360.0f;
+    MorphRenderer renderer(context, cube, cube, s);
+    RgbaImage start = renderer.renderFrame(0.0f, 0.0f);
+    RgbaImage quarter = renderer.renderFrame(0.0f, 0.25f);
+    RgbaImage full = renderer.renderFrame(0.0f, 1.0f);
+    CHECK(start.pixels != quarter.pixels);
+    CHECK(test::compareImages(start, full, 2).failingPixels <= 4); // a whole turn comes back
+    REQUIRE(validation.messages() == 0);
+}
+
+TEST_CASE("settings the mesh cannot honour are clear errors", "[gpu][render][styles]") {
+    Mesh cloud;
+    cloud.source = "cloud.obj";
+    cloud.positions = {{0, 0, 0}, {1, 0, 0}, {0, 1, 0}};
+    cloud.normals.assign(3, glm::vec3(0, 0, 1));
+    RenderSettings s;
+    s.width = s.height = 16;
+    CHECK_THROWS_WITH(render(cloud, s), Catch::Contains("cloud.obj") && Catch::Contains("no faces"));
+    s.modes = parseModes("wire");
+    CHECK_THROWS_WITH(render(cloud, s), Catch::Contains("no edges"));
+    s.modes = parseModes("points");
+    CHECK(lit(render(cloud, s)) > 0);
+    CHECK_THROWS_WITH(parseModes("surface+wires"), Catch::Contains("wires"));
+}

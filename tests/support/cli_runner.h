@@ -1,0 +1,23 @@
+// Running the vkmorph executable from tests.
+#pragma once
+
+#include <filesystem>
+#include <string>
+
+namespace vkmorph::test {
+
+struct CliResult {
+    int exitCode = -1;
+    std::string output; // stdout and stderr together
+};
+
+// Runs `vkmorph ARGS` in `workDir` with validation on (VKMORPH_VALIDATE=1: any message makes it exit non-zero).
+// `environment` is prefixed to the command line, e.g. "VK_ICD_FILENAMES=/nowhere".
+CliResult runCli(const std::string& args, const std::filesystem::path& workDir, const std::string& environment = "");
+
+// Path of a file under tests/data.
+std::string testData(const std::string& relative);
+
+std::string readText(const std::filesystem::path& path);
+
+} // namespace vkmorph::test
