@@ -268,3 +268,71 @@ TEST_CASE("settings the mesh cannot honour are clear errors", "[gpu][render][sty
     CHECK(lit(render(cloud, s)) > 0);
     CHECK_THROWS_WITH(parseModes("surface+wires"), Catch::Contains("wires"));
 }
+
+TEST_CASE("the light's position, colour and intensity and the ambient term shade as set", "[gpu][render][styles]") {
+    test::ValidationScope validation(test::validatedContext());
+    RenderSettings s = headOn(32);
+    s.baseColor = glm::vec3(1.0f);
+    s.light.position = glm::vec3(0.0f, 0.0f, 5.0f); // straight in front of the square: N.L = 1 at the centre
+    s.light.color = {1.0f, 0.0f, 0.0f};
+    s.light.intensity = 0.5f;
+    s.light.ambient = 0.25f;
+    const std::uint8_t* front = render(square(0.5f), s).pixel(16, 16);
+    CHECK(int(front[0]) == Approx(0.75 * 255).margin(3)); // ambient + red diffuse
+    CHECK(int(front[1]) == Approx(0.25 * 255).margin(2)); // ambient only
+    s.light.position = glm::vec3(0.0f, 0.0f, -5.0f);      // behind the square: ambient only
+    const std::uint8_t* behind = render(square(0.5f), s).pixel(16, 16);
+    CHECK(int(behind[0]) == Approx(0.25 * 255).margin(2));
+    REQUIRE(validation.messages() == 0);
+}
+
+TEST_CASE("an explicit camera position and the field of view frame the model as asked", "[gpu][render][styles]") {
+    test::ValidationScope validation(test::validatedContext());
+    RenderSettings s = headOn(64);
+    s.camera.eye = glm::vec3(0.0f, 0.0f, 10.0f); // head on, like the default view
+    RgbaImage fromEye = render(square(0.5f), s);
+    s.camera.eye.reset();
+    RgbaImage fitted = render(square(0.5f), s);
+    CHECK(test::compareImages(fromEye, fitted, 2).failingPixels == 0); // orthographic: the distance does not matter
+
+    s.camera.projection = Projection::Perspective;
+    s.camera.fovDegrees = 40.0f;
+    std::size_t wide = lit(render(square(0.5f), s));
+    s.camera.eye = glm::vec3(0.0f, 0.0f, 6.0f); // farther than the fitted distance: smaller
+    std::size_t far = lit(render(square(0.5f), s));
+    CHECK(far < wide * 3 / 4);
+    REQUIRE(validation.messages() == 0);
+}
+
+TEST_CASE("per-mesh translate and rotate apply to one end of the morph only", "[gpu][render][styles]") {
+    test::ValidationScope validation(test::validatedContext());
+    gpu::Context& context = test::validatedContext();
+    RenderSettings s = headOn(64);
+    s.models[1].translate = {1.0f, 0.0f, 0.0f};
+    s.models[1].rotateDegrees = {0.0f, 0.0f, 45.0f};
+    Mesh m = square(0.25f);
+    MorphRenderer renderer(context, m, m, s);
+    RgbaImage start = renderer.renderFrame(0.0f), end = renderer.renderFrame(1.0f);
+    auto litInColumns = [](const RgbaImage& image, std::uint32_t from, std::uint32_t to) {
+        std::size_t n = 0;
+        for (std::uint32_t y = 0; y < image.height; ++y)
+            for (std::uint32_t x = from; x < to; ++x) n += image.pixel(x, y)[0] > 0;
+        return n;
+    };
+    // The camera frames both ends: the start on the left, the end (moved +x) on the right.
+    CHECK(litInColumns(start, 0, 32) > 10 * litInColumns(start, 32, 64));
+    CHECK(litInColumns(end, 32, 64) > 10 * litInColumns(end, 0, 32));
+    // Rotated 45 degrees the end square is a diamond: its top row is a tip, where the unrotated start's is a side.
+    auto topRowWidth = [](const RgbaImage& image) {
+        for (std::uint32_t y = 0; y < image.height; ++y) {
+            std::size_t n = 0;
+            for (std::uint32_t x = 0; x < image.width; ++x) n += image.pixel(x, y)[0] > 0;
+            if (n > 0) return n;
+        }
+        return std::size_t(0);
+    };
+    CHECK(topRowWidth(start) >= 8);
+    CHECK(topRowWidth(end) <= 4);
+    CHECK(lit(end) == Approx(double(lit(start))).epsilon(0.15));
+    REQUIRE(validation.messages() == 0);
+}
