@@ -10,6 +10,7 @@ endif()
 
 option(VKMORPH_BUILD_TESTS "Build the test suite" ON)
 option(VKMORPH_WERROR "Treat compiler warnings as errors" OFF)
+option(VKMORPH_SANITIZE "Build everything with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 
 find_program(CCACHE_PROGRAM ccache)
 if(CCACHE_PROGRAM)
@@ -30,6 +31,10 @@ add_compile_definitions(GLM_FORCE_DEPTH_ZERO_TO_ONE)
 add_compile_options(-Wall -Wextra -Wno-missing-field-initializers)
 if(VKMORPH_WERROR)
   add_compile_options(-Werror)
+endif()
+if(VKMORPH_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address,undefined)
 endif()
 
 # --- Shaders: GLSL -> SPIR-V at build time, embedded as uint32_t arrays (glslangValidator --vn) ---------------

@@ -6,7 +6,8 @@ set -euo pipefail
 packages=(
   cmake g++ make pkg-config ccache
   libvulkan-dev mesa-vulkan-drivers vulkan-validationlayers glslang-tools
-  libglm-dev libtinyobjloader-dev libcli11-dev libspng-dev catch2
+  libglm-dev libtinyobjloader-dev libcli11-dev nlohmann-json3-dev libspng-dev catch2
+  ffmpeg
 )
 
 missing=()

@@ -1,3 +1,4 @@
+#include <csignal>
 #include <cstdio>
 #include <exception>
 
@@ -7,6 +8,9 @@
 #include "core/error.h"
 
 int main(int argc, char** argv) {
+    // A reader that goes away (`vkmorph render -o - | head -c 100`) becomes a write error with a message, not a
+    // silent death by SIGPIPE.
+    std::signal(SIGPIPE, SIG_IGN);
     CLI::App app{"vkmorph: headless Vulkan renderer that morphs 3D models", "vkmorph"};
     app.set_version_flag("--version", std::string("vkmorph ") + VKMORPH_VERSION_STRING);
     app.require_subcommand(1);

@@ -9,7 +9,9 @@
 #include "cli/render_job.h"
 #include "core/error.h"
 #include "gpu/context.h"
-#include "io/frame_sequence.h"
+#include "io/frame_sink.h"
+#include "io/frame_t.h"
+#include "io/progress.h"
 #include "mesh/demo_shapes.h"
 #include "mesh/obj_loader.h"
 #include "render/morph_renderer.h"
@@ -42,26 +44,39 @@ int render(const RenderJob& job) {
         if (!job.quiet)
             for (const std::string& w : warnings) std::fprintf(stderr, "vkmorph: warning: %s\n", w.c_str());
     }
-    FrameSequence sequence(job.out, frameCount);
+    std::unique_ptr<FrameSink> sink = makeFrameSink({
+        .out = job.out,
+        .format = job.format,
+        .sheet = job.sheet,
+        .sheetColumns = job.sheetColumns,
+        .frameCount = frameCount,
+        .width = settings.width,
+        .height = settings.height,
+        .fps = job.fps,
+    });
 
     gpu::Context context({.validation = job.validate, .device = job.device});
     MorphRenderer renderer(context, start, end, settings);
-    sequence.prepare();
 
+    ProgressReporter progress(frameCount, {.quiet = job.quiet});
     RgbaImage frame;
     for (std::uint32_t i = 0; i < frameCount; ++i) {
-        float t = job.t ? float(*job.t) : sequence.t(i);
-        renderer.renderFrame(t, frame, sequence.t(i));
-        sequence.write(i, frame);
+        float fraction = frameT(i, frameCount);
+        renderer.renderFrame(job.t ? float(*job.t) : fraction, frame, fraction);
+        sink->write(i, frame);
+        progress.update(i + 1);
     }
     if (context.validationMessageCount() > 0) {
         std::fprintf(stderr, "vkmorph: error: %u validation messages\n", context.validationMessageCount());
         return 1;
     }
+    sink->finish();
+    progress.finish();
     if (!job.quiet)
-        std::printf("vkmorph: rendered %s -> %s on %s: %u frames of %ux%u in %s\n", start.source.c_str(),
-                    end.source.c_str(), context.info().name.c_str(), frameCount, settings.width, settings.height,
-                    sequence.describe().c_str());
+        // stdout may be carrying the frames themselves.
+        std::fprintf(job.out == "-" ? stderr : stdout, "vkmorph: rendered %s -> %s on %s: %u frames of %ux%u: %s\n",
+                     start.source.c_str(), end.source.c_str(), context.info().name.c_str(), frameCount,
+                     settings.width, settings.height, sink->describe().c_str());
     return 0;
 }
 

@@ -64,6 +64,10 @@ void readValue(const json& v, std::vector<float>& out, const std::string& file, 
         out.push_back(item.get<float>());
     }
 }
+void readValue(const json& v, double& out, const std::string& file, const std::string& key) {
+    if (!v.is_number() || !std::isfinite(v.get<double>())) wrongType(file, key, v, "a number");
+    out = v.get<double>();
+}
 void readValue(const json& v, std::optional<double>& out, const std::string& file, const std::string& key) {
     if (v.is_null()) {
         out.reset();
@@ -121,12 +125,14 @@ std::vector<Field> makeFields() {
     }));
     f.push_back(option("size", "--size,-s", &RenderJob::size, "Frame size WIDTHxHEIGHT"));
     f.push_back(option("out", "--out,-o", &RenderJob::out,
-                       "DIR/ (DIR/frame_0000.png ...), a pattern such as out/f_%04d.png, FILE.png with --t, or - "
-                       "for a stream on stdout"));
-    f.push_back(option("format", "--format", &RenderJob::format, "auto, png, y4m or rgba (streams: y4m default)"));
+                       "DIR/ (DIR/frame_0000.png ...), a pattern such as out/f_%04d.png, FILE.png for a single frame, "
+                       "- for a Y4M stream on stdout (vkmorph render -o - | ffmpeg -i - morph.mp4), or \"\" with "
+                       "--sheet for the sheet alone"));
+    f.push_back(option("format", "--format", &RenderJob::format, "auto, png, y4m or rgba: y4m and raw rgba are for --out -"));
     f.push_back(option("sheet", "--sheet", &RenderJob::sheet, "Also write a contact sheet of the morph to this PNG"));
     f.push_back(option("sheet-columns", "--sheet-columns", &RenderJob::sheetColumns,
                        "Columns of the contact sheet (0: automatic)"));
+    f.push_back(option("fps", "--fps", &RenderJob::fps, "Frames per second of a Y4M stream"));
     f.push_back(option("mode", "--mode,-m", &RenderJob::mode,
                        "surface, wire, points, hidden-line, or a combination joined by + (surface+wire, wire+points)"));
     f.push_back(option("shading", "--shading", &RenderJob::shading, "gouraud, flat or phong"));

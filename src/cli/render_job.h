@@ -27,6 +27,7 @@ struct RenderJob {
     std::string format = "auto";
     std::string sheet;
     std::uint32_t sheetColumns = 0;
+    double fps = 30.0;
 
     std::string mode = "surface";
     std::string shading = "gouraud";

@@ -7,7 +7,8 @@ namespace vkmorph {
 
 RgbaImage boxDownscale(const RgbaImage& image, std::uint32_t width, std::uint32_t height) {
     assert(width >= 1 && height >= 1 && width <= image.width && height <= image.height);
-    RgbaImage out{.width = width, .height = height, .pixels = std::vector<std::uint8_t>(std::size_t(width) * height * 4)};
+    RgbaImage out{.width = width, .height = height};
+    out.pixels.resize(std::size_t(width) * height * 4);
     // Cell x covers input columns [x * W / w, (x + 1) * W / w): whole pixels, none skipped, none counted twice.
     auto cellStart = [](std::uint32_t i, std::uint32_t in, std::uint32_t outSize) {
         return std::uint32_t(std::uint64_t(i) * in / outSize);

@@ -77,17 +77,19 @@ std::string escapePercent(const std::string& text) {
     return escaped;
 }
 
-// The file names frames go to, from --out as given (not "-", not empty).
+// The file names frames go to, from the output as given (not "-", not empty): "DIR/", an existing directory, or
+// a name with neither a '%' nor a .png ending is a directory for DIR/frame_%04d.png; anything else is a pattern,
+// which is one file when it has no conversion.
 FilePattern framePattern(const OutputSpec& spec) {
     const std::string& out = spec.out;
-    const bool directory = out.back() == '/' ||
-                           (out.find('%') == std::string::npos && (isDirectory(out) || lowerExtension(out) != ".png"));
+    const bool literal = out.find('%') == std::string::npos;
+    const bool directory = out.back() == '/' || isDirectory(out) || (literal && lowerExtension(out) != ".png");
     if (directory && !isDirectory(out) && looksLikeOtherFile(out))
         throw Error(ErrorKind::Usage,
                     "output \"" + out + "\": frames are written as PNG files (a directory \"out/\", a pattern "
                     "\"out/f_%04d.png\" or one \"frame.png\") or as a stream to stdout (\"-\", e.g. "
                     "\"--out - | ffmpeg -i - morph.mp4\")");
-    if (directory) return FilePattern(escapePercent((fs::path(out) / "frame_%04d.png").string()));
+    if (directory) return FilePattern((fs::path(escapePercent(out)) / "frame_%04d.png").string());
 
     FilePattern pattern(out);
     if (!pattern.numbered() && spec.frameCount > 1)
@@ -105,8 +107,9 @@ std::unique_ptr<FrameSink> makeFrameOutput(const OutputSpec& spec, std::FILE* st
     if (spec.out == "-") {
         if (format == "png")
             throw Error(ErrorKind::Usage, "PNG frames cannot go to stdout (\"-\"): use the format y4m or rgba");
-        return std::make_unique<StreamSink>(stdoutStream, "stdout", format == "rgba" ? StreamFormat::Rgba : StreamFormat::Y4m,
-                                            spec.width, spec.height, frameRateRatio(spec.fps), spec.frameCount);
+        const StreamFormat stream = format == "rgba" ? StreamFormat::Rgba : StreamFormat::Y4m;
+        return std::make_unique<StreamSink>(stdoutStream, "stdout", stream, spec.width, spec.height,
+                                            frameRateRatio(spec.fps), spec.frameCount);
     }
     if (format == "y4m" || format == "rgba")
         throw Error(ErrorKind::Usage, "the format " + format + " is a stream to stdout: use the output \"-\" (and "
@@ -141,6 +144,10 @@ std::unique_ptr<FrameSink> makeFrameSink(const OutputSpec& spec, std::FILE* stdo
         throw Error(ErrorKind::Usage, "no output and no contact sheet: nothing would be written");
     if (spec.sheetColumns > 0 && spec.sheet.empty())
         throw Error(ErrorKind::Usage, "contact sheet columns given, but no contact sheet");
+    if (spec.out.empty() && format != "auto")
+        throw Error(ErrorKind::Usage, "format " + format + " given, but no output for the frames");
+    if (!spec.out.empty() && spec.out == spec.sheet)
+        throw Error(ErrorKind::Usage, "\"" + spec.out + "\" is given both for the frames and for the contact sheet");
 
     std::vector<std::unique_ptr<FrameSink>> sinks;
     if (!spec.out.empty()) sinks.push_back(makeFrameOutput(spec, stdoutStream));

@@ -28,7 +28,8 @@ public:
 
 // What the user asked for, as given on the command line.
 struct OutputSpec {
-    // "DIR/", or "DIR" that is a directory or has no .png ending: DIR/frame_0000.png, DIR/frame_0001.png, ...
+    // "DIR/", an existing directory, or "DIR" with neither a '%' nor a .png ending: DIR/frame_0000.png, ...
+    // (a video or image name such as "morph.mp4" is refused with a hint instead of becoming a directory).
     // "out/f_%04d.png": a pattern (see FilePattern). "frame.png": one file, only when frameCount is 1.
     // "-": a stream on stdout. Empty: no frames, only the contact sheet.
     std::string out;

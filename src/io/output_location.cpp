@@ -39,7 +39,8 @@ void createOutputDirectory(const fs::path& directory) {
     if (directory.empty()) return;
     std::error_code error;
     fs::create_directories(directory, error);
-    if (error) throw Error(ErrorKind::Runtime, directory.string() + ": cannot create the directory: " + error.message());
+    if (error)
+        throw Error(ErrorKind::Runtime, directory.string() + ": cannot create the directory: " + error.message());
 }
 
 } // namespace vkmorph

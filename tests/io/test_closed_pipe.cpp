@@ -22,13 +22,7 @@ struct IgnoreSigpipe {
 };
 
 OutputSpec stdoutSpec(const std::string& format, std::uint32_t width, std::uint32_t height) {
-    OutputSpec s;
-    s.out = "-";
-    s.format = format;
-    s.frameCount = 3;
-    s.width = width;
-    s.height = height;
-    return s;
+    return {.out = "-", .format = format, .frameCount = 3, .width = width, .height = height};
 }
 
 } // namespace

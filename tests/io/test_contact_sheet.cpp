@@ -53,13 +53,15 @@ TEST_CASE("box downscaling averages and keeps solid colours exact", "[io][sheet]
     CHECK(solid.height == 128);
     CHECK(solid.pixels == test::solidFrame(256, 128, 255, 0, 0).pixels);
 
-    RgbaImage four{.width = 2, .height = 2, .pixels = {0, 0, 0, 255, 100, 10, 1, 255, 200, 20, 2, 255, 255, 30, 3, 255}};
+    RgbaImage four{.width = 2, .height = 2,
+                   .pixels = {0, 0, 0, 255, 100, 10, 1, 255, 200, 20, 2, 255, 255, 30, 3, 255}};
     RgbaImage one = boxDownscale(four, 1, 1);
     CHECK(std::vector<int>(one.pixels.begin(), one.pixels.end()) == std::vector<int>{139, 15, 2, 255});
     CHECK(boxDownscale(four, 2, 2).pixels == four.pixels);
 
     // Columns of black and white halve to grey; a 3-to-2 cut covers every input pixel exactly once.
-    RgbaImage stripes{.width = 4, .height = 1, .pixels = {0, 0, 0, 255, 254, 254, 254, 255, 0, 0, 0, 255, 254, 254, 254, 255}};
+    RgbaImage stripes{.width = 4, .height = 1,
+                      .pixels = {0, 0, 0, 255, 254, 254, 254, 255, 0, 0, 0, 255, 254, 254, 254, 255}};
     CHECK(boxDownscale(stripes, 2, 1).pixels == std::vector<std::uint8_t>{127, 127, 127, 255, 127, 127, 127, 255});
 }
 

@@ -81,7 +81,8 @@ int maxDifference(const std::string& rgb, const std::vector<RgbaImage>& frames) 
     std::size_t at = 0;
     for (const RgbaImage& frame : frames)
         for (std::size_t p = 0; p < frame.pixels.size(); p += 4)
-            for (int c = 0; c < 3; ++c) worst = std::max(worst, std::abs(int(std::uint8_t(rgb[at++])) - frame.pixels[p + c]));
+            for (int c = 0; c < 3; ++c)
+                worst = std::max(worst, std::abs(int(std::uint8_t(rgb[at++])) - frame.pixels[p + c]));
     return worst;
 }
 
@@ -139,7 +140,8 @@ TEST_CASE("ffmpeg reads the stream from a pipe, as in vkmorph render --out - | f
     ScratchDir dir("ffmpeg-pipe");
     const std::uint32_t n = 12, w = 64, h = 40;
     const std::vector<RgbaImage> frames = testFrames(n, w, h);
-    std::FILE* pipe = ::popen(("ffmpeg -v error -i - -f rawvideo -pix_fmt rgb24 " + quoted(dir / "decoded.rgb")).c_str(), "w");
+    const std::string ffmpeg = "ffmpeg -v error -i - -f rawvideo -pix_fmt rgb24 " + quoted(dir / "decoded.rgb");
+    std::FILE* pipe = ::popen(ffmpeg.c_str(), "w");
     REQUIRE(pipe);
     writeStream(stdoutSpec(n, w, h, 30), frames, pipe);
     int status = ::pclose(pipe);

@@ -164,6 +164,12 @@ TEST_CASE("bad output options are usage errors that name the problem", "[io][sin
         {"not .png", spec(d + "/f_%04d.jpg"), "must end in .png"},
         {"bad pattern", spec(d + "/f_%s.png"), "\"%s\" is not allowed"},
         {"no number, several frames", spec(d + "/f_%%.png"), "is one file but there are 3 frames"},
+        {"format without output", with(spec(""), [&](OutputSpec& s) {
+             s.sheet = d + "/s.png";
+             s.format = "y4m";
+         }), "format y4m given, but no output"},
+        {"frame and sheet one file", with(spec(d + "/one.png", 1), [&](OutputSpec& s) { s.sheet = d + "/one.png"; }),
+         "both for the frames and for the contact sheet"},
         {"sheet to stdout", with(spec(""), [](OutputSpec& s) { s.sheet = "-"; }), "cannot go to stdout"},
         {"sheet not png", with(spec(""), [&](OutputSpec& s) { s.sheet = d + "/s.jpg"; }), "must end in .png"},
     };
@@ -193,7 +199,8 @@ TEST_CASE("unusable output paths are input errors, found before anything is writ
     };
     const Case cases[] = {
         {"a file where the directory goes", spec((dir / "file").string()), "exists and is not a directory"},
-        {"a file where the directory goes (slash)", spec((dir / "file").string() + "/"), "exists and is not a directory"},
+        {"a file where the directory goes, with a slash", spec((dir / "file").string() + "/"),
+         "exists and is not a directory"},
         {"through a file", spec((dir / "notes.txt/frames/").string()), "notes.txt: is not a directory, so"},
         {"pattern through a file", spec((dir / "notes.txt/f_%d.png").string()), "is not a directory"},
         {"single file through a file", spec((dir / "file/x.png").string(), 1), "is not a directory"},

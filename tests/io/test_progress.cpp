@@ -46,14 +46,16 @@ TEST_CASE("on a terminal, one bar line redrawn in place", "[io][progress]") {
         CHECK(countOf(h.text(), '\r') == 1);
         h.now += 0.95;
         progress.update(4);
-        CHECK_THAT(h.text(), Catch::EndsWith("\rvkmorph: [#########---------------] 4/10 frames (40 %), 2.0 frames/s, 3 s left"));
+        CHECK_THAT(h.text(),
+                   Catch::EndsWith("\rvkmorph: [#########---------------] 4/10 frames (40 %), 2.0 frames/s, 3 s left"));
         h.now += 3.0;
         progress.update(10);
         progress.finish();
         progress.finish();
     }
     const std::string text = h.text();
-    CHECK_THAT(text, Catch::EndsWith("\rvkmorph: [########################] 10/10 frames (100 %), 2.0 frames/s, took 5 s\n"));
+    CHECK_THAT(text, Catch::EndsWith("\rvkmorph: [########################] 10/10 frames (100 %), 2.0 frames/s, "
+                                     "took 5 s\n"));
     CHECK(countOf(text, '\n') == 1); // the destructor adds no second line end after finish()
 }
 

@@ -13,7 +13,8 @@ using namespace vkmorph;
 namespace {
 
 // The bytes a sink made from `spec` writes for `frames`, through an in-memory stream standing in for stdout.
-std::string streamBytes(const OutputSpec& spec, const std::vector<RgbaImage>& frames, std::string* described = nullptr) {
+std::string streamBytes(const OutputSpec& spec, const std::vector<RgbaImage>& frames,
+                        std::string* described = nullptr) {
     char* buffer = nullptr;
     std::size_t size = 0;
     std::FILE* stream = ::open_memstream(&buffer, &size);

@@ -16,6 +16,15 @@ CliResult runCli(const std::string& args, const std::filesystem::path& workDir, 
     return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, readText(log)};
 }
 
+CliResult runScript(const std::string& script, const std::filesystem::path& workDir) {
+    std::filesystem::path file = workDir / "script.sh";
+    std::ofstream(file) << "export VKMORPH_VALIDATE=1\nVKMORPH='" VKMORPH_CLI_PATH "'\n" << script << "\n";
+    std::filesystem::path log = workDir / "script-output.txt";
+    std::string command = "cd '" + workDir.string() + "' && bash script.sh > '" + log.string() + "' 2>&1";
+    int status = std::system(command.c_str());
+    return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, readText(log)};
+}
+
 std::string testData(const std::string& relative) { return std::string(VKMORPH_TEST_DATA_DIR) + "/" + relative; }
 
 std::string readText(const std::filesystem::path& path) {

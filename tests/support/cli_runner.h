@@ -15,6 +15,10 @@ struct CliResult {
 // `environment` is prefixed to the command line, e.g. "VK_ICD_FILENAMES=/nowhere".
 CliResult runCli(const std::string& args, const std::filesystem::path& workDir, const std::string& environment = "");
 
+// Runs a bash script in `workDir` (for pipelines), with $VKMORPH the executable and VKMORPH_VALIDATE=1; the
+// result is the script's exit code and everything it printed.
+CliResult runScript(const std::string& script, const std::filesystem::path& workDir);
+
 // Path of a file under tests/data.
 std::string testData(const std::string& relative);
 
