@@ -3,10 +3,10 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
-#include <numeric>
 
 #include <glm/geometric.hpp>
 
+#include "correspond/closest_point.h"
 #include "correspond/triangle_bvh.h"
 
 namespace vkmorph {
@@ -22,18 +22,96 @@ std::vector<std::uint32_t> surfaceOf(const Mesh& m) {
     return points;
 }
 
-// The largest distance from the samples to the surface. A sample only matters if it beats the largest found so
-// far, and anyWithin answers "no, it does not" after reaching a single close enough triangle, so almost every
-// sample costs one descent of the tree rather than a full nearest search.
-struct FarthestSample {
-    const TriangleBvh& target;
-    float worst = 0.0f;
+// The largest distance from the surface of `from` to that of `to`, by branch and bound over `from`'s triangles.
+// A triangle of `from` is done once a bound proves that none of its points beats the largest distance found so
+// far by more than `slack`; any other is split in four at its edge midpoints. Two bounds, with corners c_i:
+// - Lipschitz: the distance to a surface is 1-Lipschitz, and no point of a triangle is farther than L / sqrt(3)
+//   from its nearest corner (L its longest side), so every point is within max d(c_i) + L / sqrt(3). Once
+//   L / sqrt(3) <= slack this always succeeds, which ends the splitting: the result is short by at most `slack`.
+// - Convexity: the distance to one triangle D of `to` is a convex function, so over the triangle it is at most
+//   its largest value at the corners, and d <= max_i dist(c_i, D). Tried with D the nearest triangle of each
+//   corner, it settles at once the pieces that lie on one triangle of `to` (where the surfaces coincide, as the
+//   exact end of a morph does with its mesh), where the Lipschitz bound would sample down to the spacing.
+class FarthestPoint {
+public:
+    FarthestPoint(const Mesh& from, const Mesh& to, double slack)
+        : from_(from), to_(to.positions), toTriangles_(surfaceOf(to)), bvh_(to_, toTriangles_),
+          slack_(static_cast<float>(slack)) {}
 
-    void add(const glm::vec3& p) {
-        if (target.anyWithin(p, worst)) return;
-        const SurfaceHit hit = target.closest(p);
-        worst = std::max(worst, std::sqrt(hit.distanceSquared));
+    // First the vertices: cheap, and they raise the running maximum early, which prunes the triangles. Vertices
+    // that no triangle uses (the bunny has 1,113) are no part of a surface and do not count, unless the mesh is
+    // only vertices.
+    void vertices() {
+        std::vector<bool> onSurface(from_.vertexCount(), from_.triangles.empty());
+        for (const std::uint32_t v : from_.triangles) onSurface[v] = true;
+        corners_.resize(from_.vertexCount());
+        for (std::size_t v = 0; v < corners_.size(); ++v) {
+            if (!onSurface[v]) continue;
+            corners_[v] = measure(from_.positions[v]);
+            worst_ = std::max(worst_, corners_[v].distance);
+        }
     }
+
+    // Then the triangles, with a running maximum of at least `floor` (what another sweep already found, when only
+    // the larger of two directions matters).
+    void triangles(float floor) {
+        worst_ = std::max(worst_, floor);
+        const auto& t = from_.triangles;
+        for (std::size_t i = 0; i + 2 < t.size(); i += 3) search({corners_[t[i]], corners_[t[i + 1]], corners_[t[i + 2]]}, 0);
+    }
+
+    float worst() const { return worst_; }
+
+private:
+    struct Sample {
+        glm::vec3 point;
+        float distance;        // to the surface of `to`
+        std::uint32_t nearest; // the triangle of `to` at that distance
+    };
+
+    Sample measure(const glm::vec3& x) const {
+        const SurfaceHit hit = bvh_.closest(x);
+        if (!hit.found()) return {x, std::numeric_limits<float>::infinity(), 0};
+        return {x, std::sqrt(hit.distanceSquared), hit.triangle};
+    }
+
+    float distanceTo(std::uint32_t triangle, const glm::vec3& x) const {
+        const std::uint32_t* c = &toTriangles_[3 * std::size_t(triangle)];
+        return glm::length(closestPointOnTriangle(x, to_[c[0]], to_[c[1]], to_[c[2]]).point - x);
+    }
+
+    bool settled(const Sample (&s)[3]) const {
+        const float limit = worst_ + slack_;
+        const float longest = std::max({glm::length(s[1].point - s[0].point), glm::length(s[2].point - s[1].point),
+                                        glm::length(s[0].point - s[2].point)});
+        if (!(std::max({s[0].distance, s[1].distance, s[2].distance}) + longest * 0.57735027f > limit)) return true;
+        for (int j = 0; j < 3; ++j) {
+            float bound = s[j].distance;
+            for (int i = 0; i < 3 && bound <= limit; ++i)
+                if (i != j) bound = std::max(bound, distanceTo(s[j].nearest, s[i].point));
+            if (bound <= limit) return true;
+        }
+        return false;
+    }
+
+    void search(const Sample (&s)[3], int depth) {
+        if (settled(s) || depth == 30) return; // 30 halvings: below float resolution anyway
+        const Sample ab = measure(0.5f * (s[0].point + s[1].point)), bc = measure(0.5f * (s[1].point + s[2].point)),
+                     ca = measure(0.5f * (s[2].point + s[0].point));
+        worst_ = std::max({worst_, ab.distance, bc.distance, ca.distance});
+        search({s[0], ab, ca}, depth + 1);
+        search({ab, s[1], bc}, depth + 1);
+        search({ca, bc, s[2]}, depth + 1);
+        search({ab, bc, ca}, depth + 1);
+    }
+
+    const Mesh& from_;
+    const std::vector<glm::vec3>& to_;
+    std::vector<std::uint32_t> toTriangles_;
+    TriangleBvh bvh_;
+    float slack_;
+    std::vector<Sample> corners_;
+    float worst_ = 0.0f;
 };
 
 } // namespace
@@ -41,30 +119,22 @@ struct FarthestSample {
 double directedHausdorff(const Mesh& from, const Mesh& to, double spacing) {
     if (from.positions.empty()) return 0.0;
     if (to.positions.empty()) return std::numeric_limits<double>::infinity();
-    const TriangleBvh bvh(to.positions, surfaceOf(to));
-    FarthestSample farthest{bvh};
-    if (from.triangles.empty()) {
-        for (const glm::vec3& p : from.positions) farthest.add(p);
-        return farthest.worst;
-    }
-    const double h = spacing > 0.0 ? spacing : std::numeric_limits<double>::infinity();
-    for (std::size_t t = 0; t + 2 < from.triangles.size(); t += 3) {
-        const glm::vec3 a = from.positions[from.triangles[t]], b = from.positions[from.triangles[t + 1]],
-                        c = from.positions[from.triangles[t + 2]];
-        const double longest = std::max({glm::length(b - a), glm::length(c - b), glm::length(a - c)});
-        // n cells per edge: the grid's cells are the triangle scaled by 1/n, so their longest edge is longest/n.
-        const int n = static_cast<int>(std::clamp(std::ceil(longest / h), 1.0, 4096.0));
-        for (int i = 0; i <= n; ++i)
-            for (int j = 0; i + j <= n; ++j) {
-                const float u = float(i) / float(n), v = float(j) / float(n);
-                farthest.add(a + u * (b - a) + v * (c - a));
-            }
-    }
-    return farthest.worst;
+    FarthestPoint sweep(from, to, spacing / std::sqrt(3.0));
+    sweep.vertices();
+    sweep.triangles(0.0f);
+    return sweep.worst();
 }
 
 double hausdorff(const Mesh& x, const Mesh& y, double spacing) {
-    return std::max(directedHausdorff(x, y, spacing), directedHausdorff(y, x, spacing));
+    if (x.positions.empty() && y.positions.empty()) return 0.0;
+    if (x.positions.empty() || y.positions.empty()) return std::numeric_limits<double>::infinity();
+    // Both directions' vertices first: whichever direction has the larger distance then prunes the other.
+    FarthestPoint xy(x, y, spacing / std::sqrt(3.0)), yx(y, x, spacing / std::sqrt(3.0));
+    xy.vertices();
+    yx.vertices();
+    xy.triangles(yx.worst());
+    yx.triangles(xy.worst());
+    return std::max(xy.worst(), yx.worst());
 }
 
 Fidelity measureFidelity(const MorphTopology& topology, const Mesh& a, const Mesh& b, double spacing) {

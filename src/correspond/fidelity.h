@@ -14,23 +14,26 @@ struct Fidelity {
     double end = 0;   // Hausdorff(topology.end, b) / diagonal(b)
 };
 
-// The default sample spacing, as a fraction of the diagonal: a measured value can be below the true one by at most
-// spacing / sqrt(3) (see directedHausdorff), 0.06 % of the diagonal.
+// The default sample spacing, as a fraction of the diagonal: a measured value is below the true one by at most
+// spacing / sqrt(3) (see directedHausdorff), 0.06 % of the diagonal, and never above it.
 inline constexpr double fidelitySpacing = 0.001;
 
-// The morph's ends against the inputs, sampled every `spacing` x diagonal.
+// The morph's ends against the inputs, with a spacing of `spacing` x that input's diagonal.
 Fidelity measureFidelity(const MorphTopology& topology, const Mesh& a, const Mesh& b, double spacing = fidelitySpacing);
 
-// max over points x of `from` of the distance from x to the surface of `to`. The points are a barycentric grid on
-// each triangle of `from`, fine enough that no grid cell has an edge longer than `spacing` (a distance, in the
-// meshes' units), so every point of the
-// surface is within spacing / sqrt(3) of a sample and (distance being 1-Lipschitz) the result is below the true
-// value by at most that. Distances to `to` are exact (closest point on its triangles, through a hierarchy).
-// A mesh with no triangles counts as its vertices, both as samples and as a target. 0 when `from` is empty;
-// infinity when `to` is empty and `from` is not.
+// max over points x of the surface of `from` of the distance from x to the surface of `to`, sampled densely:
+// the distance is taken at every vertex of `from` that a triangle uses, then each triangle is split in four at its edge midpoints, and
+// each piece again, with the distance taken at every new midpoint, until the piece is no longer than `spacing` (a
+// distance, in the meshes' units) on any side, except that a piece is left alone as soon as its corners' distances
+// prove (the distance is 1-Lipschitz) that no point of it is more than spacing / sqrt(3) beyond the largest
+// distance found so far. So the result is exact up to spacing / sqrt(3) below, where a grid of that spacing costs
+// only where the answer is decided. Distances to `to` are exact (closest point on its triangles, through a
+// hierarchy). A mesh with no triangles counts as its vertices, both as samples and as a target. 0 when `from` is
+// empty; infinity when `to` is empty and `from` is not.
 double directedHausdorff(const Mesh& from, const Mesh& to, double spacing);
 
-// max(directedHausdorff(x, y), directedHausdorff(y, x)).
+// max(directedHausdorff(x, y), directedHausdorff(y, x)), with the same guarantee; faster than the two apart,
+// since whichever direction is larger prunes the other.
 double hausdorff(const Mesh& x, const Mesh& y, double spacing);
 
 } // namespace vkmorph

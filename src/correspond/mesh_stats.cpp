@@ -35,6 +35,7 @@ MeshStats analyse(const Mesh& mesh) {
     // One entry per triangle side: the undirected edge, and whether the triangle runs along it from low to high.
     struct Side {
         std::uint64_t key;
+        std::uint32_t corner; // 3 t + k: the side runs from corner k of triangle t to corner k + 1
         bool forward;
     };
     std::vector<Side> sides;
@@ -52,10 +53,13 @@ MeshStats analyse(const Mesh& mesh) {
             const std::uint32_t u = c[k], v = c[(k + 1) % 3];
             used[u] = true;
             sets.join(u, v);
-            sides.push_back({(std::uint64_t(std::min(u, v)) << 32) | std::max(u, v), u < v});
+            sides.push_back({(std::uint64_t(std::min(u, v)) << 32) | std::max(u, v), static_cast<std::uint32_t>(t + k), u < v});
         }
     }
     std::sort(sides.begin(), sides.end(), [](const Side& x, const Side& y) { return x.key < y.key; });
+    // Corners of one vertex joined across the manifold edges around it: each set is one fan of triangles.
+    DisjointSets fans(mesh.triangles.size());
+    auto next = [](std::uint32_t corner) { return corner - corner % 3 + (corner % 3 + 1) % 3; };
     for (std::size_t i = 0; i < sides.size();) {
         std::size_t j = i;
         while (j < sides.size() && sides[j].key == sides[i].key) ++j;
@@ -63,8 +67,32 @@ MeshStats analyse(const Mesh& mesh) {
         ++s.edges;
         if (uses == 1) ++s.boundaryEdges;
         else if (uses > 2) ++s.nonManifoldEdges;
-        else if (sides[i].forward == sides[i + 1].forward) ++s.flippedEdges;
+        else {
+            const std::uint32_t a = sides[i].corner, b = sides[i + 1].corner;
+            if (sides[i].forward == sides[i + 1].forward) {
+                ++s.flippedEdges;
+                fans.join(a, b);
+                fans.join(next(a), next(b));
+            } else {
+                fans.join(a, next(b));
+                fans.join(next(a), b);
+            }
+        }
         i = j;
+    }
+    std::vector<std::uint32_t> firstFan(mesh.vertexCount(), 0xffffffffu);
+    std::vector<bool> pinched(mesh.vertexCount(), false);
+    for (std::size_t t = 0; t + 2 < mesh.triangles.size(); t += 3) {
+        const std::uint32_t* c = &mesh.triangles[t];
+        if (c[0] == c[1] || c[1] == c[2] || c[2] == c[0]) continue;
+        for (int k = 0; k < 3; ++k) {
+            const std::uint32_t fan = fans.find(static_cast<std::uint32_t>(t + k));
+            if (firstFan[c[k]] == 0xffffffffu) firstFan[c[k]] = fan;
+            else if (firstFan[c[k]] != fan && !pinched[c[k]]) {
+                pinched[c[k]] = true;
+                ++s.nonManifoldVertices;
+            }
+        }
     }
     for (std::uint32_t v = 0; v < mesh.vertexCount(); ++v) {
         if (!used[v]) {

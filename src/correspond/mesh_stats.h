@@ -18,18 +18,19 @@ struct MeshStats {
     std::size_t boundaryEdges = 0;    // edges of exactly one triangle: the rims of holes and open borders
     std::size_t nonManifoldEdges = 0; // edges of three or more triangles
     std::size_t flippedEdges = 0;     // edges of two triangles that run along it the same way (inconsistent winding)
+    std::size_t nonManifoldVertices = 0; // vertices whose triangles form more than one fan (two cones tip to tip)
     std::size_t degenerateFaces = 0;  // triangles with a repeated vertex or (nearly) no area
     long eulerCharacteristic = 0;     // vertices - edges + triangles
     std::optional<int> genus;         // total genus, known when closed, manifold and consistently wound
 
     bool closed() const { return boundaryEdges == 0 && edges > 0; }
-    bool manifold() const { return nonManifoldEdges == 0; }
+    bool manifold() const { return nonManifoldEdges == 0 && nonManifoldVertices == 0; }
 };
 
 // Counts the above. Triangles with a repeated vertex count as degenerate and are left out of the edges, the
 // components and the Euler characteristic (they have no surface); triangles that merely have no area stay in.
-// Non-manifold vertices (two cones touching at a point) are not looked for: with them the genus, from
-// V - E + F = 2 (components - genus), is wrong. O(F log F).
+// The genus comes from V - E + F = 2 (components - genus), which holds only for closed, consistently wound
+// manifolds, edges and vertices alike (cow.obj has a vertex where two fans touch, and an odd V - E + F). O(F log F).
 MeshStats analyse(const Mesh& mesh);
 
 } // namespace vkmorph

@@ -28,6 +28,21 @@ void addPart(TwoEndedMesh& m, const Mesh& mesh, int exactEnd, const ProjectionTa
     m.projectedEnd.insert(m.projectedEnd.end(), mesh.triangleCount(), static_cast<std::uint8_t>(projected));
 }
 
+// Removes the vertices no triangle uses any more (tearing can orphan a corner), keeping the others' order.
+void dropUnused(TwoEndedMesh& m) {
+    std::vector<std::uint32_t> remap(m.vertexCount(), SurfaceHit::none);
+    for (const std::uint32_t v : m.triangles) remap[v] = 0;
+    std::uint32_t next = 0;
+    for (std::size_t v = 0; v < remap.size(); ++v) {
+        if (remap[v] == SurfaceHit::none) continue;
+        remap[v] = next;
+        for (auto& end : m.ends) end[next] = end[v];
+        ++next;
+    }
+    for (auto& end : m.ends) end.resize(next);
+    for (std::uint32_t& v : m.triangles) v = remap[v];
+}
+
 // The shared mesh's unique undirected edges, sorted: for wireframes.
 std::vector<Edge> triangleEdges(const std::vector<std::uint32_t>& triangles) {
     std::vector<Edge> edges;
@@ -89,9 +104,13 @@ MorphTopology buildProjection(const Mesh& a, const Mesh& b, const ProjectionOpti
     RefineLimits limits;
     limits.tolerance[0] = static_cast<float>(options.tolerance * computeBounds(a).diagonal());
     limits.tolerance[1] = static_cast<float>(options.tolerance * computeBounds(b).diagonal());
+    limits.spacing[0] = static_cast<float>(options.spacing * computeBounds(a).diagonal());
+    limits.spacing[1] = static_cast<float>(options.spacing * computeBounds(b).diagonal());
+    limits.maxStretch = static_cast<float>(options.maxStretch);
     limits.maxPasses = options.maxPasses;
     limits.maxVertices = options.maxVertices;
     const RefineReport report = refine(m, targets, limits);
+    dropUnused(m);
 
     MorphTopology out;
     const std::vector<Edge> edges = triangleEdges(m.triangles);
@@ -102,8 +121,9 @@ MorphTopology buildProjection(const Mesh& a, const Mesh& b, const ProjectionOpti
                  (options.twoWay ? ", " + count(b.triangleCount()) + " of the end onto the start" : std::string()) +
                  ", refined to " + count(m.vertexCount()) + " vertices and " + count(m.triangles.size() / 3) +
                  " triangles in " + std::to_string(report.passes) + " passes";
-    if (report.unresolved > 0)
-        out.method += " (" + count(report.unresolved) + " still off the surface at the refinement limit)";
+    if (report.tornEdges > 0)
+        out.method += ", " + count(report.tornEdges) + " edges torn where the projection jumps";
+    if (report.limited > 0) out.method += " (" + count(report.limited) + " of them at the refinement limit)";
     out.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
     return out;
 }

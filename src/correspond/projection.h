@@ -5,24 +5,26 @@
 // A in symmetric Hausdorff distance, the t=1 shape as close to B, for any pair, including meshes with holes,
 // several components or non-manifold edges. Options considered:
 // - One-sided projection (Blender's Shrinkwrap): subdivide A, move each vertex to its closest point on B. At t=0
-//   it is exactly A, but at t=1 parts of B that are nobody's closest point (the bunny's ears, seen from a cow)
-//   are missing, so the B-to-shape half of the Hausdorff distance is large: 10-30 % of the diagonal. Kept as
-//   CorrespondenceMethod::Project, to show that.
+//   it is exactly A, but at t=1 the parts of B that are nobody's closest point (the bunny's ears, seen from spot)
+//   are missing, so the B-to-shape half of the Hausdorff distance is large: 21 % of the diagonal for spot to
+//   bunny. Kept as CorrespondenceMethod::Project, to show that.
 // - A common spherical parameterisation (Alexa; Kraevoy & Sheffer's cross-parameterisation): the nicest
-//   in-between shapes, but only for genus-0 closed manifolds, and of the seven test meshes only spot and cow are
-//   (the bunny and the teapot have holes, homer has several parts, fandisk is open); and resampling both onto one
-//   template still needs a template fine enough for 0.5 %, plus feature alignment to look good.
+//   in-between shapes and no cracks, but only for closed genus-0 manifolds: of the seven test meshes spot, homer
+//   and fandisk; cow is pinched at one vertex, the bunny has holes in its base, suzanne is three pieces with a
+//   non-manifold edge, the teapot four open pieces. And resampling both onto one template still needs a template
+//   fine enough for 0.5 %, and feature alignment to look good.
 // - Two-way projection (chosen): draw both meshes' triangles in one shared list. A's vertices go from A to their
 //   closest points on B, B's vertices from their closest points on A to B. At t=0, A's triangles are A itself and
-//   B's lie on A, so every point of A is covered exactly and the shape is within the refinement tolerance of A;
-//   t=1 likewise. It needs nothing of the topology, so every pair works, and each direction of the Hausdorff
-//   distance is bounded by construction rather than by luck. The price: twice the triangles, and at each end the
-//   other mesh's triangles lie on (within the tolerance of) the surface, so the end frames can z-fight between
-//   two nearly coincident surfaces shaded with the same interpolated normals. In between, B's parts that A lacks
-//   (ears) grow out of the closest region of A.
+//   B's lie on A, so every point of A is covered exactly and the shape is within the refinement bound of A; t=1
+//   likewise. It needs nothing of the topology, so every pair works, and both directions of the Hausdorff
+//   distance are bounded by construction rather than by luck. The price: about twice the triangles; at each end
+//   the other mesh's triangles lie within the tolerance of the surface, so the end frames can z-fight between two
+//   nearly coincident surfaces (shaded alike: same interpolated normals); and where closest points jump, edges
+//   are torn (refine.h), which opens cracks in the frames between the ends. In between, the parts of B that A
+//   lacks (ears) grow out of the nearest region of A.
 // The projected triangles' chords leave the surface where a triangle spans finer detail or a concavity, or where
-// the projection jumps across the other mesh's medial axis; refine.h subdivides them until their edge midpoints
-// and centroids lie within the tolerance.
+// the projection jumps across the other mesh's medial axis; refine.h subdivides the first two until they lie
+// within the bound and tears the third.
 //
 // Normals at projected points are the target's vertex normals interpolated at the closest point, so a frame at
 // t=0 shades like A; texture coordinates and colours are interpolated there too.
@@ -36,7 +38,11 @@ namespace vkmorph {
 
 struct ProjectionOptions {
     bool twoWay = true;        // false: A's triangles only (one-sided)
-    double tolerance = 0.0015; // refinement tolerance, as a fraction of the target mesh's bounding-box diagonal
+    // Refinement (see RefineLimits), as fractions of the target mesh's bounding-box diagonal: no sample farther
+    // than `tolerance`, samples every `spacing`, so no point farther than 0.2 % + 0.4 % / sqrt(3) = 0.43 %.
+    double tolerance = 0.002;
+    double spacing = 0.004;
+    double maxStretch = 4.0;   // off-surface edges stretched more than this are torn (see RefineLimits)
     int maxPasses = 10;        // refinement passes (see RefineLimits)
     std::size_t maxVertices = 4'000'000; // refinement stops before the shared mesh grows past this
 };

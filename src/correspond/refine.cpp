@@ -1,6 +1,9 @@
 #include "correspond/refine.h"
 
+#include <algorithm>
 #include <array>
+#include <cmath>
+#include <limits>
 #include <unordered_map>
 #include <unordered_set>
 
@@ -82,54 +85,135 @@ int splitTriangle(const TwoEndedMesh& m, std::array<std::uint32_t, 3> c, std::ar
     }
 }
 
+// Samples per side so that none is longer than `spacing`, capped so that one huge triangle cannot stall a pass
+// (what the cap leaves unchecked in a pass, its pieces get in the next, if it is split for another reason).
+int segments(float length, float spacing) {
+    if (!(spacing > 0.0f) || !std::isfinite(length)) return 1; // a surface of no size: the corners are all of it
+    return static_cast<int>(std::clamp(std::ceil(length / spacing), 1.0f, 256.0f));
+}
+
+// The edges of the `dirty` triangles that are off the surface at their projected end, in the order met (so that
+// the vertex numbering is deterministic). Each triangle is sampled on a barycentric grid of spacing at most
+// limits.spacing: an edge is flagged when one of its points is farther than the tolerance from the surface, and
+// the longest edge when an interior point is. When no point is, the distance being 1-Lipschitz, no point of the
+// triangle is farther than tolerance + spacing / sqrt(3). The corners lie on the surface and are not sampled.
+std::vector<Split> offSurfaceEdges(const TwoEndedMesh& m, const ProjectionTarget (&targets)[2],
+                                   const RefineLimits& limits, const std::vector<std::uint32_t>& dirty) {
+    std::unordered_set<std::uint64_t> checked, flagged;
+    std::vector<Split> out;
+    auto flag = [&](std::uint32_t u, std::uint32_t v, std::uint8_t end) {
+        if (flagged.insert(edgeKey(u, v)).second) out.push_back({u, v, end});
+    };
+    for (const std::uint32_t t : dirty) {
+        const std::uint8_t e = m.projectedEnd[t];
+        const auto& p = m.ends[e];
+        const TriangleBvh& bvh = targets[e].bvh;
+        const float tol = limits.tolerance[e], spacing = limits.spacing[e];
+        const std::uint32_t c[3] = {m.triangles[3 * std::size_t(t)], m.triangles[3 * std::size_t(t) + 1],
+                                    m.triangles[3 * std::size_t(t) + 2]};
+        const glm::vec3 corner[3] = {p[c[0]].position, p[c[1]].position, p[c[2]].position};
+        int longest = 0;
+        float longestLength = -1.0f;
+        for (int k = 0; k < 3; ++k) {
+            const glm::vec3 a = corner[k], b = corner[(k + 1) % 3];
+            const float length = distance(a, b);
+            if (length > longestLength) longestLength = length, longest = k;
+            if (!checked.insert(edgeKey(c[k], c[(k + 1) % 3])).second) continue;
+            const int n = segments(length, spacing);
+            for (int i = 1; i < n; ++i)
+                if (!bvh.anyWithin(a + (float(i) / float(n)) * (b - a), tol)) {
+                    flag(c[k], c[(k + 1) % 3], e);
+                    break;
+                }
+        }
+        const int n = segments(longestLength, spacing);
+        bool off = false;
+        for (int i = 1; i < n && !off; ++i)
+            for (int j = 1; i + j < n && !off; ++j) {
+                const float u = float(i) / float(n), v = float(j) / float(n);
+                off = !bvh.anyWithin(corner[0] + u * (corner[1] - corner[0]) + v * (corner[2] - corner[0]), tol);
+            }
+        if (off) flag(c[longest], c[(longest + 1) % 3], e);
+    }
+    return out;
+}
+
+// How much longer the edge is at its projected end than at its exact end; infinite for an edge of no length.
+float stretch(const TwoEndedMesh& m, const Split& s) {
+    const int e = s.projectedEnd;
+    const float exact = distance(m.ends[1 - e][s.u].position, m.ends[1 - e][s.v].position);
+    const float projected = distance(m.ends[e][s.u].position, m.ends[e][s.v].position);
+    return exact > 0.0f ? projected / exact : std::numeric_limits<float>::infinity();
+}
+
+// Detaches, at the projected end, every triangle with a torn edge from the neighbour across it: the triangle keeps
+// two corners joined by an edge that is not torn (the shorter, if two are not) and gets a private copy of the
+// third, which at the exact end sits where the shared corner does (so nothing shows there) and at the projected
+// end on the surface beside the kept edge's middle. With every side torn, it keeps one corner and collapses onto
+// it. Either way the triangle lies on the surface at both ends. Returns how many triangles it detached.
+std::size_t tear(TwoEndedMesh& m, const ProjectionTarget (&targets)[2], const std::unordered_set<std::uint64_t>& torn) {
+    std::size_t detached = 0;
+    const std::size_t triangleCount = m.triangles.size() / 3;
+    for (std::size_t t = 0; t < triangleCount; ++t) {
+        std::uint32_t* c = &m.triangles[3 * t];
+        bool isTorn[3], any = false;
+        for (int k = 0; k < 3; ++k) any |= isTorn[k] = torn.count(edgeKey(c[k], c[(k + 1) % 3])) > 0;
+        if (!any) continue;
+        ++detached;
+        const int e = m.projectedEnd[t], x = 1 - e;
+        int keep = -1; // the kept edge: corners keep, keep + 1
+        for (int k = 0; k < 3; ++k) {
+            if (isTorn[k]) continue;
+            if (keep < 0 || distance(m.ends[e][c[k]].position, m.ends[e][c[(k + 1) % 3]].position) <
+                                distance(m.ends[e][c[keep]].position, m.ends[e][c[(keep + 1) % 3]].position))
+                keep = k;
+        }
+        auto detach = [&](int k, const SurfacePoint& at) {
+            const auto copy = static_cast<std::uint32_t>(m.vertexCount());
+            const SurfacePoint same = m.ends[x][c[k]]; // a copy: push_back may move the vector
+            m.ends[x].push_back(same);
+            m.ends[e].push_back(at);
+            c[k] = copy;
+        };
+        if (keep >= 0) {
+            const SurfacePoint beside = targets[e].project(
+                0.5f * (m.ends[e][c[keep]].position + m.ends[e][c[(keep + 1) % 3]].position));
+            detach((keep + 2) % 3, beside);
+        } else {
+            const SurfacePoint anchor = m.ends[e][c[0]];
+            detach(1, anchor);
+            detach(2, anchor);
+        }
+    }
+    return detached;
+}
+
 } // namespace
 
 RefineReport refine(TwoEndedMesh& m, const ProjectionTarget (&targets)[2], const RefineLimits& limits) {
     RefineReport report;
     std::vector<std::uint32_t> dirty(m.triangles.size() / 3);
     for (std::uint32_t t = 0; t < dirty.size(); ++t) dirty[t] = t;
+    std::unordered_set<std::uint64_t> torn;
 
-    for (int pass = 0; pass < limits.maxPasses && !dirty.empty(); ++pass) {
-        // 1. Flag edges, in the order met so that vertex numbering is deterministic.
-        std::unordered_map<std::uint64_t, std::uint32_t> newVertex;
-        std::unordered_set<std::uint64_t> checked;
+    for (int pass = 0; !dirty.empty(); ++pass) {
+        // 1. Which edges to split, and which to tear: those stretched like a jump, and all that are left when a
+        // limit stops the refinement.
         std::vector<Split> splits;
-        auto flag = [&](std::uint32_t u, std::uint32_t v, std::uint8_t end) {
-            if (newVertex.emplace(edgeKey(u, v), noVertex).second) splits.push_back({u, v, end});
-        };
-        for (const std::uint32_t t : dirty) {
-            const std::uint8_t e = m.projectedEnd[t];
-            const auto& p = m.ends[e];
-            const TriangleBvh& bvh = targets[e].bvh;
-            const float tol = limits.tolerance[e];
-            const std::uint32_t c[3] = {m.triangles[3 * std::size_t(t)], m.triangles[3 * std::size_t(t) + 1],
-                                        m.triangles[3 * std::size_t(t) + 2]};
-            for (int k = 0; k < 3; ++k) {
-                const std::uint32_t u = c[k], v = c[(k + 1) % 3];
-                if (!checked.insert(edgeKey(u, v)).second) continue;
-                if (!bvh.anyWithin(0.5f * (p[u].position + p[v].position), tol)) flag(u, v, e);
-            }
-            const glm::vec3 centroid = (p[c[0]].position + p[c[1]].position + p[c[2]].position) / 3.0f;
-            if (!bvh.anyWithin(centroid, tol)) {
-                int longest = 0;
-                float best = -1.0f;
-                for (int k = 0; k < 3; ++k) {
-                    const float len = distance(p[c[k]].position, p[c[(k + 1) % 3]].position);
-                    if (len > best) best = len, longest = k;
-                }
-                flag(c[longest], c[(longest + 1) % 3], e);
-            }
+        for (const Split& s : offSurfaceEdges(m, targets, limits, dirty)) {
+            if (torn.count(edgeKey(s.u, s.v)) > 0) continue;
+            if (stretch(m, s) > limits.maxStretch) torn.insert(edgeKey(s.u, s.v));
+            else splits.push_back(s);
         }
-        if (splits.empty()) {
-            dirty.clear();
+        if (splits.empty()) break;
+        if (pass == limits.maxPasses || m.vertexCount() + splits.size() > limits.maxVertices) {
+            for (const Split& s : splits) torn.insert(edgeKey(s.u, s.v));
+            report.limited = splits.size();
             break;
-        }
-        if (m.vertexCount() + splits.size() > limits.maxVertices) {
-            report.unresolved = splits.size();
-            return report;
         }
 
         // 2. Place the new vertices.
+        std::unordered_map<std::uint64_t, std::uint32_t> newVertex;
         for (const Split& s : splits) {
             newVertex[edgeKey(s.u, s.v)] = static_cast<std::uint32_t>(m.vertexCount());
             addMidpoint(m, s, targets[s.projectedEnd]);
@@ -160,17 +244,8 @@ RefineReport refine(TwoEndedMesh& m, const ProjectionTarget (&targets)[2], const
         m.triangles = std::move(triangles);
         m.projectedEnd = std::move(projectedEnd);
     }
-
-    // Faces the last pass made that are still off the surface, when the pass limit stopped it with work left.
-    if (!dirty.empty()) {
-        for (const std::uint32_t t : dirty) {
-            const std::uint8_t e = m.projectedEnd[t];
-            const auto& p = m.ends[e];
-            const glm::vec3 centroid = (p[m.triangles[3 * t]].position + p[m.triangles[3 * t + 1]].position +
-                                        p[m.triangles[3 * t + 2]].position) / 3.0f;
-            report.unresolved += !targets[e].bvh.anyWithin(centroid, limits.tolerance[e]);
-        }
-    }
+    report.tornEdges = torn.size();
+    report.detachedTriangles = tear(m, targets, torn);
     return report;
 }
 

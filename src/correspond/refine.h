@@ -5,7 +5,7 @@
 // flat triangle between them. Where a big triangle spans finer detail of the other surface, or a concavity, or
 // where closest-point projection jumps (two corners on either side of a ridge of the other mesh's medial axis land
 // far apart), the chord leaves the surface. Splitting such edges, and placing each new vertex on the surface
-// again, shrinks the chords until they follow it.
+// again, shrinks the chords until they follow it; jumps, which no splitting mends, are torn (below).
 #pragma once
 
 #include <cstddef>
@@ -15,24 +15,39 @@
 namespace vkmorph {
 
 struct RefineLimits {
-    float tolerance[2] = {0.0f, 0.0f}; // per end: how far an edge midpoint or triangle centroid may be from the surface
+    float tolerance[2] = {0.0f, 0.0f}; // per end: how far a sample of a triangle may be from the surface
+    float spacing[2] = {0.0f, 0.0f};   // per end: the largest distance between a triangle's samples
+    float maxStretch = 4.0f;           // an off-surface edge this many times longer at its projected end is torn
     int maxPasses = 10;                // each pass splits every flagged edge once, so edges shrink by up to 2^passes
     std::size_t maxVertices = 0;       // no pass starts that would go beyond this many vertices
 };
 
 struct RefineReport {
-    int passes = 0;             // passes that split something
-    std::size_t splits = 0;     // edges split, i.e. vertices added
-    std::size_t unresolved = 0; // edges or faces still off the surface when a limit stopped the refinement
+    int passes = 0;                    // passes that split something
+    std::size_t splits = 0;            // edges split, i.e. vertices added by splitting
+    std::size_t limited = 0;           // edges still off the surface when a limit stopped the splitting (torn too)
+    std::size_t tornEdges = 0;         // edges torn
+    std::size_t detachedTriangles = 0; // triangles detached from a neighbour at their projected end
 };
 
-// Splits, pass by pass, every edge whose midpoint at the triangle's projected end is farther than the tolerance
-// from that end's surface, and the longest edge of every triangle whose centroid is; triangles are re-split by
-// the usual 1-, 2- and 3-edge patterns, so the mesh stays conforming (no T-junctions) and keeps its orientation.
-// A new vertex is the edge midpoint at the exact end (on the same flat triangle, so exact again) and, at the
-// projected end, the projection of that midpoint, unless that lands far from where the edge's two projected ends
-// are (a jump across the medial axis), where it is the projection of the projected chord's midpoint, which walks
-// along the surface instead. Only triangles made by the last pass are examined again.
+// Splits, pass by pass, every edge that has a point (sampled every `spacing` along it) farther than the tolerance
+// from its projected end's surface, and the longest edge of every triangle with such an interior point (on a
+// barycentric grid of the same spacing). When no sample is off, no point of the triangle is farther than
+// tolerance + spacing / sqrt(3), the distance to a surface being 1-Lipschitz: that is the bound on fidelity.
+// Triangles are re-split by the usual 1-, 2- and 3-edge patterns, so the mesh stays conforming (no T-junctions)
+// and keeps its orientation. A new vertex is the edge midpoint at the exact end (on the same flat triangle, so
+// exact again) and, at the projected end, the projection of that midpoint, unless that lands far from where the
+// edge's two projected ends are (a jump across the medial axis), where it is the projection of the projected
+// chord's midpoint, which walks along the surface instead. Only triangles made by the last pass are examined again.
+//
+// Some edges cannot be mended by splitting: where the projection jumps across the other surface's medial axis
+// (the two sides of a thin part, the two flanks of a ridge), every split leaves one half still spanning the jump,
+// whose chord cuts through the inside or across empty space. Such an edge shows itself by its stretch: split
+// again and again, its length at the exact end halves while at the projected end it stays. So an off-surface
+// edge stretched more than maxStretch times, and whatever is left off the surface when a limit stops the
+// splitting, is torn instead: each triangle beside it is detached from the other at the projected end (see
+// tear() in refine.cpp) and laid flat on the surface. At the exact end the two sides still meet, so nothing
+// shows there; in between, a crack opens along the tear (the other mesh's triangles are there to cover it).
 RefineReport refine(TwoEndedMesh& mesh, const ProjectionTarget (&targets)[2], const RefineLimits& limits);
 
 } // namespace vkmorph

@@ -1,0 +1,180 @@
+// What buildCorrespondence gives for each method, and that every pair of the real meshes can be morphed.
+#include <catch2/catch.hpp>
+
+#include <algorithm>
+#include <map>
+
+#include <glm/common.hpp>
+
+#include "core/error.h"
+#include "correspond/fidelity.h"
+#include "correspond_checks.h"
+
+using correspondtest::checkMorphable;
+using correspondtest::cube;
+using correspondtest::loadModel;
+using vkmorph::CorrespondenceMethod;
+using vkmorph::Mesh;
+
+namespace {
+
+// The Input error that f throws.
+template <class F>
+std::string inputErrorOf(F&& f) {
+    try {
+        f();
+    } catch (const vkmorph::Error& e) {
+        CHECK(e.kind() == vkmorph::ErrorKind::Input);
+        return e.what();
+    }
+    FAIL("expected an Input error");
+    return {};
+}
+
+} // namespace
+
+TEST_CASE("auto on meshes of the same topology is vertex by vertex, the meshes as given", "[correspond]") {
+    const Mesh a = correspondtest::grid(4, 0, 1, 0, 1);
+    Mesh b = a;
+    for (auto& p : b.positions) p.y += p.x * p.z; // the same grid, bent
+    b.normals = vkmorph::computeNormals(b.positions, b.triangles);
+    const auto m = vkmorph::buildCorrespondence(a, b, CorrespondenceMethod::Auto);
+    checkMorphable(m);
+    CHECK(m.method == "same topology, vertex by vertex");
+    CHECK(m.start.positions == a.positions);
+    CHECK(m.start.normals == a.normals);
+    CHECK(m.end.positions == b.positions);
+    CHECK(m.end.normals == b.normals);
+    CHECK(m.start.triangles == a.triangles);
+    CHECK(m.start.edges == a.edges);
+}
+
+TEST_CASE("auto on the same vertices with other triangles is not vertex by vertex", "[correspond]") {
+    const Mesh a = correspondtest::grid(4, 0, 1, 0, 1);
+    Mesh b = a;
+    for (std::size_t t = 0; t < b.triangles.size(); t += 3) std::swap(b.triangles[t + 1], b.triangles[t + 2]);
+    const auto m = vkmorph::buildCorrespondence(a, b, CorrespondenceMethod::Auto);
+    checkMorphable(m);
+    CHECK_THAT(m.method, Catch::StartsWith("two-way"));
+}
+
+TEST_CASE("index mode repeats a shorter end cyclically and truncates a longer one", "[correspond]") {
+    const Mesh small = cube();                               // 8 vertices
+    const Mesh large = correspondtest::grid(3, 0, 1, 0, 1); // 16 vertices
+    SECTION("shorter end: repeated") {
+        const auto m = vkmorph::buildCorrespondence(large, small, CorrespondenceMethod::Index);
+        checkMorphable(m);
+        REQUIRE(m.end.vertexCount() == 16);
+        for (std::size_t i = 0; i < 16; ++i) {
+            CHECK(m.end.positions[i] == small.positions[i % 8]);
+            CHECK(m.end.normals[i] == small.normals[i % 8]);
+        }
+        CHECK(m.start.positions == large.positions);
+        CHECK(m.start.triangles == large.triangles); // A's triangles
+    }
+    SECTION("longer end: truncated") {
+        const auto m = vkmorph::buildCorrespondence(small, large, CorrespondenceMethod::Index);
+        checkMorphable(m);
+        REQUIRE(m.end.vertexCount() == 8);
+        for (std::size_t i = 0; i < 8; ++i) CHECK(m.end.positions[i] == large.positions[i]);
+        CHECK(m.end.triangles == small.triangles);
+    }
+}
+
+TEST_CASE("meshes without vertices or faces give a clear Input error", "[correspond]") {
+    Mesh points; // a point cloud: vertices, no faces
+    points.source = "points.obj";
+    points.positions = {{0, 0, 0}, {1, 0, 0}, {0, 1, 0}};
+    points.normals.assign(3, glm::vec3(0, 0, 1));
+    const Mesh c = cube();
+    for (const auto method : {CorrespondenceMethod::Auto, CorrespondenceMethod::Project, CorrespondenceMethod::TwoWay}) {
+        CHECK_THAT(inputErrorOf([&] { vkmorph::buildCorrespondence(points, c, method); }),
+                   Catch::Contains("points.obj") && Catch::Contains("no faces"));
+        CHECK_THAT(inputErrorOf([&] { vkmorph::buildCorrespondence(c, points, method); }), Catch::Contains("points.obj"));
+    }
+    // The naive mode needs no faces.
+    checkMorphable(vkmorph::buildCorrespondence(points, c, CorrespondenceMethod::Index));
+    Mesh empty;
+    empty.source = "empty.obj";
+    CHECK_THAT(inputErrorOf([&] { vkmorph::buildCorrespondence(empty, c, CorrespondenceMethod::Index); }),
+               Catch::Contains("empty.obj") && Catch::Contains("no vertices"));
+}
+
+TEST_CASE("two-way projection between two cubes of different tessellation", "[correspond]") {
+    const Mesh a = cube(glm::vec3(-0.5f)), b = [] {
+        Mesh m = correspondtest::grid(8, -0.5f, 0.5f, -0.5f, 0.5f, 0.0f); // a square through the middle
+        return m;
+    }();
+    const auto m = vkmorph::buildCorrespondence(a, b, CorrespondenceMethod::Auto);
+    checkMorphable(m);
+    CHECK_THAT(m.method, Catch::StartsWith("two-way closest-point projection"));
+    // Both meshes' triangles are in the shared list, each at least once.
+    CHECK(m.start.triangleCount() >= a.triangleCount() + b.triangleCount());
+    const vkmorph::Fidelity f = vkmorph::measureFidelity(m, a, b);
+    CHECK(f.start < 0.005);
+    CHECK(f.end < 0.005);
+}
+
+TEST_CASE("two-way projection carries each end's texture coordinates", "[correspond]") {
+    Mesh spot = loadModel("spot"), c = cube(glm::vec3(-0.5f));
+    vkmorph::align(spot, c);
+    REQUIRE(!spot.texcoords.empty());
+    const auto m = vkmorph::buildCorrespondence(spot, c);
+    checkMorphable(m);
+    CHECK(m.start.texcoords.size() == m.start.vertexCount());
+    CHECK(m.end.texcoords.empty()); // the cube has none
+    // Interpolated on spot's triangles, so within the range of spot's own.
+    glm::vec2 lo(1e30f), hi(-1e30f);
+    for (const auto& uv : spot.texcoords) lo = glm::min(lo, uv), hi = glm::max(hi, uv);
+    std::size_t outside = 0;
+    for (const auto& uv : m.start.texcoords)
+        outside += !glm::all(glm::greaterThanEqual(uv, lo - 1e-5f)) || !glm::all(glm::lessThanEqual(uv, hi + 1e-5f));
+    CHECK(outside == 0);
+}
+
+TEST_CASE("where the projection jumps between two pieces, the edges are torn and both ends stay faithful",
+          "[correspond]") {
+    // A strip over two strips with a gap between them: the start's points over the gap go to one strip or the
+    // other, so some of its edges would bridge the gap at t=1.
+    const Mesh a = correspondtest::grid(20, -1, 1, -0.2f, 0.2f, 0.05f);
+    const Mesh b = correspondtest::combined(correspondtest::grid(10, -1, -0.15f, -0.2f, 0.2f),
+                                            correspondtest::grid(10, 0.15f, 1, -0.2f, 0.2f));
+    const auto m = vkmorph::buildCorrespondence(a, b, CorrespondenceMethod::TwoWay);
+    checkMorphable(m);
+    CHECK_THAT(m.method, Catch::Contains("edges torn"));
+    const vkmorph::Fidelity f = vkmorph::measureFidelity(m, a, b);
+    CHECK(f.start < 0.005);
+    CHECK(f.end < 0.005);
+}
+
+TEST_CASE("one-sided projection is exact at t=0 but misses what of the end nobody projects to", "[correspond]") {
+    Mesh spot = loadModel("spot"), bunny = loadModel("stanford-bunny");
+    vkmorph::align(spot, bunny);
+    const auto m = vkmorph::buildCorrespondence(spot, bunny, CorrespondenceMethod::Project);
+    checkMorphable(m);
+    const vkmorph::Fidelity f = vkmorph::measureFidelity(m, spot, bunny);
+    CHECK(f.start < 1e-4);
+    CHECK(f.end > 0.05); // the bunny's ears: 21 % of the diagonal when this was written
+}
+
+TEST_CASE("every pair of the real meshes builds a morphable topology", "[correspond]") {
+    std::map<std::string, Mesh> meshes;
+    for (const auto& name : correspondtest::realMeshes) meshes[name] = loadModel(name);
+    for (const auto& an : correspondtest::realMeshes)
+        for (const auto& bn : correspondtest::realMeshes) {
+            INFO(an << " -> " << bn);
+            Mesh a = meshes[an], b = meshes[bn];
+            vkmorph::align(a, b);
+            vkmorph::MorphTopology m;
+            REQUIRE_NOTHROW(m = vkmorph::buildCorrespondence(a, b));
+            checkMorphable(m);
+            if (an == bn) {
+                CHECK(m.method == "same topology, vertex by vertex");
+                continue;
+            }
+            // The shared mesh has no loose vertices (the bunny's 1,113 are left out).
+            std::vector<bool> used(m.start.vertexCount(), false);
+            for (const auto v : m.start.triangles) used[v] = true;
+            CHECK(std::count(used.begin(), used.end(), false) == 0);
+        }
+}
