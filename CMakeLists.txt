@@ -40,6 +40,7 @@ endif()
 # --- Shaders: GLSL -> SPIR-V at build time, embedded as uint32_t arrays (glslangValidator --vn) ---------------
 set(SHADER_SOURCES
   shaders/morph.comp
+  shaders/normals.comp
   shaders/surface.vert
   shaders/surface.frag
   shaders/overlay.vert
@@ -93,4 +94,8 @@ target_compile_definitions(vkmorph_cli PRIVATE VKMORPH_VERSION_STRING="${PROJECT
 if(VKMORPH_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)
+endif()
+
+if(VKMORPH_FUZZ)
+  add_subdirectory(tools/fuzz)
 endif()

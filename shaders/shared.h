@@ -19,10 +19,31 @@ using mat4 = glm::mat4;
 // The morphed vertex buffer the raster pass draws from: position xyz then unit normal xyz, tightly packed floats.
 #define MORPHED_VERTEX_FLOATS 6
 
-// Morph pass push constants.
-struct MorphParams {
-    float t;          // 0 = start mesh, 1 = end mesh
+// Invocations per workgroup of the normal pass (recomputing vertex normals from the morphed positions).
+#define NORMALS_WORKGROUP_SIZE 64
+
+struct NormalsParams {
     uint vertexCount;
+};
+
+// At most this many shapes (keyframes or blend-shape targets, the base included) in one morph pass.
+#define MORPH_MAX_SHAPES 8
+
+#define MORPH_FLAG_PHASE 1u     // per-vertex timing: each vertex has its own start along the morph
+#define MORPH_FLAG_COLORS 2u    // every shape has vertex colours: interpolate them too
+#define MORPH_FLAG_TEXCOORDS 4u // every shape has texture coordinates: interpolate them too
+
+// Morph pass push constants. Vertex v gets p = sum_k w_k * shape_k with w = from * (1 - s) + to * s, where
+// s = progress, or with MORPH_FLAG_PHASE s = clamp((progress * (1 + softness) - phase_v) / softness, 0, 1).
+// Weights are exact at s = 0 and s = 1, and shapes of weight 0 are skipped, so the ends are the shapes themselves.
+struct MorphParams {
+    vec4 from[MORPH_MAX_SHAPES / 4]; // shape weights at progress 0, four per vec4
+    vec4 to[MORPH_MAX_SHAPES / 4];   // shape weights at progress 1
+    float progress;
+    float softness;
+    uint vertexCount;
+    uint shapeCount;
+    uint flags;
 };
 
 // Surface pass push constants (std430, 128 bytes: the most every device offers).

@@ -13,5 +13,6 @@ using Action = std::function<int()>;
 void addRenderCommand(CLI::App& app, Action& run);
 void addInfoCommand(CLI::App& app, Action& run);
 void addDevicesCommand(CLI::App& app, Action& run);
+void addExportCommand(CLI::App& app, Action& run);
 
 } // namespace vkmorph::cli

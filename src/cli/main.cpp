@@ -19,6 +19,7 @@ int main(int argc, char** argv) {
     vkmorph::cli::addRenderCommand(app, run);
     vkmorph::cli::addInfoCommand(app, run);
     vkmorph::cli::addDevicesCommand(app, run);
+    vkmorph::cli::addExportCommand(app, run);
 
     // CLI11 would only say "A subcommand is required" for a misspelt one.
     auto known = [&](const char* name) {
@@ -27,7 +28,7 @@ int main(int argc, char** argv) {
         return false;
     };
     if (argc > 1 && argv[1][0] != '-' && !known(argv[1])) {
-        std::fprintf(stderr, "vkmorph: error: unknown command '%s'; commands: render, info, devices "
+        std::fprintf(stderr, "vkmorph: error: unknown command '%s'; commands: render, info, devices, export "
                              "(vkmorph --help)\n", argv[1]);
         return 2;
     }

@@ -1,3 +1,4 @@
+#include <algorithm>
 #include <cstdio>
 #include <memory>
 #include <string>
@@ -12,8 +13,8 @@
 #include "io/frame_sink.h"
 #include "io/frame_t.h"
 #include "io/progress.h"
-#include "mesh/demo_shapes.h"
-#include "mesh/obj_loader.h"
+#include "cli/morph_setup.h"
+#include "morph/timeline.h"
 #include "render/morph_renderer.h"
 
 namespace vkmorph::cli {
@@ -21,29 +22,29 @@ namespace {
 
 constexpr std::uint32_t kMaxFrames = 1000000;
 
+// Where --t puts a single frame: t runs over the whole sequence, segment after segment.
+FramePosition singleFrame(double t, std::uint32_t segments) {
+    double u = t * segments;
+    std::uint32_t segment = std::min(std::uint32_t(u), segments - 1);
+    return {.segment = segment, .t = float(u - segment), .sequenceFraction = float(t)};
+}
+
 int render(const RenderJob& job) {
-    if (job.meshes.size() == 1)
-        throw Error(ErrorKind::Usage, "render takes two meshes (START.obj END.obj), or none for the built-in demo");
     if (job.frames == 0 || job.frames > kMaxFrames)
         throw Error(ErrorKind::Usage, "--frames " + std::to_string(job.frames) + ": must be 1.." +
                                           std::to_string(kMaxFrames));
     if (job.t && !(*job.t >= 0.0 && *job.t <= 1.0))
         throw Error(ErrorKind::Usage, "--t " + std::to_string(*job.t) + ": must be between 0 and 1");
     RenderSettings settings = toRenderSettings(job);
-    std::uint32_t frameCount = job.t ? 1 : job.frames;
 
     // Everything that can be wrong with the input is found before anything is written.
-    Mesh start, end;
-    if (job.meshes.empty()) {
-        start = demoSphere();
-        end = demoCube();
-    } else {
-        std::vector<std::string> warnings;
-        start = loadObj(job.meshes[0], &warnings);
-        end = loadObj(job.meshes[1], &warnings);
-        if (!job.quiet)
-            for (const std::string& w : warnings) std::fprintf(stderr, "vkmorph: warning: %s\n", w.c_str());
-    }
+    std::vector<std::string> warnings;
+    PreparedMorph morph = prepareMorph(job, &warnings);
+    if (!job.quiet)
+        for (const std::string& w : warnings) std::fprintf(stderr, "vkmorph: warning: %s\n", w.c_str());
+    auto segments = std::uint32_t(morph.segments.size());
+    std::uint32_t frameCount = job.t ? 1 : job.frames;
+    Timeline timeline(frameCount, segments, job.t ? 0 : job.hold, morph.easing);
     std::unique_ptr<FrameSink> sink = makeFrameSink({
         .out = job.out,
         .format = job.format,
@@ -56,13 +57,13 @@ int render(const RenderJob& job) {
     });
 
     gpu::Context context({.validation = job.validate, .device = job.device});
-    MorphRenderer renderer(context, start, end, settings);
+    MorphRenderer renderer(context, std::move(morph.segments), settings);
 
     ProgressReporter progress(frameCount, {.quiet = job.quiet});
     RgbaImage frame;
     for (std::uint32_t i = 0; i < frameCount; ++i) {
-        float fraction = frameT(i, frameCount);
-        renderer.renderFrame(job.t ? float(*job.t) : fraction, frame, fraction);
+        FramePosition at = job.t ? singleFrame(*job.t, segments) : timeline.at(i);
+        renderer.renderFrame(at.segment, at.t, frame, at.sequenceFraction);
         sink->write(i, frame);
         progress.update(i + 1);
     }
@@ -72,11 +73,15 @@ int render(const RenderJob& job) {
     }
     sink->finish();
     progress.finish();
-    if (!job.quiet)
+    if (!job.quiet) {
+        std::string names;
+        for (const Mesh& m : morph.keyframes) names += (names.empty() ? "" : " -> ") + m.source;
+        if (job.loop) names += " -> " + morph.keyframes[0].source;
         // stdout may be carrying the frames themselves.
-        std::fprintf(job.out == "-" ? stderr : stdout, "vkmorph: rendered %s -> %s on %s: %u frames of %ux%u: %s\n",
-                     start.source.c_str(), end.source.c_str(), context.info().name.c_str(), frameCount,
-                     settings.width, settings.height, sink->describe().c_str());
+        std::fprintf(job.out == "-" ? stderr : stdout, "vkmorph: rendered %s on %s: %u frames of %ux%u: %s\n",
+                     names.c_str(), context.info().name.c_str(), frameCount, settings.width, settings.height,
+                     sink->describe().c_str());
+    }
     return 0;
 }
 

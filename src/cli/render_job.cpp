@@ -1,5 +1,6 @@
 #include "cli/render_job.h"
 
+#include <algorithm>
 #include <cmath>
 #include <fstream>
 #include <functional>
@@ -116,9 +117,29 @@ Field flag(std::string key, std::string names, bool RenderJob::*member, std::str
 std::vector<Field> makeFields() {
     std::vector<Field> f;
     f.push_back(field<std::vector<std::string>>("meshes", &RenderJob::meshes, [](CLI::App& app, auto& value) {
-        return app.add_option("meshes", value, "START.obj END.obj (none: the built-in demo morph)")->expected(0, 2);
+        return app.add_option("meshes", value, "Keyframes A.obj B.obj [C.obj ...] (none: the built-in demo morph)")
+            ->expected(0, 64);
     }));
-    f.push_back(option("frames", "--frames,-n", &RenderJob::frames, "Number of frames; frame i is at t = i/(N-1)"));
+    f.push_back(option("frames", "--frames,-n", &RenderJob::frames,
+                       "Frames in total; with two meshes and no hold, frame i is at t = i/(N-1)"));
+    f.push_back(flag("loop", "--loop", &RenderJob::loop, "Morph back from the last keyframe to the first"));
+    f.push_back(option("hold", "--hold", &RenderJob::hold, "Frames each keyframe is held (at least 1)"));
+    f.push_back(option("easing", "--easing", &RenderJob::easing,
+                       "linear, smoothstep, quad-in-out, cubic-in-out or sine-in-out, within each segment"));
+    f.push_back(option("align", "--align", &RenderJob::align,
+                       "none, center, or bounds (centre all, scale each to the first mesh's bounding box)"));
+    f.push_back(option("correspondence", "--correspondence", &RenderJob::correspondence,
+                       "auto (vertex by vertex for the same topology, else two-way), two-way, project, or index "
+                       "(the original program's pad/truncate)"));
+    f.push_back(option("normals", "--normals", &RenderJob::normals,
+                       "auto, recompute (from the morphed geometry, on the GPU, each frame) or lerp; auto recomputes "
+                       "unless a mesh brings its own normals"));
+    f.push_back(option("sweep", "--sweep", &RenderJob::sweep,
+                       "none, x, y, z, -x, -y or -z: the morph travels across the model along that axis"));
+    f.push_back(option("sweep-softness", "--sweep-softness", &RenderJob::sweepSoftness,
+                       "Width of the sweep's front, as a fraction of the whole morph"));
+    f.push_back(option("weight-map", "--weight-map", &RenderJob::weightMap,
+                       "Text file of one value in 0..1 per vertex: when each vertex morphs (0 first, 1 last)"));
     f.push_back(field<std::optional<double>>("t", &RenderJob::t, [](CLI::App& app, std::optional<double>& value) {
         return app.add_option_function<double>("--t", [&value](const double& t) { value = t; },
                                                "Render the single frame at this t (0..1) instead of a sequence");
@@ -206,10 +227,12 @@ std::string position(const std::string& text, std::size_t byte) {
     return std::to_string(line) + ":" + std::to_string(column);
 }
 
-Transform& modelTransform(RenderSettings& s, const std::string& option, std::uint32_t index) {
-    if (index >= s.models.size())
-        throw Error(ErrorKind::Usage, "--" + option + ": mesh index " + std::to_string(index) +
-                                          " does not exist (0 = start, 1 = end)");
+Transform& modelTransform(RenderSettings& s, const RenderJob& job, const std::string& option, std::uint32_t index) {
+    std::size_t meshes = std::max<std::size_t>(job.meshes.size(), 2); // the demo has two
+    if (index >= meshes)
+        throw Error(ErrorKind::Usage, "--" + option + ": mesh index " + std::to_string(index) + " does not exist (0 .. " +
+                                          std::to_string(meshes - 1) + ", 0 = the first mesh)");
+    if (s.models.size() < meshes) s.models.resize(meshes);
     return s.models[index];
 }
 
@@ -292,15 +315,15 @@ RenderSettings toRenderSettings(const RenderJob& job) {
     glm::vec3 value;
     for (const std::string& text : job.modelTranslate) {
         parseIndexedVec3("model-translate", text, index, value);
-        modelTransform(s, "model-translate", index).translate = value;
+        modelTransform(s, job, "model-translate", index).translate = value;
     }
     for (const std::string& text : job.modelRotate) {
         parseIndexedVec3("model-rotate", text, index, value);
-        modelTransform(s, "model-rotate", index).rotateDegrees = value;
+        modelTransform(s, job, "model-rotate", index).rotateDegrees = value;
     }
     for (const std::string& text : job.modelScale) {
         parseIndexedVec3("model-scale", text, index, value);
-        modelTransform(s, "model-scale", index).scale = value;
+        modelTransform(s, job, "model-scale", index).scale = value;
     }
 
     s.camera.projection = Projection(parseChoice("projection", job.projection, {"ortho", "perspective"}));

@@ -19,8 +19,17 @@ namespace CLI { class App; }
 namespace vkmorph::cli {
 
 struct RenderJob {
-    std::vector<std::string> meshes;     // START END, or none for the built-in demo
-    std::uint32_t frames = 30;
+    std::vector<std::string> meshes;     // keyframes A B [C ...], or none for the built-in demo
+    std::uint32_t frames = 30;           // in total, keyframes and holds included
+    bool loop = false;                   // a last segment back to the first keyframe
+    std::uint32_t hold = 0;              // frames each keyframe is shown (at least one)
+    std::string easing = "linear";
+    std::string align = "bounds";
+    std::string correspondence = "auto";
+    std::string normals = "auto";
+    std::string sweep = "none";
+    float sweepSoftness = 0.3f;
+    std::string weightMap;
     std::optional<double> t;             // render one frame at this t instead of a sequence
     std::string size = "512x512";
     std::string out = "vkmorph-frames";

@@ -1,6 +1,7 @@
 #include "gpu/shaders.h"
 
 #include "shaders/morph.comp.spv.h"
+#include "shaders/normals.comp.spv.h"
 #include "shaders/overlay.frag.spv.h"
 #include "shaders/overlay.vert.spv.h"
 #include "shaders/surface.frag.spv.h"
@@ -9,6 +10,7 @@
 namespace vkmorph::gpu::shaders {
 
 std::span<const std::uint32_t> morphCompute() { return spv_morph_comp; }
+std::span<const std::uint32_t> normalsCompute() { return spv_normals_comp; }
 std::span<const std::uint32_t> surfaceVertex() { return spv_surface_vert; }
 std::span<const std::uint32_t> surfaceFragment() { return spv_surface_frag; }
 std::span<const std::uint32_t> overlayVertex() { return spv_overlay_vert; }

@@ -7,6 +7,7 @@
 namespace vkmorph::gpu::shaders {
 
 std::span<const std::uint32_t> morphCompute();
+std::span<const std::uint32_t> normalsCompute();
 std::span<const std::uint32_t> surfaceVertex();
 std::span<const std::uint32_t> surfaceFragment();
 std::span<const std::uint32_t> overlayVertex();

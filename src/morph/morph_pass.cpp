@@ -12,68 +12,186 @@ namespace vkmorph {
 namespace {
 
 constexpr VkBufferUsageFlags kInputUsage = VK_BUFFER_USAGE_STORAGE_BUFFER_BIT;
+constexpr VkBufferUsageFlags kOutputUsage =
+    VK_BUFFER_USAGE_STORAGE_BUFFER_BIT | VK_BUFFER_USAGE_VERTEX_BUFFER_BIT | VK_BUFFER_USAGE_TRANSFER_SRC_BIT;
 // The surface pass fetches the morphed vertices as vertex attributes, the overlay passes read them in the vertex
 // shader as a storage buffer.
 constexpr VkPipelineStageFlags2 kReaders =
     VK_PIPELINE_STAGE_2_VERTEX_ATTRIBUTE_INPUT_BIT | VK_PIPELINE_STAGE_2_VERTEX_SHADER_BIT;
 
-gpu::Buffer uploadVec3(gpu::Context& context, const std::vector<glm::vec3>& values) {
-    return gpu::uploadBuffer(context, values.data(), values.size() * sizeof(glm::vec3), kInputUsage);
-}
-
-void checkStorageLimit(const gpu::Context& context, VkDeviceSize bytes, std::size_t vertices) {
+void checkStorageLimit(const gpu::Context& context, VkDeviceSize bytes, std::size_t vertices, const char* what) {
     VkDeviceSize limit = context.limits().maxStorageBufferRange;
     if (bytes > limit)
-        throw Error(ErrorKind::Input,
-                    "the mesh has " + std::to_string(vertices) + " vertices: its morphed vertex buffer (" +
-                        std::to_string(bytes >> 20) + " MiB) exceeds maxStorageBufferRange (" +
-                        std::to_string(limit >> 20) + " MiB) of " + context.info().name);
+        throw Error(ErrorKind::Input, "the morph has " + std::to_string(vertices) + " vertices: its " + what + " (" +
+                                          std::to_string(bytes >> 20) + " MiB) exceeds maxStorageBufferRange (" +
+                                          std::to_string(limit >> 20) + " MiB) of " + context.info().name);
+}
+
+// All shapes' values of one attribute, shape after shape, as floats; `width` floats per vertex.
+template <class Get>
+gpu::Buffer uploadShapes(gpu::Context& context, const std::vector<const Mesh*>& shapes, std::size_t width, Get get,
+                         const char* what) {
+    std::vector<float> data;
+    std::size_t n = shapes[0]->vertexCount();
+    data.reserve(shapes.size() * n * width);
+    for (const Mesh* shape : shapes) {
+        const float* values = get(*shape);
+        data.insert(data.end(), values, values + n * width);
+    }
+    checkStorageLimit(context, data.size() * sizeof(float), n, what);
+    return gpu::uploadBuffer(context, data.data(), data.size() * sizeof(float), kInputUsage);
+}
+
+gpu::Buffer placeholder(gpu::Context& context) {
+    float zero[4] = {};
+    return gpu::uploadBuffer(context, zero, sizeof zero, kInputUsage);
+}
+
+bool allHave(const std::vector<const Mesh*>& shapes, bool (*has)(const Mesh&)) {
+    for (const Mesh* shape : shapes)
+        if (!has(*shape)) return false;
+    return true;
 }
 
 } // namespace
 
-MorphPass::MorphPass(gpu::Context& context, const Mesh& start, const Mesh& end) {
-    if (start.vertexCount() != end.vertexCount())
-        throw Error(ErrorKind::Input, start.source + " has " + std::to_string(start.vertexCount()) +
-                                          " vertices and " + end.source + " has " +
-                                          std::to_string(end.vertexCount()) +
-                                          ": morphing meshes of different vertex counts is not supported yet");
-    if (start.vertexCount() == 0) throw Error(ErrorKind::Input, start.source + ": the mesh has no vertices");
-
-    vertexCount_ = std::uint32_t(start.vertexCount());
-    VkDeviceSize outputBytes = VkDeviceSize(vertexCount_) * MORPHED_VERTEX_FLOATS * sizeof(float);
-    checkStorageLimit(context, outputBytes, vertexCount_);
-
-    startPositions_ = uploadVec3(context, start.positions);
-    startNormals_ = uploadVec3(context, start.normals);
-    endPositions_ = uploadVec3(context, end.positions);
-    endNormals_ = uploadVec3(context, end.normals);
-    morphed_ = gpu::Buffer(context, outputBytes,
-                           VK_BUFFER_USAGE_STORAGE_BUFFER_BIT | VK_BUFFER_USAGE_VERTEX_BUFFER_BIT |
-                               VK_BUFFER_USAGE_TRANSFER_SRC_BIT,
-                           gpu::MemoryUse::DeviceLocal);
-    descriptors_ = gpu::StorageBufferSet(
-        context, {&startPositions_, &startNormals_, &endPositions_, &endNormals_, &morphed_},
-        VK_SHADER_STAGE_COMPUTE_BIT);
-    pipeline_ = gpu::createComputePipeline(context, gpu::shaders::morphCompute(), descriptors_.layout(),
-                                           sizeof(shader::MorphParams));
+MorphWeights MorphWeights::between(std::size_t count, std::size_t a, std::size_t b, float t) {
+    MorphWeights w{std::vector<float>(count, 0.0f), std::vector<float>(count, 0.0f), t};
+    w.from[a] = 1.0f;
+    w.to[b] = 1.0f;
+    return w;
 }
 
-void MorphPass::record(VkCommandBuffer cmd, float t) const {
-    // Write-after-read: the previous frame's vertex fetch must be done before this frame overwrites the buffer.
-    gpu::bufferBarrier(cmd, morphed_.handle(), kReaders, 0, VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT,
-                       VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT);
+MorphWeights MorphWeights::blend(const std::vector<float>& targetWeights) {
+    std::vector<float> weights{1.0f};
+    for (float w : targetWeights) {
+        weights[0] -= w;
+        weights.push_back(w);
+    }
+    return {weights, weights, 0.0f};
+}
 
-    shader::MorphParams params{.t = t, .vertexCount = vertexCount_};
+VertexTriangles vertexTriangles(std::size_t vertexCount, const std::vector<std::uint32_t>& triangles) {
+    VertexTriangles adjacency;
+    adjacency.start.assign(vertexCount + 1, 0);
+    for (std::uint32_t v : triangles) ++adjacency.start[v + 1];
+    for (std::size_t v = 0; v < vertexCount; ++v) adjacency.start[v + 1] += adjacency.start[v];
+    adjacency.triangles.resize(triangles.size());
+    std::vector<std::uint32_t> next(adjacency.start.begin(), adjacency.start.end() - 1);
+    for (std::size_t i = 0; i < triangles.size(); ++i) adjacency.triangles[next[triangles[i]]++] = std::uint32_t(i / 3);
+    return adjacency;
+}
+
+MorphPass::MorphPass(gpu::Context& context, const Mesh& start, const Mesh& end, const MorphPassOptions& options)
+    : MorphPass(context, std::vector<const Mesh*>{&start, &end}, options) {}
+
+MorphPass::MorphPass(gpu::Context& context, const std::vector<const Mesh*>& shapes, const MorphPassOptions& options) {
+    if (shapes.size() < 2 || shapes.size() > MORPH_MAX_SHAPES)
+        throw Error(ErrorKind::Usage, "a morph pass takes 2 to " + std::to_string(MORPH_MAX_SHAPES) + " shapes, not " +
+                                          std::to_string(shapes.size()));
+    const Mesh& base = *shapes[0];
+    for (const Mesh* shape : shapes)
+        if (shape->vertexCount() != base.vertexCount())
+            throw Error(ErrorKind::Input, base.source + " has " + std::to_string(base.vertexCount()) +
+                                              " vertices and " + shape->source + " has " +
+                                              std::to_string(shape->vertexCount()) +
+                                              ": shapes blended vertex by vertex need the same vertex count");
+    if (base.vertexCount() == 0) throw Error(ErrorKind::Input, base.source + ": the mesh has no vertices");
+    if (!options.phase.empty() && options.phase.size() != base.vertexCount())
+        throw Error(ErrorKind::Input, "per-vertex timing has " + std::to_string(options.phase.size()) +
+                                          " values for a morph of " + std::to_string(base.vertexCount()) + " vertices");
+    if (!(options.softness > 0.0f)) throw Error(ErrorKind::Usage, "the softness of per-vertex timing must be > 0");
+
+    vertexCount_ = std::uint32_t(base.vertexCount());
+    shapeCount_ = std::uint32_t(shapes.size());
+    hasColors_ = allHave(shapes, [](const Mesh& m) { return !m.colors.empty(); });
+    hasTexcoords_ = allHave(shapes, [](const Mesh& m) { return !m.texcoords.empty(); });
+    hasPhase_ = !options.phase.empty();
+    softness_ = options.softness;
+
+    VkDeviceSize outputBytes = VkDeviceSize(vertexCount_) * MORPHED_VERTEX_FLOATS * sizeof(float);
+    checkStorageLimit(context, outputBytes, vertexCount_, "morphed vertex buffer");
+    positions_ = uploadShapes(context, shapes, 3, [](const Mesh& m) { return &m.positions[0].x; }, "positions");
+    normals_ = uploadShapes(context, shapes, 3, [](const Mesh& m) { return &m.normals[0].x; }, "normals");
+    colors_ = hasColors_ ? uploadShapes(context, shapes, 3, [](const Mesh& m) { return &m.colors[0].x; }, "colours")
+                         : placeholder(context);
+    texcoords_ = hasTexcoords_ ? uploadShapes(context, shapes, 2, [](const Mesh& m) { return &m.texcoords[0].x; },
+                                              "texture coordinates")
+                               : placeholder(context);
+    phase_ = hasPhase_ ? gpu::uploadBuffer(context, options.phase.data(), options.phase.size() * sizeof(float),
+                                           kInputUsage)
+                       : placeholder(context);
+
+    morphed_ = gpu::Buffer(context, outputBytes, kOutputUsage, gpu::MemoryUse::DeviceLocal);
+    morphedColors_ = gpu::Buffer(context, hasColors_ ? VkDeviceSize(vertexCount_) * 12 : 16, kOutputUsage,
+                                 gpu::MemoryUse::DeviceLocal);
+    morphedTexcoords_ = gpu::Buffer(context, hasTexcoords_ ? VkDeviceSize(vertexCount_) * 8 : 16, kOutputUsage,
+                                    gpu::MemoryUse::DeviceLocal);
+    descriptors_ = gpu::StorageBufferSet(context,
+                                         {&positions_, &normals_, &colors_, &texcoords_, &phase_, &morphed_,
+                                          &morphedColors_, &morphedTexcoords_},
+                                         VK_SHADER_STAGE_COMPUTE_BIT);
+    pipeline_ = gpu::createComputePipeline(context, gpu::shaders::morphCompute(), descriptors_.layout(),
+                                           sizeof(shader::MorphParams));
+
+    if (options.recomputeNormals && !base.triangles.empty()) {
+        VertexTriangles adjacency = vertexTriangles(base.vertexCount(), base.triangles);
+        triangleCount_ = std::uint32_t(base.triangleCount());
+        triangles_ = gpu::uploadBuffer(context, base.triangles.data(), base.triangles.size() * 4, kInputUsage);
+        adjacencyStart_ = gpu::uploadBuffer(context, adjacency.start.data(), adjacency.start.size() * 4, kInputUsage);
+        adjacency_ = gpu::uploadBuffer(context, adjacency.triangles.data(), adjacency.triangles.size() * 4, kInputUsage);
+        normalDescriptors_ = gpu::StorageBufferSet(context, {&morphed_, &triangles_, &adjacencyStart_, &adjacency_},
+                                                   VK_SHADER_STAGE_COMPUTE_BIT);
+        normalPipeline_ = gpu::createComputePipeline(context, gpu::shaders::normalsCompute(),
+                                                     normalDescriptors_.layout(), sizeof(shader::NormalsParams));
+    }
+}
+
+void MorphPass::record(VkCommandBuffer cmd, const MorphWeights& weights) const {
+    if (weights.from.size() != shapeCount_ || weights.to.size() != shapeCount_)
+        throw Error(ErrorKind::Usage, "morph weights: " + std::to_string(shapeCount_) + " shapes need as many weights");
+    // Write-after-read: the previous frame's draws must be done before this frame overwrites the buffers.
+    for (const gpu::Buffer* out : {&morphed_, &morphedColors_})
+        gpu::bufferBarrier(cmd, out->handle(), kReaders, 0, VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT,
+                           VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT);
+
+    shader::MorphParams params{
+        .progress = weights.progress,
+        .softness = softness_,
+        .vertexCount = vertexCount_,
+        .shapeCount = shapeCount_,
+        .flags = (hasPhase_ ? MORPH_FLAG_PHASE : 0u) | (hasColors_ ? MORPH_FLAG_COLORS : 0u) |
+                 (hasTexcoords_ ? MORPH_FLAG_TEXCOORDS : 0u),
+    };
+    for (std::uint32_t k = 0; k < shapeCount_; ++k) {
+        params.from[k / 4][k % 4] = weights.from[k];
+        params.to[k / 4][k % 4] = weights.to[k];
+    }
     VkDescriptorSet set = descriptors_.set();
     vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, pipeline_.handle());
     vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, pipeline_.layout(), 0, 1, &set, 0, nullptr);
     vkCmdPushConstants(cmd, pipeline_.layout(), VK_SHADER_STAGE_COMPUTE_BIT, 0, sizeof(params), &params);
     vkCmdDispatch(cmd, (vertexCount_ + MORPH_WORKGROUP_SIZE - 1) / MORPH_WORKGROUP_SIZE, 1, 1);
 
-    gpu::bufferBarrier(cmd, morphed_.handle(), VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT,
-                       VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT, kReaders,
-                       VK_ACCESS_2_VERTEX_ATTRIBUTE_READ_BIT | VK_ACCESS_2_SHADER_STORAGE_READ_BIT);
+    if (triangleCount_ > 0) {
+        // The normal pass reads positions that other invocations of the morph pass wrote.
+        gpu::bufferBarrier(cmd, morphed_.handle(), VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT,
+                           VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT, VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT,
+                           VK_ACCESS_2_SHADER_STORAGE_READ_BIT | VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT);
+        shader::NormalsParams normalParams{.vertexCount = vertexCount_};
+        VkDescriptorSet normalSet = normalDescriptors_.set();
+        vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, normalPipeline_.handle());
+        vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, normalPipeline_.layout(), 0, 1, &normalSet, 0,
+                                nullptr);
+        vkCmdPushConstants(cmd, normalPipeline_.layout(), VK_SHADER_STAGE_COMPUTE_BIT, 0, sizeof(normalParams),
+                           &normalParams);
+        vkCmdDispatch(cmd, (vertexCount_ + NORMALS_WORKGROUP_SIZE - 1) / NORMALS_WORKGROUP_SIZE, 1, 1);
+    }
+
+    for (const gpu::Buffer* out : {&morphed_, &morphedColors_})
+        gpu::bufferBarrier(cmd, out->handle(), VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT,
+                           VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT, kReaders,
+                           VK_ACCESS_2_VERTEX_ATTRIBUTE_READ_BIT | VK_ACCESS_2_SHADER_STORAGE_READ_BIT);
 }
 
 } // namespace vkmorph

@@ -1,7 +1,12 @@
-// The compute pass that interpolates the start and end meshes into the vertex buffer the raster pass draws.
+// The compute pass that blends the shapes of a morph into the vertex buffer the raster passes draw: the start and
+// end of a morph, the keyframes of a segment, or a base mesh and its blend-shape targets (the glTF model,
+// p = base + sum_k w_k (target_k - base)). Optionally a second pass recomputes smooth normals from the blended
+// positions.
 #pragma once
 
 #include <cstdint>
+#include <optional>
+#include <vector>
 
 #include <vulkan/vulkan.h>
 
@@ -14,25 +19,71 @@ namespace vkmorph {
 
 namespace gpu { class Context; }
 
+struct MorphPassOptions {
+    // Per-vertex timing (see MorphParams in shaders/shared.h): phase[v] in [0, 1] is where vertex v starts along
+    // the morph, `softness` (> 0) how long it takes. Empty: every vertex follows the morph at once.
+    std::vector<float> phase;
+    float softness = 0.25f;
+    // Recompute smooth, area-weighted normals from the blended positions (right for meshes whose normals are
+    // themselves computed from the triangles); otherwise the shapes' normals are blended and normalised.
+    bool recomputeNormals = false;
+};
+
+// Shape weights at progress 0 and 1 (one per shape); `progress` runs from one to the other.
+struct MorphWeights {
+    std::vector<float> from;
+    std::vector<float> to;
+    float progress = 0.0f;
+
+    // The linear morph from shape `a` to shape `b` of `count`, at t.
+    static MorphWeights between(std::size_t count, std::size_t a, std::size_t b, float t);
+    // Fixed blend-shape weights: shape 0 is the base, w[k - 1] the weight of target k; the base gets 1 - sum(w).
+    static MorphWeights blend(const std::vector<float>& targetWeights);
+};
+
 class MorphPass {
 public:
-    // Uploads both meshes' positions and normals once. They must have the same vertex count (Input error if not).
-    MorphPass(gpu::Context& context, const Mesh& start, const Mesh& end);
+    // Uploads the shapes once: 2 to MORPH_MAX_SHAPES meshes with the same vertex count (an Input Error if not);
+    // shape 0's triangles are the topology. Colours and texture coordinates are blended when every shape has them.
+    MorphPass(gpu::Context& context, const std::vector<const Mesh*>& shapes, const MorphPassOptions& options = {});
+    // The linear morph from start (t = 0) to end (t = 1).
+    MorphPass(gpu::Context& context, const Mesh& start, const Mesh& end, const MorphPassOptions& options = {});
 
-    // Records the dispatch for `t` (0 = start, 1 = end) and the barrier that makes its output visible to vertex
-    // input. Also waits, at its start, for earlier draws that read the output buffer.
-    void record(VkCommandBuffer cmd, float t) const;
+    // Records the dispatch(es) and the barrier that makes the output visible to the raster passes' vertex input and
+    // vertex shaders. Also waits, at its start, for earlier draws that read the output buffers.
+    void record(VkCommandBuffer cmd, const MorphWeights& weights) const;
+    void record(VkCommandBuffer cmd, float t) const { record(cmd, MorphWeights::between(shapeCount_, 0, 1, t)); }
 
     // Morphed vertices: MORPHED_VERTEX_FLOATS floats each (position xyz, unit normal xyz).
     const gpu::Buffer& output() const { return morphed_; }
+    // Blended colours (3 floats per vertex) and texture coordinates (2), when every shape has them.
+    const gpu::Buffer* colors() const { return hasColors_ ? &morphedColors_ : nullptr; }
+    const gpu::Buffer* texcoords() const { return hasTexcoords_ ? &morphedTexcoords_ : nullptr; }
     std::uint32_t vertexCount() const { return vertexCount_; }
+    std::uint32_t shapeCount() const { return shapeCount_; }
 
 private:
     std::uint32_t vertexCount_ = 0;
-    gpu::Buffer startPositions_, startNormals_, endPositions_, endNormals_;
-    gpu::Buffer morphed_;
+    std::uint32_t shapeCount_ = 0;
+    bool hasColors_ = false, hasTexcoords_ = false, hasPhase_ = false;
+    float softness_ = 0.25f;
+    gpu::Buffer positions_, normals_, colors_, texcoords_, phase_;
+    gpu::Buffer morphed_, morphedColors_, morphedTexcoords_;
     gpu::StorageBufferSet descriptors_;
     gpu::Pipeline pipeline_;
+    // The normal pass, with MorphPassOptions::recomputeNormals.
+    std::uint32_t triangleCount_ = 0;
+    gpu::Buffer triangles_, adjacencyStart_, adjacency_;
+    gpu::StorageBufferSet normalDescriptors_;
+    gpu::Pipeline normalPipeline_;
 };
+
+// Vertex -> triangle adjacency in compressed rows: the triangles around vertex v are
+// triangles[start[v]] .. triangles[start[v + 1] - 1], in increasing order.
+struct VertexTriangles {
+    std::vector<std::uint32_t> start;     // vertexCount + 1
+    std::vector<std::uint32_t> triangles; // 3 * triangleCount
+};
+VertexTriangles vertexTriangles(std::size_t vertexCount, const std::vector<std::uint32_t>& triangles);
 
 } // namespace vkmorph

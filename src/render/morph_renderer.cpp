@@ -8,7 +8,6 @@
 #include "gpu/context.h"
 #include "gpu/frame_commands.h"
 #include "mesh/transform.h"
-#include "morph/morph_pass.h"
 #include "render/offscreen_target.h"
 #include "render/overlay_pass.h"
 #include "render/surface_pass.h"
@@ -46,71 +45,102 @@ void checkSettings(const RenderSettings& s, const Mesh& mesh) {
         throw Error(ErrorKind::Usage, "--vertex-size must be in (0, 256] pixels");
 }
 
+const Transform& modelTransform(const RenderSettings& s, std::uint32_t key) {
+    static const Transform identity;
+    return key < s.models.size() ? s.models[key] : identity;
+}
+
 } // namespace
 
-struct MorphRenderer::Passes {
+struct MorphRenderer::Segment {
     MorphPass morph;
-    OffscreenTarget target;
     std::optional<SurfacePass> surface;
     std::optional<OverlayPass> edges;
     std::optional<OverlayPass> points;
+};
+
+struct MorphRenderer::Passes {
+    OffscreenTarget target;
     gpu::FrameCommands commands;
+    std::vector<std::unique_ptr<Segment>> segments;
 };
 
 MorphRenderer::MorphRenderer(gpu::Context& context, const Mesh& start, const Mesh& end,
+                             const RenderSettings& settings, const MorphPassOptions& options)
+    : MorphRenderer(context, std::vector<MorphSegment>{{start, end, 0, 1, options}}, settings) {}
+
+MorphRenderer::MorphRenderer(gpu::Context& context, std::vector<MorphSegment> segments,
                              const RenderSettings& settings)
     : settings_(settings) {
-    checkSettings(settings, start);
-    Mesh a = start, b = end;
-    applyTransform(a, settings.models[0], computeBounds(a).center());
-    applyTransform(b, settings.models[1], computeBounds(b).center());
-    // Each vertex moves on a straight line between its two ends, so the union of the two boxes holds every frame
-    // and the camera fitted to it never has to move. The scene transform then moves the model within that view.
-    bounds_ = merge(computeBounds(a), computeBounds(b));
-    applyTransform(a, settings.scene, bounds_.center());
-    applyTransform(b, settings.scene, bounds_.center());
+    if (segments.empty()) throw Error(ErrorKind::Usage, "a morph needs at least one segment");
+    bool first = true;
+    for (MorphSegment& segment : segments) {
+        checkSettings(settings, segment.start);
+        applyTransform(segment.start, modelTransform(settings, segment.startKey), computeBounds(segment.start).center());
+        applyTransform(segment.end, modelTransform(settings, segment.endKey), computeBounds(segment.end).center());
+        // Each vertex moves on a straight line between its two ends (or stays within their hull, with per-vertex
+        // timing), so the union of all the boxes holds every frame and the camera fitted to it never has to move.
+        Bounds both = merge(computeBounds(segment.start), computeBounds(segment.end));
+        bounds_ = first ? both : merge(bounds_, both);
+        first = false;
+    }
+    if (settings.fitBounds) bounds_ = *settings.fitBounds;
+    // The scene transform then moves the model within that view.
+    for (MorphSegment& segment : segments) {
+        applyTransform(segment.start, settings.scene, bounds_.center());
+        applyTransform(segment.end, settings.scene, bounds_.center());
+    }
 
-    auto passes = std::unique_ptr<Passes>(new Passes{
-        .morph = MorphPass(context, a, b),
+    passes_.reset(new Passes{
         .target = OffscreenTarget(context, settings.width, settings.height, settings.samples),
-        .surface = std::nullopt,
-        .edges = std::nullopt,
-        .points = std::nullopt,
         .commands = gpu::FrameCommands(context),
+        .segments = {},
     });
     const RenderModes& modes = settings.modes;
-    VkFormat color = OffscreenTarget::kColorFormat, depth = passes->target.depthFormat();
-    VkSampleCountFlagBits samples = passes->target.samples();
-    if (modes.surface || modes.hiddenLine)
-        passes->surface.emplace(context, a,
-                                SurfacePassConfig{.shading = settings.shading,
-                                                  .depthOnly = !modes.surface,
-                                                  .vertexColors = settings.vertexColors,
-                                                  .baseColor = settings.baseColor,
-                                                  .colorFormat = color,
-                                                  .depthFormat = depth,
-                                                  .samples = samples});
-    if (modes.wire || modes.hiddenLine)
-        passes->edges.emplace(context, OverlayKind::Edges, edgeElements(a), passes->morph.output(), color, depth,
-                              samples);
-    if (modes.points)
-        passes->points.emplace(context, OverlayKind::Points, pointElements(a), passes->morph.output(), color, depth,
-                               samples);
-    passes_ = std::move(passes);
+    VkFormat color = OffscreenTarget::kColorFormat, depth = passes_->target.depthFormat();
+    VkSampleCountFlagBits samples = passes_->target.samples();
+    for (const MorphSegment& s : segments) {
+        auto segment = std::unique_ptr<Segment>(new Segment{.morph = MorphPass(context, s.start, s.end, s.options),
+                                                            .surface = std::nullopt,
+                                                            .edges = std::nullopt,
+                                                            .points = std::nullopt});
+        if (modes.surface || modes.hiddenLine)
+            segment->surface.emplace(context, s.start,
+                                     SurfacePassConfig{.shading = settings.shading,
+                                                       .depthOnly = !modes.surface,
+                                                       .vertexColors = settings.vertexColors,
+                                                       .baseColor = settings.baseColor,
+                                                       .colorFormat = color,
+                                                       .depthFormat = depth,
+                                                       .samples = samples});
+        if (modes.wire || modes.hiddenLine)
+            segment->edges.emplace(context, OverlayKind::Edges, edgeElements(s.start), segment->morph.output(), color,
+                                   depth, samples);
+        if (modes.points)
+            segment->points.emplace(context, OverlayKind::Points, pointElements(s.start), segment->morph.output(),
+                                    color, depth, samples);
+        passes_->segments.push_back(std::move(segment));
+    }
 }
 
 MorphRenderer::~MorphRenderer() = default;
 
-void MorphRenderer::renderFrame(float t, RgbaImage& into, float sequenceFraction) {
+std::uint32_t MorphRenderer::segmentCount() const { return std::uint32_t(passes_->segments.size()); }
+
+void MorphRenderer::renderFrame(std::uint32_t segmentIndex, float t, RgbaImage& into, float sequenceFraction) {
     const RenderSettings& s = settings_;
     Passes& p = *passes_;
+    if (segmentIndex >= p.segments.size())
+        throw Error(ErrorKind::Usage, "segment " + std::to_string(segmentIndex) + " of a morph of " +
+                                          std::to_string(p.segments.size()));
+    Segment& segment = *p.segments[segmentIndex];
     std::uint32_t width = p.target.width(), height = p.target.height();
     CameraSetup camera = setupCamera(bounds_, float(width) / float(height), s.camera, s.light, sequenceFraction);
 
     VkCommandBuffer cmd = p.commands.begin();
-    p.morph.record(cmd, t);
+    segment.morph.record(cmd, t);
     p.target.beginRendering(cmd, s.background);
-    if (p.surface) {
+    if (segment.surface) {
         shader::RasterParams params{
             .viewProjection = camera.viewProjection,
             .lightPosition = glm::vec4(camera.lightPosition, 1.0f),
@@ -118,13 +148,14 @@ void MorphRenderer::renderFrame(float t, RgbaImage& into, float sequenceFraction
             .baseColor = glm::vec4(s.baseColor, 1.0f),
             .lighting = glm::vec4(s.light.ambient, s.light.intensity, 0.0f, 0.0f),
         };
-        p.surface->record(cmd, p.morph.output(), params, width, height);
+        segment.surface->record(cmd, segment.morph.output(), s.vertexColors ? segment.morph.colors() : nullptr,
+                                params, width, height);
     }
     // Enough depth bias for an edge to win over the surface it lies on across its own width, in a frame whose
     // depth range is about 1.4 times its height in world units (see setupCamera).
     float bias = (0.5f * s.edgeWidth + 1.5f) * 0.7f / float(std::min(width, height));
     glm::vec4 viewport{0.0f, 0.0f, float(width), float(height)};
-    if (p.edges) {
+    if (segment.edges) {
         float dash = s.edgeStyle == EdgeStyle::Dotted ? std::max(3.0f, 2.0f * s.edgeWidth) : 0.0f;
         shader::OverlayParams params{
             .viewProjection = camera.viewProjection,
@@ -132,16 +163,16 @@ void MorphRenderer::renderFrame(float t, RgbaImage& into, float sequenceFraction
             .sizing = glm::vec4(s.edgeWidth, dash, viewport.z, viewport.w),
             .options = glm::vec4(bias, 0.0f, 0.0f, 0.0f),
         };
-        p.edges->record(cmd, params, width, height);
+        segment.edges->record(cmd, params, width, height);
     }
-    if (p.points) {
+    if (segment.points) {
         shader::OverlayParams params{
             .viewProjection = camera.viewProjection,
             .color = s.vertexColor,
             .sizing = glm::vec4(s.vertexSize, 0.0f, viewport.z, viewport.w),
             .options = glm::vec4(2.0f * bias, s.vertexShape == VertexShape::Circle ? 1.0f : 0.0f, 0.0f, 0.0f),
         };
-        p.points->record(cmd, params, width, height);
+        segment.points->record(cmd, params, width, height);
     }
     p.target.endRenderingAndCopy(cmd);
     p.commands.submitAndWait();
@@ -150,7 +181,7 @@ void MorphRenderer::renderFrame(float t, RgbaImage& into, float sequenceFraction
 
 RgbaImage MorphRenderer::renderFrame(float t, float sequenceFraction) {
     RgbaImage image;
-    renderFrame(t, image, sequenceFraction);
+    renderFrame(0, t, image, sequenceFraction);
     return image;
 }
 

@@ -1,37 +1,55 @@
-// Renders frames of a morph between two meshes: per frame, the morph pass, the surface and overlay passes the
-// modes ask for, and a readback. Everything a frame needs is created once in the constructor; renderFrame
-// allocates nothing on the GPU.
+// Renders frames of a morph: per frame, the morph pass of one segment, the surface and overlay passes the modes
+// ask for, and a readback. A morph is one or more segments (the keyframes A -> B -> C ...), each a pair of meshes
+// with the same topology (see buildCorrespondence). Everything a frame needs is created once in the constructor;
+// renderFrame allocates nothing on the GPU.
 #pragma once
 
+#include <cstdint>
 #include <memory>
+#include <vector>
 
 #include "core/image.h"
 #include "mesh/mesh.h"
+#include "morph/morph_pass.h"
 #include "render/camera.h"
-#include "render/render_settings.h"
 #include "render/render_settings.h"
 
 namespace vkmorph {
 
 namespace gpu { class Context; }
 
+struct MorphSegment {
+    Mesh start;                  // its triangles, edges and points are drawn throughout the segment
+    Mesh end;                    // same vertex count
+    std::uint32_t startKey = 0;  // keyframe indices, for RenderSettings::models
+    std::uint32_t endKey = 1;
+    MorphPassOptions options;    // per-vertex timing, normal recomputation
+};
+
 class MorphRenderer {
 public:
-    // The start and end meshes must have the same vertex count; the start mesh's triangles, edges and points are
-    // drawn throughout, which is right for same-topology meshes. Throws a Usage or Input Error for settings the
-    // meshes or the device cannot honour (no faces in surface mode, an MSAA count the device lacks, …).
-    MorphRenderer(gpu::Context& context, const Mesh& start, const Mesh& end, const RenderSettings& settings);
+    // Throws a Usage or Input Error for settings the meshes or the device cannot honour (no faces in surface mode,
+    // an MSAA count the device lacks, different vertex counts in a segment, …).
+    MorphRenderer(gpu::Context& context, std::vector<MorphSegment> segments, const RenderSettings& settings);
+    // One segment from start to end.
+    MorphRenderer(gpu::Context& context, const Mesh& start, const Mesh& end, const RenderSettings& settings,
+                  const MorphPassOptions& options = {});
     ~MorphRenderer();
 
-    // The frame at morph parameter `t` (0 = start, 1 = end), written into `into` (reused between frames).
-    // `sequenceFraction` (0 at the first frame of the sequence, 1 at the last) turns the camera's orbit.
-    void renderFrame(float t, RgbaImage& into, float sequenceFraction = 0.0f);
+    // The frame of `segment` at morph parameter `t` (0 = its start, 1 = its end), written into `into` (reused
+    // between frames). `sequenceFraction` (0 at the first frame of the sequence, 1 at the last) turns the orbit.
+    void renderFrame(std::uint32_t segment, float t, RgbaImage& into, float sequenceFraction = 0.0f);
+    void renderFrame(float t, RgbaImage& into, float sequenceFraction = 0.0f) {
+        renderFrame(0, t, into, sequenceFraction);
+    }
     RgbaImage renderFrame(float t, float sequenceFraction = 0.0f);
 
-    // The bounds the camera is fitted to: both meshes after their own transforms, before the scene transform.
+    std::uint32_t segmentCount() const;
+    // The bounds the camera is fitted to: every segment's meshes after their own transforms, before the scene's.
     const Bounds& bounds() const { return bounds_; }
 
 private:
+    struct Segment;
     struct Passes;
     RenderSettings settings_;
     Bounds bounds_;

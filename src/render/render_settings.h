@@ -5,10 +5,12 @@
 #include <cstdint>
 #include <optional>
 #include <string>
+#include <vector>
 
 #include <glm/vec3.hpp>
 #include <glm/vec4.hpp>
 
+#include "mesh/mesh.h"
 #include "mesh/transform.h"
 
 namespace vkmorph {
@@ -75,9 +77,12 @@ struct RenderSettings {
     glm::vec4 background{0.12f, 0.13f, 0.16f, 1.0f}; // alpha 0 for a transparent background
 
     Transform scene;                    // applied to the whole morph, about the centre of its bounds
-    std::array<Transform, 2> models;    // applied to the start and the end mesh, each about its own centre
+    std::vector<Transform> models;      // keyframe k's transform (k = 0 the start), each about its own centre
     CameraSettings camera;
     LightSettings light;
+    // The bounds the camera is fitted to; default: those of every frame of the morph. Set it to frame different
+    // morphs (or parts of one) identically.
+    std::optional<Bounds> fitBounds;
 
     // The edge colour in effect.
     glm::vec4 effectiveEdgeColor() const;

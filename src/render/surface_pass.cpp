@@ -31,6 +31,7 @@ SurfacePass::SurfacePass(gpu::Context& context, const Mesh& topology, const Surf
 
     // One colour per vertex, or a single colour that every vertex reads (binding stride 0).
     bool perVertex = config.vertexColors && !topology.colors.empty();
+    perVertexColors_ = perVertex;
     std::vector<glm::vec3> colors = perVertex ? topology.colors : std::vector<glm::vec3>{config.baseColor};
     colors_ = gpu::uploadBuffer(context, colors.data(), colors.size() * sizeof(glm::vec3),
                                 VK_BUFFER_USAGE_VERTEX_BUFFER_BIT);
@@ -53,11 +54,12 @@ SurfacePass::SurfacePass(gpu::Context& context, const Mesh& topology, const Surf
                  });
 }
 
-void SurfacePass::record(VkCommandBuffer cmd, const gpu::Buffer& vertices, const shader::RasterParams& params,
-                         std::uint32_t width, std::uint32_t height) const {
+void SurfacePass::record(VkCommandBuffer cmd, const gpu::Buffer& vertices, const gpu::Buffer* morphedColors,
+                         const shader::RasterParams& params, std::uint32_t width, std::uint32_t height) const {
     VkViewport viewport{0.0f, 0.0f, float(width), float(height), 0.0f, 1.0f};
     VkRect2D scissor{{0, 0}, {width, height}};
-    VkBuffer buffers[] = {vertices.handle(), colors_.handle()};
+    bool morphed = morphedColors && perVertexColors_;
+    VkBuffer buffers[] = {vertices.handle(), morphed ? morphedColors->handle() : colors_.handle()};
     VkDeviceSize offsets[] = {0, 0};
     vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipeline_.handle());
     vkCmdSetViewport(cmd, 0, 1, &viewport);

@@ -31,14 +31,16 @@ public:
     // Uploads the triangle indices (and colours) once. Throws an Input Error when the mesh has no triangles.
     SurfacePass(gpu::Context& context, const Mesh& topology, const SurfacePassConfig& config);
 
-    // Draws inside an active dynamic rendering scope of a width x height target.
-    void record(VkCommandBuffer cmd, const gpu::Buffer& vertices, const shader::RasterParams& params,
-                std::uint32_t width, std::uint32_t height) const;
+    // Draws inside an active dynamic rendering scope of a width x height target. `morphedColors` (3 floats per
+    // vertex, from the morph pass) replaces the mesh's own colours when given and the pass uses vertex colours.
+    void record(VkCommandBuffer cmd, const gpu::Buffer& vertices, const gpu::Buffer* morphedColors,
+                const shader::RasterParams& params, std::uint32_t width, std::uint32_t height) const;
 
 private:
     gpu::Buffer indices_;
     gpu::Buffer colors_;
     std::uint32_t indexCount_ = 0;
+    bool perVertexColors_ = false;
     gpu::Pipeline pipeline_;
 };
 

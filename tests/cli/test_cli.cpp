@@ -62,13 +62,13 @@ TEST_CASE("vkmorph reports bad input with exit code 2 and writes nothing", "[cli
     };
     std::vector<Case> cases = {
         {"render missing.obj missing.obj", "missing.obj"},
-        {"render '" + data("obj/box.obj") + "'", "two meshes"},
+        {"render '" + data("obj/box.obj") + "'", "two or more meshes"},
         {"render --size 0x0", "--size 0x0"},
         {"render --size 64", "WIDTHxHEIGHT"},
         {"render --frames 0", "--frames 0"},
         {"render '" + data("obj/invalid-malformed.obj") + "' '" + data("obj/box.obj") + "'", "invalid-malformed.obj:"},
         {"render '" + data("obj/invalid-empty.obj") + "' '" + data("obj/box.obj") + "'", "invalid-empty.obj"},
-        {"render '" + data("obj/box.obj") + "' '" + data("obj/regr01.obj") + "'", "different vertex counts"},
+        {"render '" + data("obj/box.obj") + "' '" + data("obj/regr01.obj") + "' --correspondence magic", "--correspondence magic"},
         {"render '" + data("obj/testpoints.obj") + "' '" + data("obj/testpoints.obj") + "'", "no faces"},
         {"render --no-such-flag", "no-such-flag"},
         {"frobnicate", "frobnicate"},

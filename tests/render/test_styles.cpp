@@ -218,6 +218,7 @@ TEST_CASE("scene transforms move the model within the fitted view", "[gpu][rende
     CHECK(before == Approx(31.5).margin(0.6));
     CHECK(after > before + 5.0);
     s.scene.translate = {0.0f, 0.0f, 0.0f};
+    s.models.resize(2);
     s.models[0].scale = {2.0f, 2.0f, 2.0f};
     std::size_t scaled = lit(render(square(0.25f), s));
     s.models[0].scale = {1.0f, 1.0f, 1.0f};
@@ -308,6 +309,7 @@ TEST_CASE("per-mesh translate and rotate apply to one end of the morph only", "[
     test::ValidationScope validation(test::validatedContext());
     gpu::Context& context = test::validatedContext();
     RenderSettings s = headOn(64);
+    s.models.resize(2);
     s.models[1].translate = {1.0f, 0.0f, 0.0f};
     s.models[1].rotateDegrees = {0.0f, 0.0f, 45.0f};
     Mesh m = square(0.25f);

@@ -1,0 +1,105 @@
+// The morph engine through the CLI: meshes of different topology, keyframe sequences, timing, export and info.
+#include <catch2/catch.hpp>
+
+#include <filesystem>
+#include <fstream>
+
+#include "correspond/fidelity.h"
+#include "io/png.h"
+#include "mesh/obj_loader.h"
+#include "support/cli_runner.h"
+#include "support/image_compare.h"
+#include "support/validated_context.h"
+
+using namespace vkmorph;
+namespace fs = std::filesystem;
+using test::CliResult;
+using test::runCli;
+
+namespace {
+
+std::string model(const std::string& name) { return std::string(VKMORPH_MODELS_DIR) + "/" + name; }
+
+std::size_t count(const fs::path& dir) {
+    return std::size_t(std::distance(fs::directory_iterator(dir), fs::directory_iterator()));
+}
+
+} // namespace
+
+TEST_CASE("spot morphs into the bunny through the CLI", "[cli][gpu][correspond]") {
+    fs::path dir = test::testOutputDir("cli-spot-bunny");
+    std::string spot = model("spot.obj"), bunny = model("stanford-bunny.obj");
+    CliResult r = runCli("render '" + spot + "' '" + bunny + "' -n 3 -s 96x96 -o morph", dir);
+    INFO(r.output);
+    REQUIRE(r.exitCode == 0);
+    REQUIRE(count(dir / "morph") == 3);
+    const std::uint8_t background[3] = {31, 33, 41};
+    CHECK(test::pixelsDifferentFrom(readPng(dir / "morph/frame_0001.png"), background, 4) > 500);
+}
+
+TEST_CASE("keyframe sequences with --loop and --hold have the frames they should", "[cli][gpu][keyframes]") {
+    fs::path dir = test::testOutputDir("cli-keyframes");
+    std::string cube = test::testData("obj/box.obj"), suzanne = model("suzanne.obj");
+    CliResult r = runCli("render '" + cube + "' '" + suzanne + "' '" + cube + "' --loop --hold 2 -n 14 -s 32x32 "
+                         "--easing smoothstep -o seq -q",
+                         dir);
+    INFO(r.output);
+    REQUIRE(r.exitCode == 0);
+    CHECK(count(dir / "seq") == 14);
+    // Held keyframes repeat exactly: frames 0 and 1 show the first cube.
+    CHECK(test::readText(dir / "seq/frame_0000.png") == test::readText(dir / "seq/frame_0001.png"));
+    CHECK(test::readText(dir / "seq/frame_0000.png") != test::readText(dir / "seq/frame_0004.png"));
+    CliResult tooFew = runCli("render '" + cube + "' '" + suzanne + "' '" + cube + "' --hold 5 -n 10 -o never", dir);
+    CHECK(tooFew.exitCode == 2);
+    CHECK_THAT(tooFew.output, Catch::Contains("too few"));
+}
+
+TEST_CASE("export writes the morph at t as OBJ; with --align none the ends are the inputs", "[cli][gpu][export]") {
+    fs::path dir = test::testOutputDir("cli-export");
+    std::string spot = model("spot.obj"), suzanne = model("suzanne.obj");
+    CliResult r = runCli("export '" + suzanne + "' '" + spot + "' --t 1 --align none -o end.obj", dir);
+    INFO(r.output);
+    REQUIRE(r.exitCode == 0);
+    Mesh end = loadObj(dir / "end.obj"), real = loadObj(spot);
+    double h = hausdorff(end, real, 0.002 * computeBounds(real).diagonal());
+    CHECK(h / computeBounds(real).diagonal() < 0.005);
+    // Same topology: vertex by vertex, exactly the file's positions at t = 0.
+    REQUIRE(runCli("export '" + suzanne + "' '" + suzanne + "' --t 0 --align none -o start.obj", dir).exitCode == 0);
+    Mesh start = loadObj(dir / "start.obj"), monkey = loadObj(suzanne);
+    REQUIRE(start.vertexCount() == monkey.vertexCount());
+    CHECK(start.positions == monkey.positions);
+}
+
+TEST_CASE("info reports topology and, for two meshes, the correspondence and its fidelity", "[cli][correspond]") {
+    fs::path dir = test::testOutputDir("cli-info-morph");
+    CliResult r = runCli("info '" + model("cow.obj") + "' '" + model("homer.obj") + "'", dir);
+    INFO(r.output);
+    REQUIRE(r.exitCode == 0);
+    CHECK_THAT(r.output, Catch::Contains("components") && Catch::Contains("genus") &&
+                             Catch::Contains("two-way") && Catch::Contains("fidelity") && Catch::Contains("%"));
+}
+
+TEST_CASE("sweeps and weight maps time the morph per vertex", "[cli][gpu][sweep]") {
+    fs::path dir = test::testOutputDir("cli-sweep");
+    CliResult sweep = runCli("render --sweep y --t 0.5 -s 48x48 -o sweep.png", dir);
+    INFO(sweep.output);
+    REQUIRE(sweep.exitCode == 0);
+    REQUIRE(runCli("render --t 0.5 -s 48x48 -o plain.png", dir).exitCode == 0);
+    CHECK(test::readText(dir / "sweep.png") != test::readText(dir / "plain.png"));
+
+    // The demo has 6 * 12 * 12 + 2 = 866 vertices: a map of all zeros morphs them all at once.
+    {
+        std::ofstream map(dir / "zeros.txt");
+        for (int i = 0; i < 866; ++i) map << "0\n";
+    }
+    CliResult zeros = runCli("render --weight-map zeros.txt --sweep-softness 1 --t 1 -s 48x48 -o mapped.png", dir);
+    INFO(zeros.output);
+    CHECK(zeros.exitCode == 0);
+    {
+        std::ofstream bad(dir / "bad.txt");
+        bad << "0\n0.5\n1.5\n";
+    }
+    CliResult wrong = runCli("render --weight-map bad.txt -o never", dir);
+    CHECK(wrong.exitCode == 2);
+    CHECK_THAT(wrong.output, Catch::Contains("bad.txt:3") && Catch::Contains("1.5"));
+}
