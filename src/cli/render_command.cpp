@@ -1,4 +1,5 @@
 #include <algorithm>
+#include <charconv>
 #include <cstdio>
 #include <memory>
 #include <string>
@@ -13,6 +14,7 @@
 #include "io/frame_sink.h"
 #include "io/frame_t.h"
 #include "io/progress.h"
+#include "cli/interrupt.h"
 #include "cli/morph_setup.h"
 #include "morph/timeline.h"
 #include "render/morph_renderer.h"
@@ -27,6 +29,41 @@ FramePosition singleFrame(double t, std::uint32_t segments) {
     double u = t * segments;
     std::uint32_t segment = std::min(std::uint32_t(u), segments - 1);
     return {.segment = segment, .t = float(u - segment), .sequenceFraction = float(t)};
+}
+
+std::uint32_t parseNumber(const std::string& option, const std::string& text, const std::string& part) {
+    std::uint32_t value = 0;
+    auto [ptr, ec] = std::from_chars(part.data(), part.data() + part.size(), value);
+    if (part.empty() || ec != std::errc() || ptr != part.data() + part.size())
+        throw Error(ErrorKind::Usage, "--" + option + " " + text + ": expected " +
+                                          (option == "shard" ? "I/N, e.g. 0/4" : "A:B, e.g. 0:100"));
+    return value;
+}
+
+// The frames this process renders: all of them, a shard, a range, or both.
+std::vector<std::uint32_t> selectFrames(const RenderJob& job, std::uint32_t frameCount) {
+    std::uint32_t first = 0, last = frameCount, shard = 0, shards = 1;
+    if (!job.framesRange.empty()) {
+        std::size_t colon = job.framesRange.find(':');
+        std::string a = job.framesRange.substr(0, colon);
+        std::string b = colon == std::string::npos ? "" : job.framesRange.substr(colon + 1);
+        first = parseNumber("frames-range", job.framesRange, a);
+        last = parseNumber("frames-range", job.framesRange, b);
+        if (first >= last || last > frameCount)
+            throw Error(ErrorKind::Usage, "--frames-range " + job.framesRange + ": must satisfy A < B <= " +
+                                              std::to_string(frameCount) + " (the frame count)");
+    }
+    if (!job.shard.empty()) {
+        std::size_t slash = job.shard.find('/');
+        shard = parseNumber("shard", job.shard, job.shard.substr(0, slash));
+        shards = parseNumber("shard", job.shard, slash == std::string::npos ? "" : job.shard.substr(slash + 1));
+        if (shards == 0 || shard >= shards)
+            throw Error(ErrorKind::Usage, "--shard " + job.shard + ": I/N needs 0 <= I < N");
+    }
+    std::vector<std::uint32_t> frames;
+    for (std::uint32_t i = first; i < last; ++i)
+        if (i % shards == shard) frames.push_back(i);
+    return frames;
 }
 
 int render(const RenderJob& job) {
@@ -56,16 +93,28 @@ int render(const RenderJob& job) {
         .fps = job.fps,
     });
 
+    std::vector<std::uint32_t> selected = selectFrames(job, frameCount);
+    bool partial = selected.size() != frameCount;
+    if (partial && (job.out == "-" || !job.sheet.empty()))
+        throw Error(ErrorKind::Usage, "--shard and --frames-range write numbered PNG files: not a stream or a sheet");
+    if (selected.empty()) throw Error(ErrorKind::Usage, "--shard " + job.shard + ": no frames in this shard");
+
     gpu::Context context({.validation = job.validate, .device = job.device});
     MorphRenderer renderer(context, std::move(morph.segments), settings);
 
-    ProgressReporter progress(frameCount, {.quiet = job.quiet});
+    installInterruptHandlers();
+    ProgressReporter progress(std::uint32_t(selected.size()), {.quiet = job.quiet});
     RgbaImage frame;
-    for (std::uint32_t i = 0; i < frameCount; ++i) {
+    for (std::size_t n = 0; n < selected.size(); ++n) {
+        std::uint32_t i = selected[n];
         FramePosition at = job.t ? singleFrame(*job.t, segments) : timeline.at(i);
         renderer.renderFrame(at.segment, at.t, frame, at.sequenceFraction);
         sink->write(i, frame);
-        progress.update(i + 1);
+        progress.update(std::uint32_t(n + 1));
+        if (int signal = interruptSignal())
+            throw Error(ErrorKind::Runtime, "interrupted by signal " + std::to_string(signal) + " after " +
+                                                std::to_string(n + 1) + " of " + std::to_string(selected.size()) +
+                                                " frames; the frames written are complete");
     }
     if (context.validationMessageCount() > 0) {
         std::fprintf(stderr, "vkmorph: error: %u validation messages\n", context.validationMessageCount());
@@ -79,8 +128,8 @@ int render(const RenderJob& job) {
         if (job.loop) names += " -> " + morph.keyframes[0].source;
         // stdout may be carrying the frames themselves.
         std::fprintf(job.out == "-" ? stderr : stdout, "vkmorph: rendered %s on %s: %u frames of %ux%u: %s\n",
-                     names.c_str(), context.info().name.c_str(), frameCount, settings.width, settings.height,
-                     sink->describe().c_str());
+                     names.c_str(), context.info().name.c_str(), std::uint32_t(selected.size()), settings.width,
+                     settings.height, partial ? ("selected frames of " + sink->describe()).c_str() : sink->describe().c_str());
     }
     return 0;
 }

@@ -144,6 +144,10 @@ std::vector<Field> makeFields() {
         return app.add_option_function<double>("--t", [&value](const double& t) { value = t; },
                                                "Render the single frame at this t (0..1) instead of a sequence");
     }));
+    f.push_back(option("shard", "--shard", &RenderJob::shard,
+                       "I/N: render only frames I, I+N, I+2N, ... (0 <= I < N), to split a render across processes"));
+    f.push_back(option("frames-range", "--frames-range", &RenderJob::framesRange,
+                       "A:B: render only frames A to B-1 of the sequence"));
     f.push_back(option("size", "--size,-s", &RenderJob::size, "Frame size WIDTHxHEIGHT"));
     f.push_back(option("out", "--out,-o", &RenderJob::out,
                        "DIR/ (DIR/frame_0000.png ...), a pattern such as out/f_%04d.png, FILE.png for a single frame, "

@@ -31,6 +31,8 @@ struct RenderJob {
     float sweepSoftness = 0.3f;
     std::string weightMap;
     std::optional<double> t;             // render one frame at this t instead of a sequence
+    std::string shard;                   // "I/N": only frames I, I + N, I + 2N, ...
+    std::string framesRange;             // "A:B": only frames A .. B - 1
     std::string size = "512x512";
     std::string out = "vkmorph-frames";
     std::string format = "auto";
