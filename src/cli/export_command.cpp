@@ -7,7 +7,6 @@
 
 #include "cli/commands.h"
 #include "cli/morph_options.h"
-#include "cli/morph_setup.h"
 #include "core/error.h"
 #include "correspond/obj_writer.h"
 #include "gpu/buffer.h"

@@ -15,7 +15,6 @@
 #include "io/frame_t.h"
 #include "io/progress.h"
 #include "cli/interrupt.h"
-#include "cli/morph_setup.h"
 #include "morph/timeline.h"
 #include "render/morph_renderer.h"
 

@@ -10,8 +10,10 @@
 #include <CLI/CLI.hpp>
 #include <nlohmann/json.hpp>
 
-#include "cli/option_values.h"
+#include "core/option_values.h"
 #include "core/error.h"
+#include "mesh/demo_shapes.h"
+#include "mesh/obj_loader.h"
 
 namespace vkmorph::cli {
 namespace {
@@ -294,6 +296,27 @@ RenderJob jobFromJson(const std::string& text, const std::string& name) {
         match->read(value, job, name);
     }
     return job;
+}
+
+PreparedMorph prepareMorph(const RenderJob& job, std::vector<std::string>* warnings) {
+    if (job.meshes.size() == 1)
+        throw Error(ErrorKind::Usage, "render takes two or more meshes (A.obj B.obj [C.obj ...]), or none for the "
+                                      "built-in demo");
+    if (job.meshes.size() > 64) throw Error(ErrorKind::Usage, "at most 64 keyframes");
+    std::vector<Mesh> keyframes;
+    if (job.meshes.empty()) {
+        keyframes = {demoSphere(), demoCube()};
+    } else {
+        for (const std::string& path : job.meshes) keyframes.push_back(loadObj(path, warnings));
+    }
+    return buildMorph(std::move(keyframes), MorphSetup{.align = job.align,
+                                                       .correspondence = job.correspondence,
+                                                       .normals = job.normals,
+                                                       .sweep = job.sweep,
+                                                       .sweepSoftness = job.sweepSoftness,
+                                                       .weightMap = job.weightMap,
+                                                       .easing = job.easing,
+                                                       .loop = job.loop});
 }
 
 RenderSettings toRenderSettings(const RenderJob& job) {

@@ -12,6 +12,7 @@
 #include <string>
 #include <vector>
 
+#include "morph/morph_builder.h"
 #include "render/render_settings.h"
 
 namespace CLI { class App; }
@@ -97,6 +98,10 @@ private:
 std::string toJson(const RenderJob& job);
 // Reads a job file; `name` is used in messages. Throws an Input Error for bad JSON, unknown keys or wrong types.
 RenderJob jobFromJson(const std::string& text, const std::string& name);
+
+// Loads the job's meshes (the built-in demo's two shapes when it names none) and builds the morph. Throws a Usage
+// or Input Error before any GPU work; warnings (a missing material file) go to `warnings`.
+PreparedMorph prepareMorph(const RenderJob& job, std::vector<std::string>* warnings = nullptr);
 
 // The render settings the job asks for. Throws a Usage Error naming the option for values that are not valid.
 RenderSettings toRenderSettings(const RenderJob& job);

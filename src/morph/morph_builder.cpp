@@ -1,4 +1,4 @@
-#include "cli/morph_setup.h"
+#include "morph/morph_builder.h"
 
 #include <algorithm>
 #include <charconv>
@@ -6,15 +6,14 @@
 #include <fstream>
 #include <sstream>
 
-#include "cli/option_values.h"
+#include "core/option_values.h"
 #include "core/error.h"
 #include "correspond/align.h"
 #include "correspond/correspondence.h"
-#include "mesh/demo_shapes.h"
-#include "mesh/obj_loader.h"
 #include "shared.h"
 
-namespace vkmorph::cli {
+namespace vkmorph {
+
 namespace {
 
 // Per-vertex start along the sweep axis: 0 at the lowest vertex of the segment's start shape, 1 at the highest.
@@ -59,10 +58,9 @@ std::vector<float> readWeightMap(const std::string& path, std::size_t vertexCoun
     return values;
 }
 
-PreparedMorph prepareMorph(const RenderJob& job, std::vector<std::string>* warnings) {
-    if (job.meshes.size() == 1)
-        throw Error(ErrorKind::Usage, "render takes two or more meshes (A.obj B.obj [C.obj ...]), or none for the "
-                                      "built-in demo");
+PreparedMorph buildMorph(std::vector<Mesh> keyframes, const MorphSetup& job) {
+    if (keyframes.size() < 2)
+        throw Error(ErrorKind::Usage, "a morph takes two or more meshes (A.obj B.obj [C.obj ...])");
     PreparedMorph morph;
     auto method = parseMethod(job.correspondence);
     if (!method) parseChoice("correspondence", job.correspondence, {"auto", "two-way", "project", "index"});
@@ -78,13 +76,7 @@ PreparedMorph prepareMorph(const RenderJob& job, std::vector<std::string>* warni
     if (job.sweep != "none" && !job.weightMap.empty())
         throw Error(ErrorKind::Usage, "--sweep and --weight-map both set when each vertex morphs: choose one");
 
-    if (job.meshes.empty()) {
-        morph.keyframes = {demoSphere(), demoCube()};
-    } else {
-        for (const std::string& path : job.meshes) morph.keyframes.push_back(loadObj(path, warnings));
-    }
-    if (job.meshes.size() > MORPH_MAX_SHAPES * 8)
-        throw Error(ErrorKind::Usage, "at most " + std::to_string(MORPH_MAX_SHAPES * 8) + " keyframes");
+    morph.keyframes = std::move(keyframes);
     for (std::size_t k = 1; k < morph.keyframes.size(); ++k) align(morph.keyframes[0], morph.keyframes[k], *alignment);
 
     bool fileNormals = std::any_of(morph.keyframes.begin(), morph.keyframes.end(),
@@ -111,4 +103,4 @@ PreparedMorph prepareMorph(const RenderJob& job, std::vector<std::string>* warni
     return morph;
 }
 
-} // namespace vkmorph::cli
+} // namespace vkmorph

@@ -1,4 +1,4 @@
-#include "cli/option_values.h"
+#include "core/option_values.h"
 
 #include <cctype>
 #include <charconv>
@@ -7,7 +7,7 @@
 
 #include "core/error.h"
 
-namespace vkmorph::cli {
+namespace vkmorph {
 namespace {
 
 [[noreturn]] void bad(const std::string& option, const std::string& text, const std::string& expected) {
@@ -98,4 +98,4 @@ std::size_t parseChoice(const std::string& option, const std::string& text, cons
     bad(option, text, "one of " + list);
 }
 
-} // namespace vkmorph::cli
+} // namespace vkmorph

@@ -9,7 +9,7 @@
 #include <glm/vec3.hpp>
 #include <glm/vec4.hpp>
 
-namespace vkmorph::cli {
+namespace vkmorph {
 
 // "#rrggbb", "#rrggbbaa", "r,g,b" or "r,g,b,a" with components in 0..1, or "transparent".
 glm::vec4 parseColor(const std::string& option, const std::string& text);
@@ -26,4 +26,4 @@ void parseIndexedVec3(const std::string& option, const std::string& text, std::u
 // The index of `text` in `choices`, or a Usage Error listing them.
 std::size_t parseChoice(const std::string& option, const std::string& text, const std::vector<std::string>& choices);
 
-} // namespace vkmorph::cli
+} // namespace vkmorph
