@@ -71,7 +71,7 @@ target_link_libraries(vkmorph_mesh PUBLIC glm::glm PRIVATE tinyobjloader::tinyob
 set_target_properties(vkmorph_mesh PROPERTIES POSITION_INDEPENDENT_CODE ON)
 
 file(GLOB VKMORPH_LIB_SOURCES CONFIGURE_DEPENDS
-  src/gpu/*.cpp src/morph/*.cpp src/render/*.cpp src/io/*.cpp)
+  src/gpu/*.cpp src/morph/*.cpp src/render/*.cpp src/io/*.cpp src/vkmorph/*.cpp)
 add_library(vkmorph STATIC ${VKMORPH_LIB_SOURCES} $<TARGET_OBJECTS:vkmorph_mesh>)
 add_library(vkmorph::vkmorph ALIAS vkmorph)
 add_dependencies(vkmorph vkmorph_shaders)
@@ -95,6 +95,7 @@ if(VKMORPH_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)
 endif()
+add_subdirectory(tools/examples)
 
 if(VKMORPH_FUZZ)
   add_subdirectory(tools/fuzz)

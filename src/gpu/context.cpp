@@ -305,9 +305,45 @@ Context::Context(const ContextOptions& options) : printMessages_(options.printVa
     }
 }
 
+Context::Context(const AdoptedDevice& adopted) : adopted_(true) {
+    if (!adopted.instance || !adopted.physicalDevice || !adopted.device || !adopted.queue)
+        throw Error(ErrorKind::Usage, "an adopted device needs its instance, physical device, device and queue");
+    instance_ = adopted.instance;
+    physical_ = adopted.physicalDevice;
+    device_ = adopted.device;
+    queue_ = adopted.queue;
+    queueFamily_ = adopted.queueFamily;
+    info_ = describe(physical_, 0);
+    if (!info_.usable) throw Error(ErrorKind::Device, "the application's device " + info_.name + " " + info_.whyNotUsable);
+    std::uint32_t count = 0;
+    vkGetPhysicalDeviceQueueFamilyProperties(physical_, &count, nullptr);
+    std::vector<VkQueueFamilyProperties> families(count);
+    vkGetPhysicalDeviceQueueFamilyProperties(physical_, &count, families.data());
+    VkQueueFlags need = VK_QUEUE_GRAPHICS_BIT | VK_QUEUE_COMPUTE_BIT;
+    if (queueFamily_ >= count || (families[queueFamily_].queueFlags & need) != need)
+        throw Error(ErrorKind::Device, "the adopted queue's family " + std::to_string(queueFamily_) +
+                                           " does not support both graphics and compute");
+    VkPhysicalDeviceProperties props;
+    vkGetPhysicalDeviceProperties(physical_, &props);
+    limits_ = props.limits;
+    vkGetPhysicalDeviceMemoryProperties(physical_, &memory_);
+    VkCommandPoolCreateInfo poolInfo{
+        .sType = VK_STRUCTURE_TYPE_COMMAND_POOL_CREATE_INFO,
+        .flags = VK_COMMAND_POOL_CREATE_TRANSIENT_BIT,
+        .queueFamilyIndex = queueFamily_,
+    };
+    check(vkCreateCommandPool(device_, &poolInfo, nullptr, &setupPool_), "vkCreateCommandPool");
+}
+
 Context::~Context() { release(); }
 
 void Context::release() {
+    if (adopted_) {
+        // Only what vkmorph made; the application's queue may be busy with its own work, so wait for ours only.
+        if (setupPool_) vkDestroyCommandPool(device_, setupPool_, nullptr);
+        setupPool_ = VK_NULL_HANDLE;
+        return;
+    }
     if (device_) {
         vkDeviceWaitIdle(device_);
         if (setupPool_) vkDestroyCommandPool(device_, setupPool_, nullptr);

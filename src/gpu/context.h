@@ -38,9 +38,22 @@ std::vector<DeviceInfo> listDevices();
 
 std::string apiVersionString(std::uint32_t version);
 
+// An application's own Vulkan objects, for vkmorph to render with instead of creating its own. The device must be
+// Vulkan 1.3 with dynamicRendering, synchronization2 and maintenance4 enabled, and `queue` (of `queueFamily`)
+// must support graphics and compute. vkmorph never destroys them; they must outlive the Context.
+struct AdoptedDevice {
+    VkInstance instance = VK_NULL_HANDLE;
+    VkPhysicalDevice physicalDevice = VK_NULL_HANDLE;
+    VkDevice device = VK_NULL_HANDLE;
+    std::uint32_t queueFamily = 0;
+    VkQueue queue = VK_NULL_HANDLE;
+};
+
 class Context {
 public:
     explicit Context(const ContextOptions& options = {});
+    // Uses the application's device; throws a Device Error when it lacks what vkmorph needs.
+    explicit Context(const AdoptedDevice& adopted);
     ~Context();
     Context(const Context&) = delete;
     Context& operator=(const Context&) = delete;
@@ -82,6 +95,7 @@ private:
     VkPhysicalDeviceLimits limits_{};
     VkPhysicalDeviceMemoryProperties memory_{};
     bool printMessages_ = true;
+    bool adopted_ = false; // the instance and device belong to the application
     std::atomic<std::uint32_t> validationMessages_{0};
 };
 

@@ -127,7 +127,22 @@ MorphRenderer::~MorphRenderer() = default;
 
 std::uint32_t MorphRenderer::segmentCount() const { return std::uint32_t(passes_->segments.size()); }
 
-void MorphRenderer::renderFrame(std::uint32_t segmentIndex, float t, RgbaImage& into, float sequenceFraction) {
+void MorphRenderer::renderFrame(std::uint32_t segment, float t, RgbaImage& into, float sequenceFraction) {
+    VkCommandBuffer cmd = passes_->commands.begin();
+    record(cmd, segment, t, sequenceFraction, nullptr);
+    passes_->target.endRenderingAndCopy(cmd);
+    passes_->commands.submitAndWait();
+    passes_->target.read(into);
+}
+
+void MorphRenderer::recordFrame(VkCommandBuffer cmd, std::uint32_t segment, float t, const ExternalColorTarget& target,
+                                float sequenceFraction) {
+    record(cmd, segment, t, sequenceFraction, &target);
+    passes_->target.endRendering(cmd);
+}
+
+void MorphRenderer::record(VkCommandBuffer cmd, std::uint32_t segmentIndex, float t, float sequenceFraction,
+                           const ExternalColorTarget* external) {
     const RenderSettings& s = settings_;
     Passes& p = *passes_;
     if (segmentIndex >= p.segments.size())
@@ -137,9 +152,8 @@ void MorphRenderer::renderFrame(std::uint32_t segmentIndex, float t, RgbaImage& 
     std::uint32_t width = p.target.width(), height = p.target.height();
     CameraSetup camera = setupCamera(bounds_, float(width) / float(height), s.camera, s.light, sequenceFraction);
 
-    VkCommandBuffer cmd = p.commands.begin();
     segment.morph.record(cmd, t);
-    p.target.beginRendering(cmd, s.background);
+    p.target.beginRendering(cmd, s.background, external);
     if (segment.surface) {
         shader::RasterParams params{
             .viewProjection = camera.viewProjection,
@@ -174,9 +188,6 @@ void MorphRenderer::renderFrame(std::uint32_t segmentIndex, float t, RgbaImage& 
         };
         segment.points->record(cmd, params, width, height);
     }
-    p.target.endRenderingAndCopy(cmd);
-    p.commands.submitAndWait();
-    p.target.read(into);
 }
 
 RgbaImage MorphRenderer::renderFrame(float t, float sequenceFraction) {

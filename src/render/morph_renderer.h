@@ -12,6 +12,7 @@
 #include "mesh/mesh.h"
 #include "morph/morph_pass.h"
 #include "render/camera.h"
+#include "render/offscreen_target.h"
 #include "render/render_settings.h"
 
 namespace vkmorph {
@@ -44,11 +45,21 @@ public:
     }
     RgbaImage renderFrame(float t, float sequenceFraction = 0.0f);
 
+    // Records the frame into the application's command buffer, drawing into its image instead of reading back:
+    // see ExternalColorTarget for the layouts and the barrier it needs afterwards. The image must be
+    // R8G8B8A8_UNORM and of the settings' size. The command buffer must be submitted to the context's queue (family)
+    // and finish before the next frame is recorded.
+    void recordFrame(VkCommandBuffer cmd, std::uint32_t segment, float t, const ExternalColorTarget& target,
+                     float sequenceFraction = 0.0f);
+
     std::uint32_t segmentCount() const;
     // The bounds the camera is fitted to: every segment's meshes after their own transforms, before the scene's.
     const Bounds& bounds() const { return bounds_; }
 
 private:
+    void record(VkCommandBuffer cmd, std::uint32_t segment, float t, float sequenceFraction,
+                const ExternalColorTarget* external);
+
     struct Segment;
     struct Passes;
     RenderSettings settings_;

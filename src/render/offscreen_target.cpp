@@ -38,11 +38,21 @@ OffscreenTarget::OffscreenTarget(gpu::Context& context, std::uint32_t width, std
                             gpu::MemoryUse::Readback);
 }
 
-void OffscreenTarget::beginRendering(VkCommandBuffer cmd, const glm::vec4& background) const {
-    // Old contents are discarded (UNDEFINED), but the previous frame's copy must have read them first.
-    gpu::imageBarrier(cmd, color_.handle(), VK_IMAGE_ASPECT_COLOR_BIT, VK_IMAGE_LAYOUT_UNDEFINED,
-                      VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL, VK_PIPELINE_STAGE_2_COPY_BIT, 0,
-                      VK_PIPELINE_STAGE_2_COLOR_ATTACHMENT_OUTPUT_BIT, VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT);
+void OffscreenTarget::beginRendering(VkCommandBuffer cmd, const glm::vec4& background,
+                                     const ExternalColorTarget* external) const {
+    if (external) {
+        // Whatever the application did with its image before must be finished and visible.
+        gpu::imageBarrier(cmd, external->image, VK_IMAGE_ASPECT_COLOR_BIT, external->layout,
+                          VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL, VK_PIPELINE_STAGE_2_ALL_COMMANDS_BIT,
+                          VK_ACCESS_2_MEMORY_WRITE_BIT, VK_PIPELINE_STAGE_2_COLOR_ATTACHMENT_OUTPUT_BIT,
+                          VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT | VK_ACCESS_2_COLOR_ATTACHMENT_READ_BIT);
+    } else {
+        // Old contents are discarded (UNDEFINED), but the previous frame's copy must have read them first.
+        gpu::imageBarrier(cmd, color_.handle(), VK_IMAGE_ASPECT_COLOR_BIT, VK_IMAGE_LAYOUT_UNDEFINED,
+                          VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL, VK_PIPELINE_STAGE_2_COPY_BIT, 0,
+                          VK_PIPELINE_STAGE_2_COLOR_ATTACHMENT_OUTPUT_BIT, VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT);
+    }
+    VkImageView colorView = external ? external->view : color_.view();
     if (multisampled_.handle())
         gpu::imageBarrier(cmd, multisampled_.handle(), VK_IMAGE_ASPECT_COLOR_BIT, VK_IMAGE_LAYOUT_UNDEFINED,
                           VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL, VK_PIPELINE_STAGE_2_COLOR_ATTACHMENT_OUTPUT_BIT,
@@ -57,10 +67,10 @@ void OffscreenTarget::beginRendering(VkCommandBuffer cmd, const glm::vec4& backg
     bool msaa = multisampled_.handle() != VK_NULL_HANDLE;
     VkRenderingAttachmentInfo colorAttachment{
         .sType = VK_STRUCTURE_TYPE_RENDERING_ATTACHMENT_INFO,
-        .imageView = msaa ? multisampled_.view() : color_.view(),
+        .imageView = msaa ? multisampled_.view() : colorView,
         .imageLayout = VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL,
         .resolveMode = msaa ? VK_RESOLVE_MODE_AVERAGE_BIT : VK_RESOLVE_MODE_NONE,
-        .resolveImageView = msaa ? color_.view() : VK_NULL_HANDLE,
+        .resolveImageView = msaa ? colorView : VK_NULL_HANDLE,
         .resolveImageLayout = msaa ? VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL : VK_IMAGE_LAYOUT_UNDEFINED,
         .loadOp = VK_ATTACHMENT_LOAD_OP_CLEAR,
         // The multisampled image is only needed until it is resolved.

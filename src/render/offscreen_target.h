@@ -16,6 +16,16 @@ namespace vkmorph {
 
 namespace gpu { class Context; }
 
+// An application's colour image to draw into instead of the target's own (R8G8B8A8_UNORM, the target's size).
+// It must be in `layout` when the commands run (UNDEFINED discards its contents); they leave it in
+// COLOR_ATTACHMENT_OPTIMAL, written by the COLOR_ATTACHMENT_OUTPUT stage: the application's next use needs a
+// barrier from there.
+struct ExternalColorTarget {
+    VkImage image = VK_NULL_HANDLE;
+    VkImageView view = VK_NULL_HANDLE;
+    VkImageLayout layout = VK_IMAGE_LAYOUT_UNDEFINED;
+};
+
 class OffscreenTarget {
 public:
     static constexpr VkFormat kColorFormat = VK_FORMAT_R8G8B8A8_UNORM;
@@ -23,10 +33,14 @@ public:
     // Throws a Usage Error when the device cannot render with `samples` samples per pixel.
     OffscreenTarget(gpu::Context& context, std::uint32_t width, std::uint32_t height, std::uint32_t samples = 1);
 
-    // Transitions both attachments, clears them (colour to `background`, depth to 1) and begins rendering.
-    void beginRendering(VkCommandBuffer cmd, const glm::vec4& background) const;
+    // Transitions both attachments, clears them (colour to `background`, depth to 1) and begins rendering, into
+    // the target's own colour image or into `external`.
+    void beginRendering(VkCommandBuffer cmd, const glm::vec4& background,
+                        const ExternalColorTarget* external = nullptr) const;
     // Ends rendering and copies the colour image into the readback buffer, visible to the host afterwards.
     void endRenderingAndCopy(VkCommandBuffer cmd) const;
+    // Ends rendering into an external image (see ExternalColorTarget), without any copy.
+    void endRendering(VkCommandBuffer cmd) const { vkCmdEndRendering(cmd); }
     // The copied frame; call after the frame's commands have been waited for.
     void read(RgbaImage& into) const;
 
