@@ -75,13 +75,17 @@ file(GLOB VKMORPH_LIB_SOURCES CONFIGURE_DEPENDS
 add_library(vkmorph STATIC ${VKMORPH_LIB_SOURCES} $<TARGET_OBJECTS:vkmorph_mesh>)
 add_library(vkmorph::vkmorph ALIAS vkmorph)
 add_dependencies(vkmorph vkmorph_shaders)
+include(GNUInstallDirs)
 target_include_directories(vkmorph
-  PUBLIC ${CMAKE_SOURCE_DIR}/src ${CMAKE_SOURCE_DIR}/shaders
+  PUBLIC $<BUILD_INTERFACE:${CMAKE_SOURCE_DIR}/src> $<BUILD_INTERFACE:${CMAKE_SOURCE_DIR}/shaders>
+         $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}/vkmorph>
   PRIVATE ${CMAKE_BINARY_DIR}/generated)
 target_compile_definitions(vkmorph PRIVATE VKMORPH_VERSION_STRING="${PROJECT_VERSION}")
+# vkmorph_mesh's objects are inside libvkmorph.a; only the build tree links it for its usage requirements.
 target_link_libraries(vkmorph
-  PUBLIC vkmorph_mesh Vulkan::Vulkan glm::glm
+  PUBLIC $<BUILD_INTERFACE:vkmorph_mesh> Vulkan::Vulkan glm::glm
   PRIVATE tinyobjloader::tinyobjloader PkgConfig::SPNG)
+target_compile_definitions(vkmorph PUBLIC GLM_FORCE_DEPTH_ZERO_TO_ONE)
 
 # --- The command-line tool ----------------------------------------------------------------------------------
 file(GLOB VKMORPH_CLI_SOURCES CONFIGURE_DEPENDS src/cli/*.cpp)
@@ -96,6 +100,26 @@ if(VKMORPH_BUILD_TESTS)
   add_subdirectory(tests)
 endif()
 add_subdirectory(tools/examples)
+
+# --- Installation: library, headers, the executable, a CMake package and a pkg-config file -------------------
+include(CMakePackageConfigHelpers)
+install(TARGETS vkmorph EXPORT vkmorphTargets ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR})
+install(TARGETS vkmorph_cli RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+# The public header vkmorph/vkmorph.hpp includes a few plain headers beside it (error, image, mesh, settings):
+# the source tree's headers are installed as they are laid out, under include/vkmorph/.
+install(DIRECTORY src/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/vkmorph
+        FILES_MATCHING PATTERN "*.h" PATTERN "*.hpp" PATTERN "cli" EXCLUDE)
+install(FILES shaders/shared.h DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/vkmorph)
+install(EXPORT vkmorphTargets NAMESPACE vkmorph:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/vkmorph)
+configure_package_config_file(cmake/vkmorphConfig.cmake.in ${CMAKE_BINARY_DIR}/vkmorphConfig.cmake
+                              INSTALL_DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/vkmorph)
+write_basic_package_version_file(${CMAKE_BINARY_DIR}/vkmorphConfigVersion.cmake COMPATIBILITY SameMinorVersion)
+install(FILES ${CMAKE_BINARY_DIR}/vkmorphConfig.cmake ${CMAKE_BINARY_DIR}/vkmorphConfigVersion.cmake
+        DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/vkmorph)
+# The .pc file finds its prefix from where it lies, so an installation can be moved (or made with --prefix).
+file(RELATIVE_PATH PC_PREFIX_FROM_PCFILEDIR /${CMAKE_INSTALL_LIBDIR}/pkgconfig /)
+configure_file(cmake/vkmorph.pc.in ${CMAKE_BINARY_DIR}/vkmorph.pc @ONLY)
+install(FILES ${CMAKE_BINARY_DIR}/vkmorph.pc DESTINATION ${CMAKE_INSTALL_LIBDIR}/pkgconfig)
 
 if(VKMORPH_FUZZ)
   add_subdirectory(tools/fuzz)

@@ -38,3 +38,10 @@ target_compile_definitions(vkmorph_gpu_tests PRIVATE
 add_dependencies(vkmorph_gpu_tests vkmorph_cli)
 catch_discover_tests(vkmorph_gpu_tests TEST_PREFIX "gpu: "
   PROPERTIES ENVIRONMENT "VK_LOADER_DEBUG=;VKMORPH_VALIDATE=1")
+
+# The installed package, used by a project that is not vkmorph (find_package and pkg-config). Not in sanitizer
+# builds: the consumer is an ordinary program and cannot link a library instrumented for ASan.
+if(NOT VKMORPH_SANITIZE)
+  add_test(NAME "package: install, find_package(vkmorph) and pkg-config from a separate project"
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/package/check.sh ${CMAKE_BINARY_DIR} ${CMAKE_BINARY_DIR}/package-check)
+endif()
