@@ -6,7 +6,11 @@
 
 namespace CLI { class App; }
 
+namespace vkmorph::gpu { class Context; }
+
 namespace vkmorph::cli {
+
+struct RenderJob;
 
 using Action = std::function<int()>;
 
@@ -14,5 +18,9 @@ void addRenderCommand(CLI::App& app, Action& run);
 void addInfoCommand(CLI::App& app, Action& run);
 void addDevicesCommand(CLI::App& app, Action& run);
 void addExportCommand(CLI::App& app, Action& run);
+void addBatchCommand(CLI::App& app, Action& run);
+
+// Runs one render job; on `shared` when given (a batch), else on a device of its own. Returns the exit code.
+int renderJob(const RenderJob& job, gpu::Context* shared);
 
 } // namespace vkmorph::cli

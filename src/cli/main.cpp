@@ -20,6 +20,7 @@ int main(int argc, char** argv) {
     vkmorph::cli::addInfoCommand(app, run);
     vkmorph::cli::addDevicesCommand(app, run);
     vkmorph::cli::addExportCommand(app, run);
+    vkmorph::cli::addBatchCommand(app, run);
 
     // CLI11 would only say "A subcommand is required" for a misspelt one.
     auto known = [&](const char* name) {
@@ -28,7 +29,7 @@ int main(int argc, char** argv) {
         return false;
     };
     if (argc > 1 && argv[1][0] != '-' && !known(argv[1])) {
-        std::fprintf(stderr, "vkmorph: error: unknown command '%s'; commands: render, info, devices, export "
+        std::fprintf(stderr, "vkmorph: error: unknown command '%s'; commands: render, info, devices, export, batch "
                              "(vkmorph --help)\n", argv[1]);
         return 2;
     }

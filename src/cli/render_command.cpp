@@ -2,6 +2,7 @@
 #include <charconv>
 #include <cstdio>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -65,7 +66,9 @@ std::vector<std::uint32_t> selectFrames(const RenderJob& job, std::uint32_t fram
     return frames;
 }
 
-int render(const RenderJob& job) {
+} // namespace
+
+int renderJob(const RenderJob& job, gpu::Context* shared) {
     if (job.frames == 0 || job.frames > kMaxFrames)
         throw Error(ErrorKind::Usage, "--frames " + std::to_string(job.frames) + ": must be 1.." +
                                           std::to_string(kMaxFrames));
@@ -98,7 +101,10 @@ int render(const RenderJob& job) {
         throw Error(ErrorKind::Usage, "--shard and --frames-range write numbered PNG files: not a stream or a sheet");
     if (selected.empty()) throw Error(ErrorKind::Usage, "--shard " + job.shard + ": no frames in this shard");
 
-    gpu::Context context({.validation = job.validate, .device = job.device});
+    std::optional<gpu::Context> own;
+    if (!shared) own.emplace(gpu::ContextOptions{.validation = job.validate, .device = job.device});
+    gpu::Context& context = shared ? *shared : *own;
+    std::uint32_t messagesBefore = context.validationMessageCount();
     MorphRenderer renderer(context, std::move(morph.segments), settings);
 
     installInterruptHandlers();
@@ -115,8 +121,8 @@ int render(const RenderJob& job) {
                                                 std::to_string(n + 1) + " of " + std::to_string(selected.size()) +
                                                 " frames; the frames written are complete");
     }
-    if (context.validationMessageCount() > 0) {
-        std::fprintf(stderr, "vkmorph: error: %u validation messages\n", context.validationMessageCount());
+    if (std::uint32_t messages = context.validationMessageCount() - messagesBefore) {
+        std::fprintf(stderr, "vkmorph: error: %u validation messages\n", messages);
         return 1;
     }
     sink->finish();
@@ -132,6 +138,8 @@ int render(const RenderJob& job) {
     }
     return 0;
 }
+
+namespace {
 
 struct RenderCommand {
     RenderJob job;
@@ -153,7 +161,7 @@ void addRenderCommand(CLI::App& app, Action& run) {
                 std::fputs(toJson(command->job).c_str(), stdout);
                 return 0;
             }
-            return render(command->job);
+            return renderJob(command->job, nullptr);
         };
     });
 }

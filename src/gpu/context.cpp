@@ -299,6 +299,7 @@ Context::Context(const ContextOptions& options) : printMessages_(options.printVa
             .queueFamilyIndex = queueFamily_,
         };
         check(vkCreateCommandPool(device_, &poolInfo, nullptr, &setupPool_), "vkCreateCommandPool");
+        createPipelineCache();
     } catch (...) {
         release();
         throw;
@@ -333,11 +334,19 @@ Context::Context(const AdoptedDevice& adopted) : adopted_(true) {
         .queueFamilyIndex = queueFamily_,
     };
     check(vkCreateCommandPool(device_, &poolInfo, nullptr, &setupPool_), "vkCreateCommandPool");
+    createPipelineCache();
+}
+
+void Context::createPipelineCache() {
+    VkPipelineCacheCreateInfo info{.sType = VK_STRUCTURE_TYPE_PIPELINE_CACHE_CREATE_INFO};
+    check(vkCreatePipelineCache(device_, &info, nullptr, &pipelineCache_), "vkCreatePipelineCache");
 }
 
 Context::~Context() { release(); }
 
 void Context::release() {
+    if (device_ && pipelineCache_) vkDestroyPipelineCache(device_, pipelineCache_, nullptr);
+    pipelineCache_ = VK_NULL_HANDLE;
     if (adopted_) {
         // Only what vkmorph made; the application's queue may be busy with its own work, so wait for ours only.
         if (setupPool_) vkDestroyCommandPool(device_, setupPool_, nullptr);

@@ -66,6 +66,9 @@ public:
     const DeviceInfo& info() const { return info_; }
     const VkPhysicalDeviceLimits& limits() const { return limits_; }
     bool validationEnabled() const { return messenger_ != VK_NULL_HANDLE; }
+    // Shared by every pipeline made on this context, so that renderers made one after another (a batch of jobs)
+    // find their pipelines compiled already where the driver caches them.
+    VkPipelineCache pipelineCache() const { return pipelineCache_; }
 
     // Validation messages of severity warning or error since the context was made.
     std::uint32_t validationMessageCount() const { return validationMessages_.load(); }
@@ -79,6 +82,7 @@ public:
 
 private:
     void release();
+    void createPipelineCache();
     static VKAPI_ATTR VkBool32 VKAPI_CALL onValidationMessage(VkDebugUtilsMessageSeverityFlagBitsEXT severity,
                                                               VkDebugUtilsMessageTypeFlagsEXT type,
                                                               const VkDebugUtilsMessengerCallbackDataEXT* data,
@@ -91,6 +95,7 @@ private:
     VkQueue queue_ = VK_NULL_HANDLE;
     std::uint32_t queueFamily_ = 0;
     VkCommandPool setupPool_ = VK_NULL_HANDLE;
+    VkPipelineCache pipelineCache_ = VK_NULL_HANDLE;
     DeviceInfo info_;
     VkPhysicalDeviceLimits limits_{};
     VkPhysicalDeviceMemoryProperties memory_{};

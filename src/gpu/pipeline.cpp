@@ -79,7 +79,7 @@ Pipeline createComputePipeline(Context& context, std::span<const std::uint32_t> 
         .layout = layout,
     };
     VkPipeline pipeline = VK_NULL_HANDLE;
-    VkResult result = vkCreateComputePipelines(device, VK_NULL_HANDLE, 1, &info, nullptr, &pipeline);
+    VkResult result = vkCreateComputePipelines(device, context.pipelineCache(), 1, &info, nullptr, &pipeline);
     if (result != VK_SUCCESS) {
         vkDestroyPipelineLayout(device, layout, nullptr);
         throwVkError(result, "vkCreateComputePipelines");
@@ -197,7 +197,7 @@ Pipeline createGraphicsPipeline(Context& context, const GraphicsPipelineDesc& de
         .layout = layout,
     };
     VkPipeline pipeline = VK_NULL_HANDLE;
-    VkResult result = vkCreateGraphicsPipelines(device, VK_NULL_HANDLE, 1, &info, nullptr, &pipeline);
+    VkResult result = vkCreateGraphicsPipelines(device, context.pipelineCache(), 1, &info, nullptr, &pipeline);
     if (result != VK_SUCCESS) {
         vkDestroyPipelineLayout(device, layout, nullptr);
         throwVkError(result, "vkCreateGraphicsPipelines");
