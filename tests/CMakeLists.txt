@@ -45,3 +45,18 @@ if(NOT VKMORPH_SANITIZE)
   add_test(NAME "package: install, find_package(vkmorph) and pkg-config from a separate project"
            COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/package/check.sh ${CMAKE_BINARY_DIR} ${CMAKE_BINARY_DIR}/package-check)
 endif()
+
+# The README's library example, compiled as it stands there (it is the body of a function given the handles it uses).
+file(READ ${CMAKE_SOURCE_DIR}/README.md README_TEXT)
+string(REGEX MATCH "<!-- readme-api-example -->\n```cpp\n(.*)\n```\n<!-- /readme-api-example -->" README_MATCH "${README_TEXT}")
+if(NOT CMAKE_MATCH_1)
+  message(FATAL_ERROR "README.md: the library example between the readme-api-example markers is missing")
+endif()
+file(WRITE ${CMAKE_CURRENT_BINARY_DIR}/readme_example.cpp
+  "#include <vkmorph/vkmorph.hpp>\n"
+  "void readmeExample(VkInstance instance, VkPhysicalDevice physicalDevice, VkDevice device, std::uint32_t queueFamily,\n"
+  "                   VkQueue queue, VkCommandBuffer commandBuffer, VkImage image, VkImageView imageView) {\n"
+  "${CMAKE_MATCH_1}\n}\n")
+set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/README.md)
+add_library(vkmorph_readme_example OBJECT ${CMAKE_CURRENT_BINARY_DIR}/readme_example.cpp)
+target_link_libraries(vkmorph_readme_example PRIVATE vkmorph)
