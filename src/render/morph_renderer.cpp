@@ -81,6 +81,10 @@ MorphRenderer::MorphRenderer(gpu::Context& context, std::vector<MorphSegment> se
         // Each vertex moves on a straight line between its two ends (or stays within their hull, with per-vertex
         // timing), so the union of all the boxes holds every frame and the camera fitted to it never has to move.
         Bounds both = merge(computeBounds(segment.start), computeBounds(segment.end));
+        for (Mesh& extra : segment.moreShapes) {
+            applyTransform(extra, modelTransform(settings, segment.endKey), computeBounds(extra).center());
+            both = merge(both, computeBounds(extra));
+        }
         bounds_ = first ? both : merge(bounds_, both);
         first = false;
     }
@@ -89,6 +93,7 @@ MorphRenderer::MorphRenderer(gpu::Context& context, std::vector<MorphSegment> se
     for (MorphSegment& segment : segments) {
         applyTransform(segment.start, settings.scene, bounds_.center());
         applyTransform(segment.end, settings.scene, bounds_.center());
+        for (Mesh& extra : segment.moreShapes) applyTransform(extra, settings.scene, bounds_.center());
     }
 
     passes_.reset(new Passes{
@@ -100,7 +105,9 @@ MorphRenderer::MorphRenderer(gpu::Context& context, std::vector<MorphSegment> se
     VkFormat color = OffscreenTarget::kColorFormat, depth = passes_->target.depthFormat();
     VkSampleCountFlagBits samples = passes_->target.samples();
     for (const MorphSegment& s : segments) {
-        auto segment = std::unique_ptr<Segment>(new Segment{.morph = MorphPass(context, s.start, s.end, s.options),
+        std::vector<const Mesh*> shapes = {&s.start, &s.end};
+        for (const Mesh& extra : s.moreShapes) shapes.push_back(&extra);
+        auto segment = std::unique_ptr<Segment>(new Segment{.morph = MorphPass(context, shapes, s.options),
                                                             .surface = std::nullopt,
                                                             .edges = std::nullopt,
                                                             .points = std::nullopt});
@@ -129,7 +136,7 @@ std::uint32_t MorphRenderer::segmentCount() const { return std::uint32_t(passes_
 
 void MorphRenderer::renderFrame(std::uint32_t segment, float t, RgbaImage& into, float sequenceFraction) {
     VkCommandBuffer cmd = passes_->commands.begin();
-    record(cmd, segment, t, sequenceFraction, nullptr);
+    record(cmd, segment, nullptr, t, sequenceFraction, nullptr);
     passes_->target.endRenderingAndCopy(cmd);
     passes_->commands.submitAndWait();
     passes_->target.read(into);
@@ -137,12 +144,21 @@ void MorphRenderer::renderFrame(std::uint32_t segment, float t, RgbaImage& into,
 
 void MorphRenderer::recordFrame(VkCommandBuffer cmd, std::uint32_t segment, float t, const ExternalColorTarget& target,
                                 float sequenceFraction) {
-    record(cmd, segment, t, sequenceFraction, &target);
+    record(cmd, segment, nullptr, t, sequenceFraction, &target);
     passes_->target.endRendering(cmd);
 }
 
-void MorphRenderer::record(VkCommandBuffer cmd, std::uint32_t segmentIndex, float t, float sequenceFraction,
-                           const ExternalColorTarget* external) {
+void MorphRenderer::renderFrame(std::uint32_t segment, const MorphWeights& weights, RgbaImage& into,
+                                float sequenceFraction) {
+    VkCommandBuffer cmd = passes_->commands.begin();
+    record(cmd, segment, &weights, 0.0f, sequenceFraction, nullptr);
+    passes_->target.endRenderingAndCopy(cmd);
+    passes_->commands.submitAndWait();
+    passes_->target.read(into);
+}
+
+void MorphRenderer::record(VkCommandBuffer cmd, std::uint32_t segmentIndex, const MorphWeights* weights, float t,
+                           float sequenceFraction, const ExternalColorTarget* external) {
     const RenderSettings& s = settings_;
     Passes& p = *passes_;
     if (segmentIndex >= p.segments.size())
@@ -152,7 +168,10 @@ void MorphRenderer::record(VkCommandBuffer cmd, std::uint32_t segmentIndex, floa
     std::uint32_t width = p.target.width(), height = p.target.height();
     CameraSetup camera = setupCamera(bounds_, float(width) / float(height), s.camera, s.light, sequenceFraction);
 
-    segment.morph.record(cmd, t);
+    if (weights)
+        segment.morph.record(cmd, *weights);
+    else
+        segment.morph.record(cmd, MorphWeights::between(segment.morph.shapeCount(), 0, 1, t));
     p.target.beginRendering(cmd, s.background, external);
     if (segment.surface) {
         shader::RasterParams params{

@@ -25,6 +25,8 @@ struct MorphSegment {
     std::uint32_t startKey = 0;  // keyframe indices, for RenderSettings::models
     std::uint32_t endKey = 1;
     MorphPassOptions options;    // per-vertex timing, normal recomputation
+    // Blend-shape targets beyond `end` (same vertex count): the segment's shapes are start, end, these.
+    std::vector<Mesh> moreShapes;
 };
 
 class MorphRenderer {
@@ -44,6 +46,8 @@ public:
         renderFrame(0, t, into, sequenceFraction);
     }
     RgbaImage renderFrame(float t, float sequenceFraction = 0.0f);
+    // The frame of `segment` with explicit shape weights (see MorphWeights: blend shapes).
+    void renderFrame(std::uint32_t segment, const MorphWeights& weights, RgbaImage& into, float sequenceFraction = 0.0f);
 
     // Records the frame into the application's command buffer, drawing into its image instead of reading back:
     // see ExternalColorTarget for the layouts and the barrier it needs afterwards. The image must be
@@ -57,8 +61,8 @@ public:
     const Bounds& bounds() const { return bounds_; }
 
 private:
-    void record(VkCommandBuffer cmd, std::uint32_t segment, float t, float sequenceFraction,
-                const ExternalColorTarget* external);
+    void record(VkCommandBuffer cmd, std::uint32_t segment, const MorphWeights* weights, float t,
+                float sequenceFraction, const ExternalColorTarget* external);
 
     struct Segment;
     struct Passes;

@@ -74,10 +74,25 @@ std::uint32_t Engine::validationMessages() const { return impl_->context.validat
 
 struct Morph::Impl {
     PreparedMorph prepared;
+    bool blendShapes = false;
 };
 
 Morph::Morph(std::vector<Mesh> keyframes, const MorphSetup& setup)
-    : impl_(new Impl{buildMorph(std::move(keyframes), setup)}) {}
+    : impl_(new Impl{buildMorph(std::move(keyframes), setup), false}) {}
+Morph::Morph(std::unique_ptr<Impl> impl) : impl_(std::move(impl)) {}
+
+Morph Morph::blendShapes(Mesh base, std::vector<Mesh> targets) {
+    if (targets.empty() || targets.size() > 7)
+        throw Error(ErrorKind::Usage, "blend shapes: 1 to 7 targets, not " + std::to_string(targets.size()));
+    auto impl = std::make_unique<Impl>();
+    MorphSegment segment{.start = std::move(base), .end = std::move(targets[0])};
+    for (std::size_t k = 1; k < targets.size(); ++k) segment.moreShapes.push_back(std::move(targets[k]));
+    impl->prepared.segments.push_back(std::move(segment));
+    impl->prepared.methods.push_back("blend shapes, vertex by vertex");
+    impl->blendShapes = true;
+    return Morph(std::move(impl));
+}
+
 Morph::~Morph() = default;
 Morph::Morph(Morph&&) noexcept = default;
 Morph& Morph::operator=(Morph&&) noexcept = default;
@@ -108,6 +123,12 @@ Renderer& Renderer::operator=(Renderer&&) noexcept = default;
 void Renderer::render(float t, RgbaImage& into) {
     auto [segment, local] = impl_->locate(t);
     impl_->renderer.renderFrame(segment, local, into, t);
+}
+
+RgbaImage Renderer::render(std::span<const float> weights) {
+    RgbaImage image;
+    impl_->renderer.renderFrame(0, MorphWeights::blend(std::vector<float>(weights.begin(), weights.end())), image);
+    return image;
 }
 
 RgbaImage Renderer::render(float t) {

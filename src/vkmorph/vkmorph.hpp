@@ -87,6 +87,9 @@ private:
 class Morph {
 public:
     explicit Morph(std::vector<Mesh> keyframes, const MorphSetup& setup = {});
+    // Blend shapes (the glTF model): a base and 1 to 7 targets of the same vertex count, rendered with
+    // Renderer::render(weights) as p = base + sum_k weights[k] * (target_k - base).
+    static Morph blendShapes(Mesh base, std::vector<Mesh> targets);
     ~Morph();
     Morph(Morph&&) noexcept;
     Morph& operator=(Morph&&) noexcept;
@@ -99,6 +102,7 @@ public:
     const Impl& impl() const { return *impl_; }
 
 private:
+    explicit Morph(std::unique_ptr<Impl> impl);
     std::unique_ptr<Impl> impl_;
 };
 
@@ -123,6 +127,8 @@ public:
     // The frame at t in 0..1 over the whole sequence (segment after segment), in host memory; waits for the GPU.
     RgbaImage render(float t);
     void render(float t, RgbaImage& into); // reuses `into`'s storage
+    // Blend shapes: one weight per target (see Morph::blendShapes), any values (not only 0..1).
+    RgbaImage render(std::span<const float> weights);
     // Records the morph and raster passes into the application's command buffer, drawing into its image (see
     // TargetImage). Submit it to the engine's queue; it must complete before the next frame is recorded.
     void record(VkCommandBuffer cmd, float t, const TargetImage& target);

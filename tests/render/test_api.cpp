@@ -1,0 +1,82 @@
+// The public API (src/vkmorph/vkmorph.hpp): meshes from memory, blend shapes, errors.
+#include <catch2/catch.hpp>
+
+#include <limits>
+#include <vector>
+
+#include "vkmorph/vkmorph.hpp"
+
+namespace {
+
+const std::vector<float> kSquare = {-0.5f, -0.5f, 0, 0.5f, -0.5f, 0, 0.5f, 0.5f, 0, -0.5f, 0.5f, 0};
+const std::vector<std::uint32_t> kTriangles = {0, 1, 2, 0, 2, 3};
+
+std::vector<float> shifted(float dx) {
+    std::vector<float> p = kSquare;
+    for (std::size_t i = 0; i < p.size(); i += 3) p[i] += dx;
+    return p;
+}
+
+double centroidX(const vkmorph::RgbaImage& image) {
+    double sum = 0, n = 0;
+    for (std::uint32_t y = 0; y < image.height; ++y)
+        for (std::uint32_t x = 0; x < image.width; ++x)
+            if (image.pixel(x, y)[0] > 100) {
+                sum += x;
+                n += 1;
+            }
+    return n > 0 ? sum / n : -1.0;
+}
+
+} // namespace
+
+TEST_CASE("API: blend-shape weights move the model as p = base + sum w (target - base)", "[gpu][api]") {
+    vkmorph::Engine engine({.validation = true});
+    auto base = vkmorph::meshFromArrays(kSquare, kTriangles);
+    auto right = vkmorph::meshFromArrays(shifted(1.0f), kTriangles);
+    auto left = vkmorph::meshFromArrays(shifted(-1.0f), kTriangles);
+    vkmorph::Morph morph = vkmorph::Morph::blendShapes(base, {right, left});
+    vkmorph::RenderSettings settings;
+    settings.width = settings.height = 64;
+    settings.camera.view = {0.0f, 0.0f};
+    vkmorph::Renderer renderer(engine, morph, settings);
+    double atBase = centroidX(renderer.render(std::vector<float>{0.0f, 0.0f}));
+    double atRight = centroidX(renderer.render(std::vector<float>{1.0f, 0.0f}));
+    double halfway = centroidX(renderer.render(std::vector<float>{0.5f, 0.0f}));
+    double cancelled = centroidX(renderer.render(std::vector<float>{1.0f, 1.0f})); // +1 and -1 cancel
+    CHECK(atBase == Approx(31.5).margin(1.0));
+    CHECK(atRight > atBase + 10.0);
+    CHECK(halfway == Approx((atBase + atRight) / 2).margin(1.0));
+    CHECK(cancelled == Approx(atBase).margin(1.0));
+    CHECK(engine.validationMessages() == 0);
+}
+
+TEST_CASE("API: keyframes render over the whole sequence, and the version is the headers'", "[gpu][api]") {
+    vkmorph::Engine engine({.validation = true});
+    std::vector<float> wide = kSquare; // a different shape even after alignment (which centres and rescales)
+    for (std::size_t i = 0; i < wide.size(); i += 3) wide[i] *= 3.0f;
+    vkmorph::Morph morph({vkmorph::meshFromArrays(kSquare, kTriangles), vkmorph::meshFromArrays(wide, kTriangles),
+                          vkmorph::meshFromArrays(kSquare, kTriangles)});
+    CHECK(morph.segmentCount() == 2);
+    vkmorph::RenderSettings settings;
+    settings.width = settings.height = 48;
+    vkmorph::Renderer renderer(engine, morph, settings);
+    CHECK(renderer.render(0.0f).pixels == renderer.render(1.0f).pixels); // A -> B -> A
+    CHECK(renderer.render(0.5f).pixels != renderer.render(0.0f).pixels);
+    CHECK(std::string(vkmorph::version()) == std::to_string(VKMORPH_VERSION_MAJOR) + "." +
+                                                 std::to_string(VKMORPH_VERSION_MINOR) + "." +
+                                                 std::to_string(VKMORPH_VERSION_PATCH));
+    CHECK(engine.validationMessages() == 0);
+}
+
+TEST_CASE("API: bad arrays are input errors", "[api]") {
+    using vkmorph::Error;
+    CHECK_THROWS_AS(vkmorph::meshFromArrays(std::vector<float>{0, 0}, kTriangles), Error);
+    CHECK_THROWS_WITH(vkmorph::meshFromArrays(kSquare, std::vector<std::uint32_t>{0, 1, 7}),
+                      Catch::Contains("index 7 is out of range"));
+    std::vector<float> nan = kSquare;
+    nan[4] = std::numeric_limits<float>::quiet_NaN();
+    CHECK_THROWS_WITH(vkmorph::meshFromArrays(nan, kTriangles), Catch::Contains("not finite"));
+    CHECK_THROWS_WITH(vkmorph::Morph::blendShapes(vkmorph::meshFromArrays(kSquare, kTriangles), {}),
+                      Catch::Contains("1 to 7 targets"));
+}
