@@ -292,14 +292,7 @@ Context::Context(const ContextOptions& options) : printMessages_(options.printVa
         };
         check(vkCreateDevice(physical_, &deviceInfo, nullptr, &device_), "vkCreateDevice");
         vkGetDeviceQueue(device_, queueFamily_, 0, &queue_);
-
-        VkCommandPoolCreateInfo poolInfo{
-            .sType = VK_STRUCTURE_TYPE_COMMAND_POOL_CREATE_INFO,
-            .flags = VK_COMMAND_POOL_CREATE_TRANSIENT_BIT,
-            .queueFamilyIndex = queueFamily_,
-        };
-        check(vkCreateCommandPool(device_, &poolInfo, nullptr, &setupPool_), "vkCreateCommandPool");
-        createPipelineCache();
+        createOwnObjects();
     } catch (...) {
         release();
         throw;
@@ -328,18 +321,23 @@ Context::Context(const AdoptedDevice& adopted) : adopted_(true) {
     vkGetPhysicalDeviceProperties(physical_, &props);
     limits_ = props.limits;
     vkGetPhysicalDeviceMemoryProperties(physical_, &memory_);
+    try {
+        createOwnObjects();
+    } catch (...) {
+        release();
+        throw;
+    }
+}
+
+void Context::createOwnObjects() {
     VkCommandPoolCreateInfo poolInfo{
         .sType = VK_STRUCTURE_TYPE_COMMAND_POOL_CREATE_INFO,
         .flags = VK_COMMAND_POOL_CREATE_TRANSIENT_BIT,
         .queueFamilyIndex = queueFamily_,
     };
     check(vkCreateCommandPool(device_, &poolInfo, nullptr, &setupPool_), "vkCreateCommandPool");
-    createPipelineCache();
-}
-
-void Context::createPipelineCache() {
-    VkPipelineCacheCreateInfo info{.sType = VK_STRUCTURE_TYPE_PIPELINE_CACHE_CREATE_INFO};
-    check(vkCreatePipelineCache(device_, &info, nullptr, &pipelineCache_), "vkCreatePipelineCache");
+    VkPipelineCacheCreateInfo cacheInfo{.sType = VK_STRUCTURE_TYPE_PIPELINE_CACHE_CREATE_INFO};
+    check(vkCreatePipelineCache(device_, &cacheInfo, nullptr, &pipelineCache_), "vkCreatePipelineCache");
 }
 
 Context::~Context() { release(); }

@@ -82,7 +82,7 @@ public:
 
 private:
     void release();
-    void createPipelineCache();
+    void createOwnObjects(); // the set-up command pool and the pipeline cache, on either kind of device
     static VKAPI_ATTR VkBool32 VKAPI_CALL onValidationMessage(VkDebugUtilsMessageSeverityFlagBitsEXT severity,
                                                               VkDebugUtilsMessageTypeFlagsEXT type,
                                                               const VkDebugUtilsMessengerCallbackDataEXT* data,
