@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <filesystem>
 #include <fstream>
 #include <functional>
 #include <limits>
@@ -43,8 +44,14 @@ void readValue(const json& v, std::uint32_t& out, const std::string& file, const
         wrongType(file, key, v, "a whole number from 0 to 4294967295");
     out = v.get<std::uint32_t>();
 }
+// A number that a float holds (1e39 would become infinity, and print back as null).
+bool isFloat(const json& v) {
+    return v.is_number() && std::isfinite(v.get<double>()) &&
+           std::abs(v.get<double>()) <= double(std::numeric_limits<float>::max());
+}
+
 void readValue(const json& v, float& out, const std::string& file, const std::string& key) {
-    if (!v.is_number() || !std::isfinite(v.get<double>())) wrongType(file, key, v, "a number");
+    if (!isFloat(v)) wrongType(file, key, v, "a number");
     out = v.get<float>();
 }
 void readValue(const json& v, bool& out, const std::string& file, const std::string& key) {
@@ -63,7 +70,7 @@ void readValue(const json& v, std::vector<float>& out, const std::string& file, 
     if (!v.is_array()) wrongType(file, key, v, "a list of numbers");
     out.clear();
     for (const json& item : v) {
-        if (!item.is_number() || !std::isfinite(item.get<double>())) wrongType(file, key, v, "a list of numbers");
+        if (!isFloat(item)) wrongType(file, key, v, "a list of numbers");
         out.push_back(item.get<float>());
     }
 }
@@ -212,6 +219,9 @@ const std::vector<Field>& fields() {
 }
 
 std::string readJobFile(const std::string& path) {
+    std::error_code error;
+    if (std::filesystem::is_directory(path, error))
+        throw Error(ErrorKind::Input, path + ": is a directory, not a job file");
     std::ifstream in(path, std::ios::binary);
     if (!in) throw Error(ErrorKind::Input, path + ": cannot open the job file");
     std::stringstream text;
@@ -281,6 +291,11 @@ RenderJob jobFromJson(const std::string& text, const std::string& name) {
         std::size_t cut = what.find("syntax error");
         throw Error(ErrorKind::Input, name + ":" + position(text, e.byte > 0 ? e.byte - 1 : 0) + ": not valid JSON: " +
                                           (cut == std::string::npos ? what : what.substr(cut)));
+    } catch (const json::exception& e) {
+        // A number too large for a double (1e999), and the like.
+        std::string what = e.what();
+        std::size_t cut = what.find("] ");
+        throw Error(ErrorKind::Input, name + ": not valid JSON: " + (cut == std::string::npos ? what : what.substr(cut + 2)));
     }
     if (!in.is_object()) throw Error(ErrorKind::Input, name + ": a job file holds one JSON object of options");
     RenderJob job;
