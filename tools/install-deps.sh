@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # Installs the Debian 12 packages vkmorph needs to build, run and test (as root, or through sudo).
-# Does nothing when they are all installed already.
+# Does nothing when they are all installed already. With --fuzz, also clang and its libFuzzer (tools/fuzz.sh).
 set -euo pipefail
 
 packages=(
@@ -9,6 +9,7 @@ packages=(
   libglm-dev libtinyobjloader-dev libcli11-dev nlohmann-json3-dev libspng-dev catch2
   ffmpeg
 )
+[ "${1:-}" != "--fuzz" ] || packages+=(clang libclang-rt-14-dev)
 
 missing=()
 for p in "${packages[@]}"; do

@@ -136,7 +136,12 @@ std::string readFile(const fs::path& path, const std::string& name) {
     if (!in) throw inputError(name, 0, std::string("cannot be read: ") + (errno ? std::strerror(errno) : "open failed"));
     std::string bytes;
     char chunk[1 << 16];
-    while (in.read(chunk, sizeof chunk) || in.gcount() > 0) bytes.append(chunk, static_cast<std::size_t>(in.gcount()));
+    ObjLineLimit lineLimit; // checked as the bytes come: a file of one endless line stops here, not in the memory
+    while (in.read(chunk, sizeof chunk) || in.gcount() > 0) {
+        const std::string_view piece(chunk, static_cast<std::size_t>(in.gcount()));
+        lineLimit.add(piece, name);
+        bytes.append(piece);
+    }
     if (in.bad()) throw inputError(name, 0, std::string("cannot be read: ") + (errno ? std::strerror(errno) : "read failed"));
     return bytes;
 }

@@ -17,8 +17,8 @@ Mesh loadObj(const std::filesystem::path& path, std::vector<std::string>* warnin
 
 // Parses OBJ text held in memory; `sourceName` is what messages call it. Material libraries are not read (there
 // is no directory to read them from). Throws an Input Error "sourceName:line: problem" for the first thing wrong:
-// no vertices, binary data, a coordinate that is not a finite number, an index that is 0 or out of range, a face
-// of fewer than 3 vertices.
+// no vertices, binary data, a line longer than 16 MiB (kMaxObjLineBytes), a coordinate that is not a finite number,
+// an index that is 0 or out of range, a face of fewer than 3 vertices. loadObj stops reading at a line that long.
 //
 // One mesh vertex per `v` line, in file order. Faces are ear-clipped into triangles; edges are those of the faces
 // as written plus the `l` segments; points those of `p` elements (every vertex, for a file of bare vertices).

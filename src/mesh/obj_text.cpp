@@ -63,6 +63,23 @@ bool isBinary(unsigned char c) {
 
 } // namespace
 
+void ObjLineLimit::add(std::string_view bytes, const std::string& sourceName) {
+    std::size_t pos = 0;
+    while (pos < bytes.size()) {
+        const std::size_t end = bytes.find_first_of("\r\n", pos);
+        const std::size_t run = (end == std::string_view::npos ? bytes.size() : end) - pos;
+        if (run > 0) afterCarriageReturn_ = false;
+        length_ += run;
+        if (length_ > kMaxObjLineBytes) throw inputError(sourceName, line_, kObjLineTooLong);
+        if (end == std::string_view::npos) return;
+        // "\r\n" is one line end, even when the two arrive in different pieces.
+        if (!(bytes[end] == '\n' && afterCarriageReturn_)) ++line_;
+        afterCarriageReturn_ = bytes[end] == '\r';
+        length_ = 0;
+        pos = end + 1;
+    }
+}
+
 std::string_view decodeObjText(std::string_view bytes, const std::string& sourceName, std::string& storage) {
     std::string_view text = bytes;
     if (bytes.starts_with("\xEF\xBB\xBF")) {
@@ -80,6 +97,7 @@ std::string_view decodeObjText(std::string_view bytes, const std::string& source
             problem += " (UTF-16 text needs a byte-order mark)";
         throw inputError(sourceName, lineOf(text, offset), problem);
     }
+    ObjLineLimit().add(text, sourceName);
     return text;
 }
 

@@ -92,10 +92,18 @@ void splitQuad(const std::vector<Index>& loop, const std::vector<glm::dvec2>& p,
     }
 }
 
+// Ear clipping tests every remaining vertex against each candidate ear: O(n^2) for a convex polygon, more for
+// degenerate ones, so a single face of 10^5 vertices would take minutes. The work per polygon is bounded by this
+// many vertex tests per vertex, which is exact clipping for any convex polygon of up to 2 * kWorkPerVertex vertices
+// and for the far smaller faces real files have; past it, the rest of the polygon is fanned (right when that rest
+// is convex, and never losing area), so that loading stays linear in the size of the file.
+constexpr std::size_t kWorkPerVertex = 1024;
+
 class EarClipper {
 public:
     EarClipper(const std::vector<Index>& loop, const std::vector<glm::dvec2>& pts, double eps)
-        : loop_(loop), pts_(pts), eps_(eps), prev_(loop.size()), next_(loop.size()) {
+        : loop_(loop), pts_(pts), eps_(eps), prev_(loop.size()), next_(loop.size()),
+          budget_(kWorkPerVertex * loop.size()) {
         const std::size_t n = loop.size();
         for (std::size_t i = 0; i < n; ++i) {
             prev_[i] = (i + n - 1) % n;
@@ -108,6 +116,10 @@ public:
         std::size_t i = 0, misses = 0;
         bool strict = true;
         while (remaining > 3) {
+            if (work_ > budget_) {
+                fanRest(i, out);
+                return;
+            }
             if (isEar(i, strict)) {
                 emit(out, loop_[prev_[i]], loop_[i], loop_[next_[i]]);
                 const std::size_t p = prev_[i], q = next_[i];
@@ -124,8 +136,7 @@ public:
             // A whole round without an ear: only degenerate input gets here. Allow vertices on the ear's
             // boundary once, then give up and fan what is left so that no area goes missing.
             if (!strict) {
-                for (std::size_t j = next_[i]; next_[j] != i; j = next_[j])
-                    emit(out, loop_[i], loop_[j], loop_[next_[j]]);
+                fanRest(i, out);
                 return;
             }
             strict = false;
@@ -135,14 +146,19 @@ public:
     }
 
 private:
+    void fanRest(std::size_t i, std::vector<Index>& out) const {
+        for (std::size_t j = next_[i]; next_[j] != i; j = next_[j]) emit(out, loop_[i], loop_[j], loop_[next_[j]]);
+    }
+
     // Convex, and no other remaining vertex inside (strict: nor on the boundary). Vertices at the same place as a
     // corner are not in the way: they are the same point reached twice (e.g. a seam to an inner loop).
-    bool isEar(std::size_t i, bool strict) const {
+    bool isEar(std::size_t i, bool strict) {
         const std::size_t ia = prev_[i], ic = next_[i];
         const glm::dvec2 &a = pts_[ia], &b = pts_[i], &c = pts_[ic];
         if (orient(a, b, c) <= eps_) return false;
         const double limit = strict ? -eps_ : eps_;
         for (std::size_t j = next_[ic]; j != ia; j = next_[j]) {
+            ++work_;
             const glm::dvec2& p = pts_[j];
             if (p == a || p == b || p == c) continue;
             if (orient(a, b, p) >= limit && orient(b, c, p) >= limit && orient(c, a, p) >= limit) return false;
@@ -154,6 +170,7 @@ private:
     const std::vector<glm::dvec2>& pts_;
     double eps_;
     std::vector<std::size_t> prev_, next_;
+    std::size_t budget_, work_ = 0;
 };
 
 } // namespace

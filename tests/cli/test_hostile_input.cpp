@@ -1,0 +1,312 @@
+// The hostile-input table (issue 6, item 4), end to end through the CLI: every row exits 2 with a clear error that
+// names the file (and the line where there is one), and writes nothing. Rows that other tests check at a lower
+// level, or through the CLI with a weaker check, say so; here each is one test, with the whole contract checked.
+#include <catch2/catch.hpp>
+
+#include <algorithm>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <set>
+#include <string>
+#include <vector>
+
+#include <spawn.h>
+#include <sys/resource.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include "support/cli_runner.h"
+#include "support/validated_context.h"
+
+extern char** environ;
+
+using namespace vkmorph;
+namespace fs = std::filesystem;
+using Catch::Matchers::Contains;
+
+namespace {
+
+const std::string kTriangle = "v 0 0 0\nv 1 0 0\nv 0 1 0\n";
+
+// A CLI run with the peak resident memory of the process (wait4), to show that nothing was allocated for what a
+// file merely declares.
+struct MeasuredRun {
+    int exitCode = -1;
+    std::string output;
+    long maxRssKiB = 0;
+};
+
+MeasuredRun runMeasured(const std::string& args, const fs::path& dir) {
+    const fs::path log = dir / "cli-output.txt";
+    const std::string command = "cd '" + dir.string() + "' && VKMORPH_VALIDATE=1 exec '" VKMORPH_CLI_PATH "' " + args +
+                                " > '" + log.string() + "' 2>&1";
+    const char* argv[] = {"/bin/sh", "-c", command.c_str(), nullptr};
+    pid_t pid = 0;
+    MeasuredRun run;
+    if (posix_spawn(&pid, "/bin/sh", nullptr, nullptr, const_cast<char**>(argv), environ) != 0) return run;
+    int status = 0;
+    rusage usage{};
+    if (wait4(pid, &status, 0, &usage) == pid && WIFEXITED(status)) run.exitCode = WEXITSTATUS(status);
+    run.maxRssKiB = usage.ru_maxrss;
+    run.output = test::readText(log);
+    return run;
+}
+
+std::set<std::string> filesIn(const fs::path& dir) {
+    std::set<std::string> names;
+    for (const auto& entry : fs::recursive_directory_iterator(dir)) names.insert(fs::relative(entry.path(), dir).string());
+    return names;
+}
+
+void writeBytes(const fs::path& path, const std::string& bytes) {
+    std::ofstream(path, std::ios::binary) << bytes;
+}
+
+std::string box() { return "'" + test::testData("obj/box.obj") + "'"; }
+
+// One row: `vkmorph ARGS --out never-written` in a fresh directory holding `inputs`, expecting exit code 2, an
+// error carrying every one of `needles`, and no file or directory besides the inputs and the log.
+struct Row {
+    std::string name;
+    std::vector<std::pair<std::string, std::string>> inputs; // file name, bytes
+    std::string args;
+    std::vector<std::string> needles;
+};
+
+test::CliResult expectInputError(const Row& row) {
+    const fs::path dir = test::testOutputDir("hostile-" + row.name);
+    for (const auto& [name, bytes] : row.inputs) writeBytes(dir / name, bytes);
+    const std::set<std::string> before = filesIn(dir);
+    const test::CliResult r = test::runCli(row.args + " --out never-written", dir);
+    INFO(row.args << "\n" << r.output);
+    CHECK(r.exitCode == 2);
+    CHECK_THAT(r.output, Contains("vkmorph: error: "));
+    for (const std::string& needle : row.needles) CHECK_THAT(r.output, Contains(needle));
+    std::set<std::string> after = filesIn(dir);
+    after.erase("cli-output.txt");
+    CHECK(after == before);
+    return r;
+}
+
+// UTF-16 code units of ASCII text.
+std::string utf16(const std::string& text, bool bigEndian) {
+    std::string out;
+    for (char c : text) out += bigEndian ? std::string{'\0', c} : std::string{c, '\0'};
+    return out;
+}
+
+} // namespace
+
+// Also: tests/mesh/test_obj_loader.cpp ("files without vertices are errors", in memory) and test_cli.cpp
+// (invalid-empty.obj through the CLI, message only).
+TEST_CASE("hostile input: an empty file", "[cli][hostile]") {
+    expectInputError({"empty", {{"empty.obj", ""}}, "render empty.obj " + box(),
+                      {"empty.obj: no vertices: the file is empty"}});
+    expectInputError({"blank", {{"blank.obj", "\n\r\n \t\n"}}, "render blank.obj " + box(),
+                      {"blank.obj: no vertices: the file is empty"}});
+}
+
+// Also: test_obj_loader.cpp "binary data is an error" (in memory).
+TEST_CASE("hostile input: binary garbage", "[cli][hostile]") {
+    std::string garbage;
+    std::uint32_t x = 12345;
+    for (int i = 0; i < 4096; ++i) {
+        x = x * 1103515245u + 12345u;
+        garbage += char(x >> 24);
+    }
+    expectInputError({"garbage", {{"garbage.obj", garbage}}, "render garbage.obj " + box(),
+                      {"garbage.obj:", "binary data, not a text OBJ file"}});
+    // An executable: the ELF header's bytes after a few lines of text; the line is that of the first NUL.
+    expectInputError({"elf", {{"elf.obj", kTriangle + "\x7f" "ELF\x02\x01\x01" + std::string(9, '\0')}},
+                      "render elf.obj " + box(), {"elf.obj:4: binary data"}});
+}
+
+// Also: test_obj_loader.cpp (UTF-16 without a BOM, in memory; the odd byte count is new here).
+TEST_CASE("hostile input: UTF-16 without a byte-order mark, and with an odd byte count", "[cli][hostile]") {
+    const std::string text = kTriangle + "f 1 2 3\n";
+    expectInputError({"utf16-le", {{"utf16le.obj", utf16(text, false)}}, "render utf16le.obj " + box(),
+                      {"utf16le.obj:1: binary data, not a text OBJ file (UTF-16 text needs a byte-order mark)"}});
+    expectInputError({"utf16-be", {{"utf16be.obj", utf16(text, true)}}, "render " + box() + " utf16be.obj",
+                      {"utf16be.obj:1: binary data", "byte-order mark"}});
+    // With a BOM, but cut in the middle of a code unit on line 4.
+    const std::string odd = "\xFF\xFE" + utf16(text, false) + "f";
+    expectInputError({"utf16-odd", {{"odd.obj", odd}}, "render odd.obj " + box(),
+                      {"odd.obj:5: invalid UTF-16 text (odd number of bytes)"}});
+}
+
+// Also: test_obj_loader.cpp "NaN and infinities are not coordinates" (in memory).
+TEST_CASE("hostile input: NaN and infinite coordinates", "[cli][hostile]") {
+    expectInputError({"nan", {{"nan.obj", "v 0 0 0\nv nan 0 0\nv 0 1 0\nf 1 2 3\n"}}, "render nan.obj " + box(),
+                      {"nan.obj:2: coordinate 'nan' is not a finite number"}});
+    expectInputError({"inf", {{"inf.obj", "v 0 0 0\nv 1 0 0\nv 0 -inf 0\nf 1 2 3\n"}}, "render " + box() + " inf.obj",
+                      {"inf.obj:3: coordinate '-inf' is not a finite number"}});
+    // Finite in the file's decimal, but too large for a float.
+    expectInputError({"overflow", {{"big.obj", "v 0 0 0\nv 1e39 0 0\nv 0 1 0\nf 1 2 3\n"}}, "render big.obj " + box(),
+                      {"big.obj:2: coordinate '1e39' is not a finite number"}});
+    expectInputError({"nan-normal", {{"vn.obj", kTriangle + "vn 0 0 NaN\nf 1//1 2//1 3//1\n"}},
+                      "render vn.obj " + box(), {"vn.obj:4: normal coordinate 'NaN' is not a finite number"}});
+}
+
+// Also: test_obj_loader.cpp "index 0 is an error" (in memory).
+TEST_CASE("hostile input: face index 0", "[cli][hostile]") {
+    expectInputError({"zero", {{"zero.obj", kTriangle + "f 0 1 2\n"}}, "render zero.obj " + box(),
+                      {"zero.obj:4: face index 0 is invalid: OBJ indices start at 1"}});
+}
+
+// Also: test_obj_loader.cpp "indices out of range are errors" (in memory), test_cli.cpp (invalid-malformed.obj).
+TEST_CASE("hostile input: face index out of range", "[cli][hostile]") {
+    expectInputError({"range", {{"range.obj", kTriangle + "f 1 2 4\n"}}, "render range.obj " + box(),
+                      {"range.obj:4: face index 4 is out of range (the file has 3 vertices)"}});
+    expectInputError({"range-relative", {{"rel.obj", kTriangle + "f -1 -2 -4\n"}}, "render rel.obj " + box(),
+                      {"rel.obj:4: face index -4 is out of range (only 3 vertices are declared before this line)"}});
+}
+
+// OBJ declares no counts; what a hostile file can "declare" is an index: 10^8 of a vertex, a texture coordinate, a
+// normal, or a relative one. None may be taken as a size to allocate: the loader checks them against the vertices
+// the file has, and the process stays small (the peak resident memory of the whole CLI process is measured).
+TEST_CASE("hostile input: 10^8 declared elements in a small file", "[cli][hostile]") {
+    const struct {
+        const char* element;
+        const char* message;
+    } cases[] = {
+        {"f 1 2 100000000", "face index 100000000 is out of range (the file has 3 vertices)"},
+        {"f 1/100000000 2/1 3/1", "face texture coordinate index 100000000 is out of range (the file has 1 texture"},
+        {"f 1//100000000 2//1 3//1", "face normal index 100000000 is out of range (the file has 1 normal)"},
+        {"f -100000000 -2 -1", "face index -100000000 is out of range (only 3 vertices are declared before this line)"},
+        {"l 1 100000000", "line index 100000000 is out of range"},
+        {"p 100000000", "point index 100000000 is out of range"},
+    };
+    const fs::path dir = test::testOutputDir("hostile-declared");
+    for (const auto& c : cases) {
+        writeBytes(dir / "declared.obj", kTriangle + "vt 0 0\nvn 0 0 1\n" + c.element + "\n");
+        const MeasuredRun r = runMeasured("render declared.obj " + box() + " --out never-written", dir);
+        INFO(c.element << "\n" << r.output);
+        CHECK(r.exitCode == 2);
+        CHECK_THAT(r.output, Contains(std::string("declared.obj:6: ") + c.message));
+        CHECK_FALSE(fs::exists(dir / "never-written"));
+        // 10^8 of anything would be at least 400 MB; the process, sanitizers and all, stays far below that.
+        CHECK(r.maxRssKiB < 200 * 1024);
+    }
+}
+
+// The line is written to the test's directory 1 MiB at a time (the test never holds it), and removed after. The
+// loader reads at most its line-length limit of it: it stops at the limit, so the process stays small.
+TEST_CASE("hostile input: a 1 GB line", "[cli][hostile]") {
+    const fs::path dir = test::testOutputDir("hostile-long-line");
+    const fs::path path = dir / "long-line.obj";
+    {
+        std::ofstream out(path, std::ios::binary);
+        out << kTriangle << "v 0 0 0";
+        std::string chunk;
+        while (chunk.size() < (1u << 20)) chunk += " 0.125";
+        for (int i = 0; i < 1024 && out; ++i) out.write(chunk.data(), std::streamsize(chunk.size()));
+        out << "\nf 1 2 3\n";
+        REQUIRE(out.good());
+    }
+    REQUIRE(fs::file_size(path) > (std::uintmax_t(1) << 30));
+    const MeasuredRun r = runMeasured("render long-line.obj " + box() + " --out never-written", dir);
+    fs::remove(path);
+    INFO(r.output);
+    CHECK(r.exitCode == 2);
+    CHECK_THAT(r.output, Contains("long-line.obj:4: the line is longer than 16 MiB, the most an OBJ line may hold"));
+    CHECK_FALSE(fs::exists(dir / "never-written"));
+    CHECK(r.maxRssKiB < 256 * 1024);
+}
+
+// Also: test_cli.cpp (a missing file through the CLI, message only), test_obj_loader.cpp (loadObj).
+TEST_CASE("hostile input: a missing file", "[cli][hostile]") {
+    expectInputError({"missing", {}, "render missing.obj " + box(), {"missing.obj: no such file"}});
+    expectInputError({"missing-job", {}, "render --job missing.json", {"missing.json"}});
+}
+
+// Also: test_obj_loader.cpp "a missing file, a directory" (loadObj).
+TEST_CASE("hostile input: a directory", "[cli][hostile]") {
+    const fs::path dir = test::testOutputDir("hostile-directory-inputs");
+    fs::create_directories(dir / "meshes.obj");
+    expectInputError({"directory", {}, "render '" + (dir / "meshes.obj").string() + "' " + box(),
+                      {(dir / "meshes.obj").string() + ": is a directory, not an OBJ file"}});
+    expectInputError({"directory-job", {}, "render --job '" + dir.string() + "'",
+                      {dir.string() + ": is a directory, not a job file"}});
+}
+
+// Job files are read whole; one that never ends must not be. Hidden ([.]) until src/cli/render_job.cpp limits what
+// it reads: before that, /dev/zero fills the memory.
+TEST_CASE("hostile input: a job file that never ends", "[cli][hostile][job][.]") {
+    expectInputError({"job-device", {}, "render --job /dev/zero", {"/dev/zero: is not a regular file"}});
+    const fs::path dir = test::testOutputDir("hostile-job-endless-pipe");
+    const test::CliResult r = test::runScript("\"$VKMORPH\" render --job <(yes) --out never-written", dir);
+    INFO(r.output);
+    CHECK(r.exitCode == 2);
+    CHECK_THAT(r.output, Contains("larger than 16 MiB"));
+    CHECK_FALSE(fs::exists(dir / "never-written"));
+}
+
+// As root every file is readable, so the CLI is run as `nobody` (setpriv) there; without setpriv, or when nobody
+// cannot reach the executable, the row is skipped with a warning. Also: test_obj_loader.cpp (loadObj, skipped as
+// root).
+TEST_CASE("hostile input: an unreadable file", "[cli][hostile]") {
+    std::string asUser;
+    if (::geteuid() == 0) {
+        asUser = "setpriv --reuid=65534 --regid=65534 --clear-groups env";
+        const fs::path probe = test::testOutputDir("hostile-unreadable-probe");
+        if (test::runCli("--version", probe, asUser).exitCode != 0) {
+            WARN("running as root without a way to run vkmorph as nobody (setpriv): unreadable files not tested");
+            return;
+        }
+    }
+    const fs::path dir = test::testOutputDir("hostile-unreadable");
+    writeBytes(dir / "secret.obj", kTriangle + "f 1 2 3\n");
+    fs::permissions(dir / "secret.obj", fs::perms::none);
+    const std::set<std::string> before = filesIn(dir);
+    const test::CliResult r = test::runCli("render secret.obj " + box() + " --out never-written", dir, asUser);
+    fs::permissions(dir / "secret.obj", fs::perms::owner_read | fs::perms::owner_write);
+    INFO(r.output);
+    CHECK(r.exitCode == 2);
+    CHECK_THAT(r.output, Contains("secret.obj: cannot be read: Permission denied"));
+    std::set<std::string> after = filesIn(dir);
+    after.erase("cli-output.txt");
+    CHECK(after == before);
+}
+
+// Also: test_cli.cpp ("--size 0x0", message only).
+TEST_CASE("hostile input: --size 0x0", "[cli][hostile]") {
+    expectInputError({"size-zero", {}, "render --size 0x0", {"--size 0x0"}});
+    expectInputError({"size-zero-width", {}, "render --size 0x64", {"--size 0x64"}});
+}
+
+TEST_CASE("hostile input: a size above the device's maxImageDimension2D", "[cli][hostile][gpu]") {
+    const std::uint32_t limit = test::validatedContext().limits().maxImageDimension2D; // lavapipe: 16384
+    const std::string width = std::to_string(std::max<std::uint32_t>(20000, limit + 1));
+    expectInputError({"size-huge", {}, "render -n 2 --size " + width + "x20",
+                      {"image size " + width + "x20 is outside 1.." + std::to_string(limit), "maxImageDimension2D"}});
+}
+
+// Also: test_cli.cpp ("--frames 0").
+TEST_CASE("hostile input: frame counts of 0 and 10^9", "[cli][hostile]") {
+    expectInputError({"frames-zero", {}, "render --frames 0", {"--frames 0: must be 1..1000000"}});
+    expectInputError({"frames-billion", {}, "render --frames 1000000000", {"--frames 1000000000: must be 1..1000000"}});
+    expectInputError({"frames-job", {{"job.json", R"({"frames": 1000000000})"}}, "render --job job.json",
+                      {"--frames 1000000000: must be 1..1000000"}});
+}
+
+// Also: test_cli_job.cpp "bad job files are input errors naming the file and the key" (more types).
+TEST_CASE("hostile input: a job file with values of the wrong type", "[cli][hostile][job]") {
+    expectInputError({"job-types", {{"job.json", R"({"frames": "many"})"}}, "render --job job.json",
+                      {"job.json: 'frames' must be a whole number from 0 to 4294967295, not \"many\""}});
+    expectInputError({"job-types-list", {{"job.json", R"({"meshes": "a.obj"})"}}, "render --job job.json",
+                      {"job.json: 'meshes' must be a list of strings"}});
+    // Too large for a float, and for a double (both found by the fuzzer: tests/data/fuzz-regressions/job/).
+    expectInputError({"job-float-overflow", {{"job.json", R"({"edge-width": 1e39})"}}, "render --job job.json",
+                      {"job.json: 'edge-width' must be a number, not 1e+39"}});
+    expectInputError({"job-number-overflow", {{"job.json", R"({"fps": 1e999})"}}, "render --job job.json",
+                      {"job.json: not valid JSON", "number overflow"}});
+    expectInputError({"job-not-json", {{"job.json", std::string("\x89PNG\r\n\x1a\n", 8)}}, "render --job job.json",
+                      {"job.json:1:1: not valid JSON"}});
+}
+
+// Also: test_cli_job.cpp ("fram").
+TEST_CASE("hostile input: a job file with unknown keys", "[cli][hostile][job]") {
+    expectInputError({"job-keys", {{"job.json", "{\"frames\": 3,\n \"colour\": \"#ffffff\"}"}}, "render --job job.json",
+                      {"job.json: unknown key 'colour' (keys: meshes, frames"}});
+}

@@ -1,0 +1,63 @@
+#!/usr/bin/env bash
+# Builds the libFuzzer targets (tools/fuzz/: clang, AddressSanitizer + UndefinedBehaviorSanitizer) into build-fuzz/
+# (or $FUZZ_BUILD_DIR) and runs each, one after the other, for SECONDS (default 30), or only the targets named:
+#
+#   tools/fuzz.sh [SECONDS] [obj] [job]
+#
+# Seeds: tests/data/obj/*.obj and data/models/suzanne.obj for obj, tools/fuzz/corpus/job/ for job; what the fuzzer
+# finds beyond them stays in build-fuzz/corpus/TARGET/ for the next run. A crash, a leak, a hang (over -timeout
+# seconds for one input) or a blow-up in memory stops the script with the input saved under
+# build-fuzz/artifacts/TARGET/; make it a regression test (tests/data/fuzz-regressions/, see tests/mesh/
+# test_fuzz_regressions.cpp). FUZZ_JOBS runs that many processes per target (default 1).
+set -euo pipefail
+root=$(cd "$(dirname "$0")/.." && pwd)
+seconds=30
+if [[ ${1:-} =~ ^[0-9]+$ ]]; then
+  seconds=$1
+  shift
+fi
+targets=("$@")
+[ ${#targets[@]} -gt 0 ] || targets=(obj job)
+build=${FUZZ_BUILD_DIR:-$root/build-fuzz}
+jobs=${FUZZ_JOBS:-1}
+
+"$root/tools/install-deps.sh" --fuzz
+cmake -S "$root" -B "$build" -DCMAKE_CXX_COMPILER=clang++ -DCMAKE_BUILD_TYPE=RelWithDebInfo \
+  -DVKMORPH_FUZZ=ON -DVKMORPH_BUILD_TESTS=OFF >/dev/null
+cmake --build "$build" -j "$(nproc)" --target "${targets[@]/#/vkmorph_fuzz_}"
+
+for target in "${targets[@]}"; do
+  case $target in
+    obj) seeds=("$root/tests/data/obj" "$root/data/models/suzanne.obj") ;;
+    job) seeds=("$root/tools/fuzz/corpus/job") ;;
+    *) echo "fuzz: unknown target '$target' (obj, job)" >&2; exit 2 ;;
+  esac
+  corpus=$build/corpus/$target
+  artifacts=$build/artifacts/$target
+  log=$build/fuzz-$target.log
+  mkdir -p "$corpus" "$artifacts"
+  # Seeds are copied rather than passed as corpus directories: libFuzzer would read every file of a directory
+  # (the .mtl files, the CREDITS) and write what it finds into the first one.
+  for seed in "${seeds[@]}"; do
+    if [ -d "$seed" ]; then
+      find "$seed" -maxdepth 1 -type f \( -name '*.obj' -o -name '*.json' \) -exec cp -f {} "$corpus/" \;
+    else
+      cp -f "$seed" "$corpus/"
+    fi
+  done
+  fuzz_args=(-max_total_time="$seconds" -timeout=10 -rss_limit_mb=2048 -max_len=65536
+             -dict="$root/tools/fuzz/$target.dict" -artifact_prefix="$artifacts/" -print_final_stats=1)
+  [ "$jobs" -le 1 ] || fuzz_args+=(-fork="$jobs")
+  echo "fuzz: $target for ${seconds}s ($log)" >&2
+  status=0
+  "$build/tools/fuzz/vkmorph_fuzz_$target" "${fuzz_args[@]}" "$corpus" >"$log" 2>&1 || status=$?
+  # The last status line ("#N DONE cov: C ft: F corp: ...") and the final statistics.
+  done_line=$(grep -E '^#[0-9]+' "$log" | tail -1 || true)
+  runs=$(sed -n 's/^stat::number_of_executed_units: *//p' "$log" | tail -1)
+  echo "fuzz: $target: ${runs:-?} executions in ${seconds}s; ${done_line:-no status line}" >&2
+  if [ "$status" -ne 0 ]; then
+    tail -60 "$log" >&2
+    echo "fuzz: $target FAILED (exit $status); inputs in $artifacts/" >&2
+    exit 1
+  fi
+done

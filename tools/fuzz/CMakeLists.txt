@@ -1,0 +1,32 @@
+# libFuzzer targets, built with clang and AddressSanitizer + UndefinedBehaviorSanitizer. Configure a build directory
+# of their own with -DVKMORPH_FUZZ=ON -DCMAKE_CXX_COMPILER=clang++; tools/fuzz.sh does that, builds them and runs
+# each for a bounded time.
+#
+#   vkmorph_fuzz_obj  bytes -> parseObj -> mesh checks -> correspondence with a small mesh
+#   vkmorph_fuzz_job  bytes -> jobFromJson -> toJson round trip -> toRenderSettings
+#
+# The code under test is compiled here with coverage instrumentation and the sanitizers: the mesh, loader and
+# correspondence sources for fuzz_obj (no Vulkan involved), render_job.cpp for fuzz_job, which links the rest of
+# the project's library as it is (job files name meshes and morph options, so the job code reaches into it).
+if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
+  message(FATAL_ERROR "VKMORPH_FUZZ needs clang's libFuzzer: configure with -DCMAKE_CXX_COMPILER=clang++ "
+                      "(Debian: apt-get install clang libclang-rt-14-dev)")
+endif()
+
+set(VKMORPH_FUZZ_SANITIZERS address,undefined)
+set(VKMORPH_FUZZ_COMPILE_OPTIONS
+  -fsanitize=fuzzer-no-link,${VKMORPH_FUZZ_SANITIZERS} -fno-sanitize-recover=undefined -fno-omit-frame-pointer)
+set(src ${CMAKE_SOURCE_DIR}/src)
+
+# Meshes, their loader and correspondence: everything fuzz_obj reaches.
+file(GLOB VKMORPH_FUZZ_MESH_SOURCES CONFIGURE_DEPENDS ${src}/core/*.cpp ${src}/mesh/*.cpp ${src}/correspond/*.cpp)
+add_executable(vkmorph_fuzz_obj fuzz_obj.cpp ${VKMORPH_FUZZ_MESH_SOURCES})
+target_include_directories(vkmorph_fuzz_obj PRIVATE ${src})
+target_compile_options(vkmorph_fuzz_obj PRIVATE ${VKMORPH_FUZZ_COMPILE_OPTIONS})
+target_link_libraries(vkmorph_fuzz_obj PRIVATE glm::glm tinyobjloader::tinyobjloader)
+target_link_options(vkmorph_fuzz_obj PRIVATE -fsanitize=fuzzer,${VKMORPH_FUZZ_SANITIZERS})
+
+add_executable(vkmorph_fuzz_job fuzz_job.cpp ${src}/cli/render_job.cpp)
+target_compile_options(vkmorph_fuzz_job PRIVATE ${VKMORPH_FUZZ_COMPILE_OPTIONS})
+target_link_libraries(vkmorph_fuzz_job PRIVATE vkmorph CLI11::CLI11)
+target_link_options(vkmorph_fuzz_job PRIVATE -fsanitize=fuzzer,${VKMORPH_FUZZ_SANITIZERS})
