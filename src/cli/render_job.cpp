@@ -6,7 +6,6 @@
 #include <fstream>
 #include <functional>
 #include <limits>
-#include <sstream>
 
 #include <CLI/CLI.hpp>
 #include <nlohmann/json.hpp>
@@ -220,13 +219,22 @@ const std::vector<Field>& fields() {
 
 std::string readJobFile(const std::string& path) {
     std::error_code error;
-    if (std::filesystem::is_directory(path, error))
-        throw Error(ErrorKind::Input, path + ": is a directory, not a job file");
+    auto status = std::filesystem::status(path, error);
+    if (std::filesystem::is_directory(status)) throw Error(ErrorKind::Input, path + ": is a directory, not a job file");
+    // A device such as /dev/zero would never end; a pipe is read up to the limit.
+    if (std::filesystem::exists(status) && !std::filesystem::is_regular_file(status) &&
+        status.type() != std::filesystem::file_type::fifo)
+        throw Error(ErrorKind::Input, path + ": is not a regular file");
     std::ifstream in(path, std::ios::binary);
     if (!in) throw Error(ErrorKind::Input, path + ": cannot open the job file");
-    std::stringstream text;
-    text << in.rdbuf();
-    return text.str();
+    constexpr std::size_t kMaxJobBytes = 16u << 20; // a job of options is small
+    std::string text;
+    char chunk[1 << 16];
+    while (in.read(chunk, sizeof chunk) || in.gcount() > 0) {
+        text.append(chunk, std::size_t(in.gcount()));
+        if (text.size() > kMaxJobBytes) throw Error(ErrorKind::Input, path + ": larger than 16 MiB, which no job file is");
+    }
+    return text;
 }
 
 // Line and column of a byte offset, for JSON syntax errors.

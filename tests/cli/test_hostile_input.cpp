@@ -230,9 +230,8 @@ TEST_CASE("hostile input: a directory", "[cli][hostile]") {
                       {dir.string() + ": is a directory, not a job file"}});
 }
 
-// Job files are read whole; one that never ends must not be. Hidden ([.]) until src/cli/render_job.cpp limits what
-// it reads: before that, /dev/zero fills the memory.
-TEST_CASE("hostile input: a job file that never ends", "[cli][hostile][job][.]") {
+// Job files are read whole; one that never ends must not be: devices are refused, pipes read up to 16 MiB.
+TEST_CASE("hostile input: a job file that never ends", "[cli][hostile][job]") {
     expectInputError({"job-device", {}, "render --job /dev/zero", {"/dev/zero: is not a regular file"}});
     const fs::path dir = test::testOutputDir("hostile-job-endless-pipe");
     const test::CliResult r = test::runScript("\"$VKMORPH\" render --job <(yes) --out never-written", dir);
