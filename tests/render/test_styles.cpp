@@ -278,11 +278,13 @@ TEST_CASE("the light's position, colour and intensity and the ambient term shade
     s.light.color = {1.0f, 0.0f, 0.0f};
     s.light.intensity = 0.5f;
     s.light.ambient = 0.25f;
-    const std::uint8_t* front = render(square(0.5f), s).pixel(16, 16);
+    RgbaImage frontLit = render(square(0.5f), s);
+    const std::uint8_t* front = frontLit.pixel(16, 16);
     CHECK(int(front[0]) == Approx(0.75 * 255).margin(3)); // ambient + red diffuse
     CHECK(int(front[1]) == Approx(0.25 * 255).margin(2)); // ambient only
     s.light.position = glm::vec3(0.0f, 0.0f, -5.0f);      // behind the square: ambient only
-    const std::uint8_t* behind = render(square(0.5f), s).pixel(16, 16);
+    RgbaImage backLit = render(square(0.5f), s);
+    const std::uint8_t* behind = backLit.pixel(16, 16);
     CHECK(int(behind[0]) == Approx(0.25 * 255).margin(2));
     REQUIRE(validation.messages() == 0);
 }
