@@ -43,6 +43,8 @@ set(SHADER_SOURCES
   shaders/normals.comp
   shaders/surface.vert
   shaders/surface.frag
+  shaders/gouraud.vert
+  shaders/gouraud.frag
   shaders/overlay.vert
   shaders/overlay.frag)
 set(SHADER_HEADERS)
@@ -71,7 +73,7 @@ target_link_libraries(vkmorph_mesh PUBLIC glm::glm PRIVATE tinyobjloader::tinyob
 set_target_properties(vkmorph_mesh PROPERTIES POSITION_INDEPENDENT_CODE ON)
 
 file(GLOB VKMORPH_LIB_SOURCES CONFIGURE_DEPENDS
-  src/gpu/*.cpp src/morph/*.cpp src/render/*.cpp src/io/*.cpp src/vkmorph/*.cpp)
+  src/gpu/*.cpp src/morph/*.cpp src/render/*.cpp src/io/*.cpp src/vkmorph/*.cpp src/bench/*.cpp)
 add_library(vkmorph STATIC ${VKMORPH_LIB_SOURCES} $<TARGET_OBJECTS:vkmorph_mesh>)
 add_library(vkmorph::vkmorph ALIAS vkmorph)
 add_dependencies(vkmorph vkmorph_shaders)

@@ -1,5 +1,7 @@
 #version 460
 #extension GL_GOOGLE_include_directive : require
+#extension GL_EXT_buffer_reference : require
+#extension GL_EXT_buffer_reference_uvec2 : require
 #include "shared.h"
 
 // One vertex per invocation: a weighted sum of the shapes (see MorphParams), normals normalised.
@@ -7,33 +9,35 @@
 
 layout(local_size_x = MORPH_WORKGROUP_SIZE) in;
 
-// Shape k's vertex v is at [k * vertexCount + v], three floats each (two for texture coordinates).
-layout(std430, set = 0, binding = 0) readonly buffer Positions { float positions[]; };
-layout(std430, set = 0, binding = 1) readonly buffer Normals { float normals[]; };
-layout(std430, set = 0, binding = 2) readonly buffer Colors { float colors[]; };
-layout(std430, set = 0, binding = 3) readonly buffer Texcoords { float texcoords[]; };
-layout(std430, set = 0, binding = 4) readonly buffer Phase { float phase[]; };
-layout(std430, set = 0, binding = 5) writeonly buffer Morphed { float morphed[]; };
-layout(std430, set = 0, binding = 6) writeonly buffer MorphedColors { float morphedColors[]; };
-layout(std430, set = 0, binding = 7) writeonly buffer MorphedTexcoords { float morphedTexcoords[]; };
+// Buffers by address, so no descriptor range limit caps the vertex count. Shape k's vertex v is at
+// [k * vertexCount + v]: two vec4 (position xyz and normal x; normal yz) in `shapes`, three floats in `colors`,
+// two in `texcoords`.
+layout(buffer_reference, std430, buffer_reference_align = 16) readonly buffer Vec4s { vec4 v[]; };
+layout(buffer_reference, std430, buffer_reference_align = 16) writeonly buffer OutVec4s { vec4 v[]; };
+layout(buffer_reference, std430, buffer_reference_align = 4) readonly buffer Floats { float v[]; };
+layout(buffer_reference, std430, buffer_reference_align = 4) writeonly buffer OutFloats { float v[]; };
+layout(buffer_reference, std430, buffer_reference_align = 8) readonly buffer MorphBuffers {
+    address shapes, colors, texcoords, phase, morphed, morphedColors, morphedTexcoords;
+};
 
 layout(push_constant) uniform Push { MorphParams params; };
 
-vec3 load3(uint k, uint i, uint which) {
+vec3 load3(Floats data, uint k, uint i) {
     uint o = 3 * (k * params.vertexCount + i);
-    if (which == 0) return vec3(positions[o], positions[o + 1], positions[o + 2]);
-    if (which == 1) return vec3(normals[o], normals[o + 1], normals[o + 2]);
-    return vec3(colors[o], colors[o + 1], colors[o + 2]);
+    return vec3(data.v[o], data.v[o + 1], data.v[o + 2]);
 }
 
 void main() {
-    uint i = gl_GlobalInvocationID.x;
+    uint i = LINEAR_INVOCATION_INDEX;
     if (i >= params.vertexCount) return;
+    MorphBuffers buffers = MorphBuffers(params.buffers);
+    Vec4s shapes = Vec4s(buffers.shapes);
+    Floats colors = Floats(buffers.colors), texcoords = Floats(buffers.texcoords);
 
     precise float s = params.progress;
     // The ends are taken as they are: rounding in the ramp must not keep a vertex a hair short of its shape.
     if ((params.flags & MORPH_FLAG_PHASE) != 0u && s > 0.0 && s < 1.0)
-        s = clamp((params.progress * (1.0 + params.softness) - phase[i]) / params.softness, 0.0, 1.0);
+        s = clamp((params.progress * (1.0 + params.softness) - Floats(buffers.phase).v[i]) / params.softness, 0.0, 1.0);
     precise float r = 1.0 - s;
 
     precise vec3 p = vec3(0.0);
@@ -43,32 +47,32 @@ void main() {
     for (uint k = 0; k < params.shapeCount; ++k) {
         precise float w = params.from[k / 4][k % 4] * r + params.to[k / 4][k % 4] * s;
         if (w == 0.0) continue;
-        p += w * load3(k, i, 0);
-        n += w * load3(k, i, 1);
-        if ((params.flags & MORPH_FLAG_COLORS) != 0u) c += w * load3(k, i, 2);
+        uint o = 2 * (k * params.vertexCount + i);
+        vec4 a = shapes.v[o], b = shapes.v[o + 1];
+        p += w * a.xyz;
+        n += w * vec3(a.w, b.xy);
+        if ((params.flags & MORPH_FLAG_COLORS) != 0u) c += w * load3(colors, k, i);
         if ((params.flags & MORPH_FLAG_TEXCOORDS) != 0u) {
             uint o = 2 * (k * params.vertexCount + i);
-            uv += w * vec2(texcoords[o], texcoords[o + 1]);
+            uv += w * vec2(texcoords.v[o], texcoords.v[o + 1]);
         }
     }
     // Opposite normals cancel at some weights; keep a defined direction rather than NaN.
     float len = length(n);
     n = len > 1e-20 ? n / len : vec3(0.0, 0.0, 1.0);
 
-    uint o = MORPHED_VERTEX_FLOATS * i;
-    morphed[o + 0] = p.x;
-    morphed[o + 1] = p.y;
-    morphed[o + 2] = p.z;
-    morphed[o + 3] = n.x;
-    morphed[o + 4] = n.y;
-    morphed[o + 5] = n.z;
+    OutVec4s morphed = OutVec4s(buffers.morphed);
+    morphed.v[2 * i] = vec4(p, n.x);
+    morphed.v[2 * i + 1] = vec4(n.yz, 0.0, 0.0);
     if ((params.flags & MORPH_FLAG_COLORS) != 0u) {
-        morphedColors[3 * i] = c.r;
-        morphedColors[3 * i + 1] = c.g;
-        morphedColors[3 * i + 2] = c.b;
+        OutFloats morphedColors = OutFloats(buffers.morphedColors);
+        morphedColors.v[3 * i] = c.r;
+        morphedColors.v[3 * i + 1] = c.g;
+        morphedColors.v[3 * i + 2] = c.b;
     }
     if ((params.flags & MORPH_FLAG_TEXCOORDS) != 0u) {
-        morphedTexcoords[2 * i] = uv.x;
-        morphedTexcoords[2 * i + 1] = uv.y;
+        OutFloats morphedTexcoords = OutFloats(buffers.morphedTexcoords);
+        morphedTexcoords.v[2 * i] = uv.x;
+        morphedTexcoords.v[2 * i + 1] = uv.y;
     }
 }

@@ -1,5 +1,7 @@
 #version 460
 #extension GL_GOOGLE_include_directive : require
+#extension GL_EXT_buffer_reference : require
+#extension GL_EXT_buffer_reference_uvec2 : require
 #include "shared.h"
 
 // Smooth vertex normals from the morphed positions: each vertex gathers the (area-weighted) normals of the
@@ -8,32 +10,30 @@
 
 layout(local_size_x = NORMALS_WORKGROUP_SIZE) in;
 
-layout(std430, set = 0, binding = 0) buffer Morphed { float morphed[]; };
-layout(std430, set = 0, binding = 1) readonly buffer Triangles { uint triangles[]; };
-layout(std430, set = 0, binding = 2) readonly buffer AdjacencyStart { uint adjacencyStart[]; }; // vertexCount + 1
-layout(std430, set = 0, binding = 3) readonly buffer Adjacency { uint adjacency[]; };           // triangle ids
+layout(buffer_reference, std430, buffer_reference_align = 16) buffer Vertices { vec4 v[]; }; // see MORPHED_VERTEX_FLOATS
+layout(buffer_reference, std430, buffer_reference_align = 4) readonly buffer Uints { uint v[]; };
 
 layout(push_constant) uniform Push { NormalsParams params; };
 
-vec3 position(uint v) {
-    uint o = MORPHED_VERTEX_FLOATS * v;
-    return vec3(morphed[o], morphed[o + 1], morphed[o + 2]);
-}
+vec3 position(Vertices morphed, uint v) { return morphed.v[2 * v].xyz; }
 
 void main() {
-    uint i = gl_GlobalInvocationID.x;
+    uint i = LINEAR_INVOCATION_INDEX;
     if (i >= params.vertexCount) return;
+    Vertices morphed = Vertices(params.morphed);
+    Uints triangles = Uints(params.triangles), adjacencyStart = Uints(params.adjacencyStart);
+    Uints adjacency = Uints(params.adjacency);
     vec3 sum = vec3(0.0);
-    for (uint a = adjacencyStart[i]; a < adjacencyStart[i + 1]; ++a) {
-        uint t = 3 * adjacency[a];
-        vec3 p0 = position(triangles[t]), p1 = position(triangles[t + 1]), p2 = position(triangles[t + 2]);
+    for (uint a = adjacencyStart.v[i]; a < adjacencyStart.v[i + 1]; ++a) {
+        uint t = 3 * adjacency.v[a];
+        vec3 p0 = position(morphed, triangles.v[t]), p1 = position(morphed, triangles.v[t + 1]);
+        vec3 p2 = position(morphed, triangles.v[t + 2]);
         sum += cross(p1 - p0, p2 - p0);
     }
     float len = length(sum);
     if (len > 0.0) {
-        uint o = MORPHED_VERTEX_FLOATS * i;
-        morphed[o + 3] = sum.x / len;
-        morphed[o + 4] = sum.y / len;
-        morphed[o + 5] = sum.z / len;
+        // Only this vertex's normal components are written; the positions others read are left alone.
+        morphed.v[2 * i].w = sum.x / len;
+        morphed.v[2 * i + 1].xy = sum.yz / len;
     }
 }

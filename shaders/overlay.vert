@@ -1,5 +1,7 @@
 #version 460
 #extension GL_GOOGLE_include_directive : require
+#extension GL_EXT_buffer_reference : require
+#extension GL_EXT_buffer_reference_uvec2 : require
 #include "shared.h"
 
 // Edges and vertex markers as screen-space quads, six vertices each, no vertex buffers: widths, dashes and marker
@@ -7,16 +9,16 @@
 
 layout(constant_id = SPEC_OVERLAY_KIND) const uint kind = OVERLAY_EDGES;
 
-layout(std430, set = 0, binding = 0) readonly buffer Morphed { float morphed[]; };
-layout(std430, set = 0, binding = 1) readonly buffer Elements { uint elements[]; };
+layout(buffer_reference, std430, buffer_reference_align = 16) readonly buffer Vertices { vec4 v[]; }; // see MORPHED_VERTEX_FLOATS
+layout(buffer_reference, std430, buffer_reference_align = 4) readonly buffer Uints { uint v[]; };
+layout(buffer_reference, std430, buffer_reference_align = 8) readonly buffer Edges { uvec2 v[]; };
 
 layout(push_constant) uniform Push { OverlayParams params; };
 
 layout(location = 0) noperspective out vec2 local; // edges: x = pixels along the edge; markers: position in [-1, 1]^2
 
 vec4 clipPosition(uint vertex) {
-    uint o = MORPHED_VERTEX_FLOATS * vertex;
-    return params.viewProjection * vec4(morphed[o], morphed[o + 1], morphed[o + 2], 1.0);
+    return params.viewProjection * vec4(Vertices(params.morphed).v[2 * vertex].xyz, 1.0);
 }
 
 vec2 toPixels(vec4 clip) { return (clip.xy / clip.w * 0.5 + 0.5) * params.sizing.zw; }
@@ -36,8 +38,9 @@ void main() {
     float halfSize = 0.5 * params.sizing.x;
 
     if (kind == OVERLAY_EDGES) {
-        vec4 a = clipPosition(elements[2 * element]);
-        vec4 b = clipPosition(elements[2 * element + 1]);
+        uvec2 ends = Edges(params.elements).v[element];
+        vec4 a = clipPosition(ends.x);
+        vec4 b = clipPosition(ends.y);
         vec2 pa = toPixels(a), pb = toPixels(b);
         float len = length(pb - pa);
         vec2 along = len > 1e-6 ? (pb - pa) / len : vec2(1.0, 0.0);
@@ -48,7 +51,7 @@ void main() {
         gl_Position = toClip(p, q.x == 1 ? b : a);
         local = vec2(q.x == 1 ? len + halfSize : -halfSize, side);
     } else {
-        vec4 c = clipPosition(elements[element]);
+        vec4 c = clipPosition(Uints(params.elements).v[element]);
         vec2 offset = vec2(q.x == 1 ? 1.0 : -1.0, q.y == 1 ? 1.0 : -1.0);
         gl_Position = toClip(toPixels(c) + offset * halfSize, c);
         local = offset;

@@ -11,18 +11,35 @@ namespace vkmorph::shader {
 using uint = std::uint32_t;
 using vec4 = glm::vec4;
 using mat4 = glm::mat4;
+using address = std::uint64_t; // a VkDeviceAddress
+#else
+// Buffer addresses as uvec2 (low, high) for GL_EXT_buffer_reference_uvec2: no 64-bit integers needed.
+#define address uvec2
+#endif
+
+#ifndef __cplusplus
+// One invocation per element over a 2D grid of workgroups: a dimension holds at most 65,535 workgroups (the
+// least maxComputeWorkGroupCount devices offer), 4.2 M vertices at 64 per workgroup. See gpu::dispatchLinear.
+#define LINEAR_INVOCATION_INDEX \
+    ((gl_WorkGroupID.y * gl_NumWorkGroups.x + gl_WorkGroupID.x) * gl_WorkGroupSize.x + gl_LocalInvocationID.x)
 #endif
 
 // Invocations per workgroup of the morph pass.
 #define MORPH_WORKGROUP_SIZE 64
 
-// The morphed vertex buffer the raster pass draws from: position xyz then unit normal xyz, tightly packed floats.
-#define MORPHED_VERTEX_FLOATS 6
+// The morphed vertex buffer the raster pass draws from: position xyz, unit normal xyz and two unused floats, so
+// that a vertex is two vec4: lavapipe's shaders load and store a vec4 at the cost of one float (README:
+// Performance). The morph pass's inputs have the same layout, one such vertex per shape.
+#define MORPHED_VERTEX_FLOATS 8
 
 // Invocations per workgroup of the normal pass (recomputing vertex normals from the morphed positions).
 #define NORMALS_WORKGROUP_SIZE 64
 
 struct NormalsParams {
+    address morphed;        // MORPHED_VERTEX_FLOATS floats per vertex, read and written
+    address triangles;      // 3 uint per triangle
+    address adjacencyStart; // vertexCount + 1 uint
+    address adjacency;      // triangle ids
     uint vertexCount;
 };
 
@@ -36,13 +53,16 @@ struct NormalsParams {
 // Morph pass push constants. Vertex v gets p = sum_k w_k * shape_k with w = from * (1 - s) + to * s, where
 // s = progress, or with MORPH_FLAG_PHASE s = clamp((progress * (1 + softness) - phase_v) / softness, 0, 1).
 // Weights are exact at s = 0 and s = 1, and shapes of weight 0 are skipped, so the ends are the shapes themselves.
+// `buffers` is the address of the table of buffer addresses declared in morph.comp (MorphBuffers): the
+// addresses of all eight do not fit in the 128 bytes of push constants every device offers.
 struct MorphParams {
+    address buffers;
+    uint vertexCount;
+    uint shapeCount;
     vec4 from[MORPH_MAX_SHAPES / 4]; // shape weights at progress 0, four per vec4
     vec4 to[MORPH_MAX_SHAPES / 4];   // shape weights at progress 1
     float progress;
     float softness;
-    uint vertexCount;
-    uint shapeCount;
     uint flags;
 };
 
@@ -68,6 +88,8 @@ struct OverlayParams {
     vec4 sizing;         // x = edge width or marker size in pixels, y = dash length in pixels (0: solid),
                          // zw = viewport width and height in pixels
     vec4 options;        // x = depth bias toward the camera (clip space, times w), y = 1 for round markers
+    address morphed;     // the morphed vertices, MORPHED_VERTEX_FLOATS floats each
+    address elements;    // vertex indices: two per edge, or one per marker
 };
 
 // Overlay pass specialization constant: what the elements buffer holds.

@@ -16,8 +16,8 @@ target_compile_definitions(vkmorph_mesh_tests PRIVATE VKMORPH_TEST_DATA_DIR="${T
   VKMORPH_MODELS_DIR="${CMAKE_SOURCE_DIR}/data/models")
 catch_discover_tests(vkmorph_mesh_tests TEST_PREFIX "mesh: ")
 
-# Output tests (frame sinks, Y4M, contact sheets, progress): no Vulkan calls, but they link the library they live in.
-file(GLOB IO_TEST_SOURCES CONFIGURE_DEPENDS io/*.cpp)
+# Output and benchmark-report tests (frame sinks, Y4M, contact sheets, progress, statistics): no Vulkan calls, but they link the library they live in.
+file(GLOB IO_TEST_SOURCES CONFIGURE_DEPENDS io/*.cpp bench/*.cpp)
 add_executable(vkmorph_io_tests ${IO_TEST_SOURCES})
 target_include_directories(vkmorph_io_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(vkmorph_io_tests PRIVATE vkmorph vkmorph_catch_main)

@@ -19,6 +19,7 @@ void addInfoCommand(CLI::App& app, Action& run);
 void addDevicesCommand(CLI::App& app, Action& run);
 void addExportCommand(CLI::App& app, Action& run);
 void addBatchCommand(CLI::App& app, Action& run);
+void addBenchCommand(CLI::App& app, Action& run);
 
 // Runs one render job; on `shared` when given (a batch), else on a device of its own. Returns the exit code.
 int renderJob(const RenderJob& job, gpu::Context* shared);

@@ -34,18 +34,31 @@ Buffer::Buffer(Context& context, VkDeviceSize size, VkBufferUsageFlags usage, Me
             break;
         }
         std::uint32_t type = context.findMemoryType(requirements.memoryTypeBits, required, preferred);
+        bool addressable = usage & VK_BUFFER_USAGE_SHADER_DEVICE_ADDRESS_BIT;
+        VkMemoryAllocateFlagsInfo flags{
+            .sType = VK_STRUCTURE_TYPE_MEMORY_ALLOCATE_FLAGS_INFO,
+            .flags = VK_MEMORY_ALLOCATE_DEVICE_ADDRESS_BIT,
+        };
         VkMemoryAllocateInfo alloc{
             .sType = VK_STRUCTURE_TYPE_MEMORY_ALLOCATE_INFO,
+            .pNext = addressable ? &flags : nullptr,
             .allocationSize = requirements.size,
             .memoryTypeIndex = type,
         };
         check(vkAllocateMemory(device_, &alloc, nullptr, &memory_), "vkAllocateMemory");
         check(vkBindBufferMemory(device_, buffer_, memory_, 0), "vkBindBufferMemory");
-        if (use != MemoryUse::DeviceLocal) {
+        VkPhysicalDeviceMemoryProperties props;
+        vkGetPhysicalDeviceMemoryProperties(context.physicalDevice(), &props);
+        VkMemoryPropertyFlags property = props.memoryTypes[type].propertyFlags;
+        constexpr VkMemoryPropertyFlags kHostWritable =
+            VK_MEMORY_PROPERTY_HOST_VISIBLE_BIT | VK_MEMORY_PROPERTY_HOST_COHERENT_BIT;
+        if (use != MemoryUse::DeviceLocal || (property & kHostWritable) == kHostWritable) {
             check(vkMapMemory(device_, memory_, 0, VK_WHOLE_SIZE, 0, &mapped_), "vkMapMemory");
-            VkPhysicalDeviceMemoryProperties props;
-            vkGetPhysicalDeviceMemoryProperties(context.physicalDevice(), &props);
-            coherent_ = props.memoryTypes[type].propertyFlags & VK_MEMORY_PROPERTY_HOST_COHERENT_BIT;
+            coherent_ = property & VK_MEMORY_PROPERTY_HOST_COHERENT_BIT;
+        }
+        if (addressable) {
+            VkBufferDeviceAddressInfo info{.sType = VK_STRUCTURE_TYPE_BUFFER_DEVICE_ADDRESS_INFO, .buffer = buffer_};
+            address_ = vkGetBufferDeviceAddress(device_, &info);
         }
     } catch (...) {
         release();
@@ -66,6 +79,7 @@ Buffer& Buffer::operator=(Buffer&& other) noexcept {
         size_ = std::exchange(other.size_, 0);
         mapped_ = std::exchange(other.mapped_, nullptr);
         coherent_ = other.coherent_;
+        address_ = std::exchange(other.address_, 0);
     }
     return *this;
 }
@@ -76,6 +90,7 @@ void Buffer::release() {
     buffer_ = VK_NULL_HANDLE;
     memory_ = VK_NULL_HANDLE;
     mapped_ = nullptr;
+    address_ = 0;
 }
 
 void Buffer::invalidate() const {
@@ -90,9 +105,19 @@ void Buffer::invalidate() const {
 }
 
 Buffer uploadBuffer(Context& context, const void* data, VkDeviceSize size, VkBufferUsageFlags usage) {
-    Buffer staging(context, size, VK_BUFFER_USAGE_TRANSFER_SRC_BIT, MemoryUse::Upload);
-    std::memcpy(staging.mapped(), data, size);
+    return uploadBuffer(context, size, usage, [&](void* destination) { std::memcpy(destination, data, size); });
+}
+
+Buffer uploadBuffer(Context& context, VkDeviceSize size, VkBufferUsageFlags usage,
+                    const std::function<void(void* destination)>& fill) {
     Buffer buffer(context, size, usage | VK_BUFFER_USAGE_TRANSFER_DST_BIT, MemoryUse::DeviceLocal);
+    if (buffer.mapped()) {
+        // Host-coherent memory: the submission that first reads it makes the host's writes visible.
+        fill(buffer.mapped());
+        return buffer;
+    }
+    Buffer staging(context, size, VK_BUFFER_USAGE_TRANSFER_SRC_BIT, MemoryUse::Upload);
+    fill(staging.mapped());
     context.submitOnce([&](VkCommandBuffer cmd) {
         VkBufferCopy region{.srcOffset = 0, .dstOffset = 0, .size = size};
         vkCmdCopyBuffer(cmd, staging.handle(), buffer.handle(), 1, &region);

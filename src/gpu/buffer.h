@@ -2,6 +2,7 @@
 #pragma once
 
 #include <cstddef>
+#include <functional>
 #include <vector>
 
 #include <vulkan/vulkan.h>
@@ -26,8 +27,12 @@ public:
 
     VkBuffer handle() const { return buffer_; }
     VkDeviceSize size() const { return size_; }
-    // Host pointer of an Upload or Readback buffer, null for DeviceLocal ones.
+    // Host pointer of an Upload or Readback buffer, and of a DeviceLocal one whose memory the host can reach as
+    // well (lavapipe, integrated GPUs); null otherwise.
     void* mapped() const { return mapped_; }
+    // The buffer's address for shaders (GL_EXT_buffer_reference); 0 unless made with
+    // VK_BUFFER_USAGE_SHADER_DEVICE_ADDRESS_BIT.
+    VkDeviceAddress address() const { return address_; }
     // Makes GPU writes visible to the host for non-coherent memory; call after the GPU work is waited for.
     void invalidate() const;
 
@@ -40,10 +45,16 @@ private:
     VkDeviceSize size_ = 0;
     void* mapped_ = nullptr;
     bool coherent_ = true;
+    VkDeviceAddress address_ = 0;
 };
 
-// A DeviceLocal buffer holding `size` bytes from `data`, copied through a staging buffer (waits for the copy).
+// A DeviceLocal buffer holding `size` bytes from `data`: written in place where the host can reach its memory,
+// else copied through a staging buffer (waiting for the copy).
 Buffer uploadBuffer(Context& context, const void* data, VkDeviceSize size, VkBufferUsageFlags usage);
+// The same, with the bytes written by `fill` (into `size` bytes of host memory), so that large data need not be
+// assembled in a temporary array first.
+Buffer uploadBuffer(Context& context, VkDeviceSize size, VkBufferUsageFlags usage,
+                    const std::function<void(void* destination)>& fill);
 
 // The whole content of a buffer made with VK_BUFFER_USAGE_TRANSFER_SRC_BIT (waits for the copy).
 std::vector<std::byte> downloadBuffer(Context& context, const Buffer& buffer);

@@ -109,7 +109,9 @@ bool findQueueFamily(VkPhysicalDevice device, std::uint32_t& family) {
 
 DeviceInfo describe(VkPhysicalDevice device, std::uint32_t index) {
     VkPhysicalDeviceVulkan13Features features13{.sType = VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_VULKAN_1_3_FEATURES};
-    VkPhysicalDeviceFeatures2 features{.sType = VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_FEATURES_2, .pNext = &features13};
+    VkPhysicalDeviceVulkan12Features features12{.sType = VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_VULKAN_1_2_FEATURES,
+                                                .pNext = &features13};
+    VkPhysicalDeviceFeatures2 features{.sType = VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_FEATURES_2, .pNext = &features12};
     VkPhysicalDeviceDriverProperties driver{.sType = VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_DRIVER_PROPERTIES};
     VkPhysicalDeviceProperties2 props{.sType = VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_PROPERTIES_2, .pNext = &driver};
     vkGetPhysicalDeviceProperties2(device, &props);
@@ -127,8 +129,9 @@ DeviceInfo describe(VkPhysicalDevice device, std::uint32_t index) {
         return info;
     }
     vkGetPhysicalDeviceFeatures2(device, &features);
-    if (!features13.dynamicRendering || !features13.synchronization2 || !features13.maintenance4)
-        info.whyNotUsable = "lacks dynamicRendering, synchronization2 or maintenance4";
+    if (!features13.dynamicRendering || !features13.synchronization2 || !features13.maintenance4 ||
+        !features12.bufferDeviceAddress)
+        info.whyNotUsable = "lacks dynamicRendering, synchronization2, maintenance4 or bufferDeviceAddress";
     else if (!findQueueFamily(device, family))
         info.whyNotUsable = "has no queue family with graphics and compute";
     else
@@ -268,6 +271,7 @@ Context::Context(const ContextOptions& options) : printMessages_(options.printVa
         VkPhysicalDeviceProperties props;
         vkGetPhysicalDeviceProperties(physical_, &props);
         limits_ = props.limits;
+        queryBufferLimits();
         vkGetPhysicalDeviceMemoryProperties(physical_, &memory_);
 
         float priority = 1.0f;
@@ -284,9 +288,16 @@ Context::Context(const ContextOptions& options) : printMessages_(options.printVa
             // glslang's SPIR-V 1.6 output declares workgroup sizes with LocalSizeId, which needs maintenance4.
             .maintenance4 = VK_TRUE,
         };
+        // The morph and overlay shaders reach their buffers by address: no descriptor range limit
+        // (maxStorageBufferRange, 128 MiB on lavapipe) caps the vertex count.
+        VkPhysicalDeviceVulkan12Features features12{
+            .sType = VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_VULKAN_1_2_FEATURES,
+            .pNext = &features13,
+            .bufferDeviceAddress = VK_TRUE,
+        };
         VkDeviceCreateInfo deviceInfo{
             .sType = VK_STRUCTURE_TYPE_DEVICE_CREATE_INFO,
-            .pNext = &features13,
+            .pNext = &features12,
             .queueCreateInfoCount = 1,
             .pQueueCreateInfos = &queueInfo,
         };
@@ -297,6 +308,17 @@ Context::Context(const ContextOptions& options) : printMessages_(options.printVa
         release();
         throw;
     }
+}
+
+void Context::queryBufferLimits() {
+    VkPhysicalDeviceMaintenance4Properties maintenance4{
+        .sType = VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_MAINTENANCE_4_PROPERTIES};
+    VkPhysicalDeviceMaintenance3Properties maintenance3{
+        .sType = VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_MAINTENANCE_3_PROPERTIES, .pNext = &maintenance4};
+    VkPhysicalDeviceProperties2 props{.sType = VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_PROPERTIES_2, .pNext = &maintenance3};
+    vkGetPhysicalDeviceProperties2(physical_, &props);
+    maxBufferSize_ = maintenance4.maxBufferSize;
+    maxAllocationSize_ = maintenance3.maxMemoryAllocationSize;
 }
 
 Context::Context(const AdoptedDevice& adopted) : adopted_(true) {
@@ -320,6 +342,7 @@ Context::Context(const AdoptedDevice& adopted) : adopted_(true) {
     VkPhysicalDeviceProperties props;
     vkGetPhysicalDeviceProperties(physical_, &props);
     limits_ = props.limits;
+    queryBufferLimits();
     vkGetPhysicalDeviceMemoryProperties(physical_, &memory_);
     try {
         createOwnObjects();

@@ -39,8 +39,8 @@ std::vector<DeviceInfo> listDevices();
 std::string apiVersionString(std::uint32_t version);
 
 // An application's own Vulkan objects, for vkmorph to render with instead of creating its own. The device must be
-// Vulkan 1.3 with dynamicRendering, synchronization2 and maintenance4 enabled, and `queue` (of `queueFamily`)
-// must support graphics and compute. vkmorph never destroys them; they must outlive the Context.
+// Vulkan 1.3 with dynamicRendering, synchronization2, maintenance4 and bufferDeviceAddress (Vulkan 1.2) enabled,
+// and `queue` (of `queueFamily`) must support graphics and compute. vkmorph never destroys them; they must outlive the Context.
 struct AdoptedDevice {
     VkInstance instance = VK_NULL_HANDLE;
     VkPhysicalDevice physicalDevice = VK_NULL_HANDLE;
@@ -65,6 +65,9 @@ public:
     std::uint32_t queueFamily() const { return queueFamily_; }
     const DeviceInfo& info() const { return info_; }
     const VkPhysicalDeviceLimits& limits() const { return limits_; }
+    // The largest VkBuffer and the largest single allocation the device allows.
+    VkDeviceSize maxBufferSize() const { return maxBufferSize_; }
+    VkDeviceSize maxAllocationSize() const { return maxAllocationSize_; }
     bool validationEnabled() const { return messenger_ != VK_NULL_HANDLE; }
     // Shared by every pipeline made on this context, so that renderers made one after another (a batch of jobs)
     // find their pipelines compiled already where the driver caches them.
@@ -83,6 +86,7 @@ public:
 private:
     void release();
     void createOwnObjects(); // the set-up command pool and the pipeline cache, on either kind of device
+    void queryBufferLimits();
     static VKAPI_ATTR VkBool32 VKAPI_CALL onValidationMessage(VkDebugUtilsMessageSeverityFlagBitsEXT severity,
                                                               VkDebugUtilsMessageTypeFlagsEXT type,
                                                               const VkDebugUtilsMessengerCallbackDataEXT* data,
@@ -98,6 +102,7 @@ private:
     VkPipelineCache pipelineCache_ = VK_NULL_HANDLE;
     DeviceInfo info_;
     VkPhysicalDeviceLimits limits_{};
+    VkDeviceSize maxBufferSize_ = 0, maxAllocationSize_ = 0;
     VkPhysicalDeviceMemoryProperties memory_{};
     bool printMessages_ = true;
     bool adopted_ = false; // the instance and device belong to the application

@@ -32,11 +32,14 @@ FrameCommands::FrameCommands(Context& context) : context_(context) {
 
 FrameCommands::~FrameCommands() {
     VkDevice device = context_.device();
+    // A frame still in flight must not lose its command buffer; errors are of no use in a destructor.
+    if (inFlight_) vkWaitForFences(device, 1, &fence_, VK_TRUE, UINT64_MAX);
     vkDestroyFence(device, fence_, nullptr);
     vkDestroyCommandPool(device, pool_, nullptr);
 }
 
 VkCommandBuffer FrameCommands::begin() {
+    wait();
     check(vkResetCommandBuffer(cmd_, 0), "vkResetCommandBuffer");
     VkCommandBufferBeginInfo info{
         .sType = VK_STRUCTURE_TYPE_COMMAND_BUFFER_BEGIN_INFO,
@@ -46,18 +49,24 @@ VkCommandBuffer FrameCommands::begin() {
     return cmd_;
 }
 
-void FrameCommands::submitAndWait() {
+void FrameCommands::submit() {
     check(vkEndCommandBuffer(cmd_), "vkEndCommandBuffer");
     VkCommandBufferSubmitInfo cmdInfo{.sType = VK_STRUCTURE_TYPE_COMMAND_BUFFER_SUBMIT_INFO, .commandBuffer = cmd_};
-    VkSubmitInfo2 submit{
+    VkSubmitInfo2 info{
         .sType = VK_STRUCTURE_TYPE_SUBMIT_INFO_2,
         .commandBufferInfoCount = 1,
         .pCommandBufferInfos = &cmdInfo,
     };
     VkDevice device = context_.device();
     check(vkResetFences(device, 1, &fence_), "vkResetFences");
-    check(vkQueueSubmit2(context_.queue(), 1, &submit, fence_), "vkQueueSubmit2");
-    check(vkWaitForFences(device, 1, &fence_, VK_TRUE, UINT64_MAX), "vkWaitForFences");
+    check(vkQueueSubmit2(context_.queue(), 1, &info, fence_), "vkQueueSubmit2");
+    inFlight_ = true;
+}
+
+void FrameCommands::wait() {
+    if (!inFlight_) return;
+    check(vkWaitForFences(context_.device(), 1, &fence_, VK_TRUE, UINT64_MAX), "vkWaitForFences");
+    inFlight_ = false;
 }
 
 } // namespace vkmorph::gpu

@@ -1,4 +1,5 @@
-// The command buffer and fence a frame is recorded into and waited for. Made once, reused every frame.
+// The command buffer and fence a frame is recorded into and waited for. Made once, reused every frame; a renderer
+// with several frames in flight has one per frame slot.
 #pragma once
 
 #include <vulkan/vulkan.h>
@@ -14,16 +15,24 @@ public:
     FrameCommands(const FrameCommands&) = delete;
     FrameCommands& operator=(const FrameCommands&) = delete;
 
-    // Resets and begins the command buffer; the previous frame must have been waited for.
+    // Waits for the previous submission (if any), then resets and begins the command buffer.
     VkCommandBuffer begin();
-    // Ends, submits and blocks until the GPU has finished the frame.
-    void submitAndWait();
+    // Ends and submits the command buffer without waiting.
+    void submit();
+    // Blocks until the last submission has finished; returns at once when nothing is in flight.
+    void wait();
+    void submitAndWait() {
+        submit();
+        wait();
+    }
+    bool inFlight() const { return inFlight_; }
 
 private:
     Context& context_;
     VkCommandPool pool_ = VK_NULL_HANDLE;
     VkCommandBuffer cmd_ = VK_NULL_HANDLE;
     VkFence fence_ = VK_NULL_HANDLE;
+    bool inFlight_ = false;
 };
 
 } // namespace vkmorph::gpu

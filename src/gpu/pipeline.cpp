@@ -1,7 +1,9 @@
 #include "gpu/pipeline.h"
 
+#include <string>
 #include <utility>
 
+#include "core/error.h"
 #include "gpu/check.h"
 #include "gpu/context.h"
 
@@ -203,6 +205,19 @@ Pipeline createGraphicsPipeline(Context& context, const GraphicsPipelineDesc& de
         throwVkError(result, "vkCreateGraphicsPipelines");
     }
     return Pipeline(device, pipeline, layout, VK_PIPELINE_BIND_POINT_GRAPHICS);
+}
+
+void dispatchLinear(VkCommandBuffer cmd, const VkPhysicalDeviceLimits& limits, std::uint64_t count,
+                    std::uint32_t workgroupSize) {
+    std::uint64_t groups = (count + workgroupSize - 1) / workgroupSize;
+    std::uint64_t maxX = limits.maxComputeWorkGroupCount[0];
+    std::uint64_t y = (groups + maxX - 1) / maxX;
+    if (groups == 0) return;
+    if (y > limits.maxComputeWorkGroupCount[1])
+        throw Error(ErrorKind::Device, std::to_string(count) + " invocations exceed what the device can dispatch");
+    // x * y may pass `groups` by less than one row; the shader skips those invocations.
+    auto x = std::uint32_t((groups + y - 1) / y);
+    vkCmdDispatch(cmd, x, std::uint32_t(y), 1);
 }
 
 } // namespace vkmorph::gpu

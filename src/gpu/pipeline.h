@@ -70,4 +70,10 @@ struct GraphicsPipelineDesc {
 
 Pipeline createGraphicsPipeline(Context& context, const GraphicsPipelineDesc& desc);
 
+// Dispatches `count` invocations of a compute shader with `workgroupSize` invocations per workgroup, as a 2D grid
+// of workgroups when one dimension cannot hold them all; the shader finds its index with LINEAR_INVOCATION_INDEX
+// (shaders/shared.h) and skips those past `count`. Throws a Device Error past what the device can dispatch.
+void dispatchLinear(VkCommandBuffer cmd, const VkPhysicalDeviceLimits& limits, std::uint64_t count,
+                    std::uint32_t workgroupSize);
+
 } // namespace vkmorph::gpu

@@ -10,6 +10,8 @@ std::span<const std::uint32_t> morphCompute();
 std::span<const std::uint32_t> normalsCompute();
 std::span<const std::uint32_t> surfaceVertex();
 std::span<const std::uint32_t> surfaceFragment();
+std::span<const std::uint32_t> gouraudVertex();   // the surface pass with Gouraud shading only
+std::span<const std::uint32_t> gouraudFragment();
 std::span<const std::uint32_t> overlayVertex();
 std::span<const std::uint32_t> overlayFragment();
 

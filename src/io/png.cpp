@@ -14,6 +14,9 @@
 namespace vkmorph {
 namespace {
 
+constexpr int kFilterChoice = SPNG_FILTER_CHOICE_NONE;
+constexpr int kCompressionLevel = 3;
+
 struct ContextDeleter {
     void operator()(spng_ctx* ctx) const { spng_ctx_free(ctx); }
 };
@@ -29,6 +32,10 @@ std::vector<std::uint8_t> encodePng(const RgbaImage& image) {
     SpngContext ctx(spng_ctx_new(SPNG_CTX_ENCODER));
     if (!ctx) throw Error(ErrorKind::Runtime, "PNG encoder: out of memory");
     checkSpng(spng_set_option(ctx.get(), SPNG_ENCODE_TO_BUFFER, 1), "PNG encoder");
+    // Rendered frames are mostly flat colour: unfiltered rows at zlib level 3 encode 4-5x faster than spng's
+    // default (all five filters tried per row, level 6) and come out about as small (README: Performance).
+    checkSpng(spng_set_option(ctx.get(), SPNG_FILTER_CHOICE, kFilterChoice), "PNG encoder");
+    checkSpng(spng_set_option(ctx.get(), SPNG_IMG_COMPRESSION_LEVEL, kCompressionLevel), "PNG encoder");
     spng_ihdr header{};
     header.width = image.width;
     header.height = image.height;

@@ -1,30 +1,65 @@
 // Frames as PNG files named by a pattern: out/frame_0000.png, out/frame_0001.png, ... or one file for one frame.
+// Encoding runs on worker threads, so that the renderer draws the next frames meanwhile.
 #pragma once
 
+#include <condition_variable>
 #include <cstdint>
+#include <deque>
+#include <exception>
+#include <mutex>
 #include <string>
+#include <thread>
+#include <vector>
 
 #include "io/file_pattern.h"
 #include "io/frame_sink.h"
 
 namespace vkmorph {
 
+// Encoder threads when none are asked for: VKMORPH_ENCODER_THREADS if set (0 = encode on the calling thread),
+// else 1 (see the README's performance section for why one: lavapipe's own threads want the other core).
+std::uint32_t defaultEncoderThreads();
+
 class PngSequenceSink : public FrameSink {
 public:
     // Frame i goes to pattern.expand(i). The pattern is taken as valid for `frameCount` frames (makeFrameSink
-    // checks that it is numbered when there are several, and that its directory is usable).
-    PngSequenceSink(FilePattern pattern, std::uint32_t frameCount);
+    // checks that it is numbered when there are several, and that its directory is usable). `encoderThreads`
+    // 0 encodes and writes each frame inside write().
+    PngSequenceSink(FilePattern pattern, std::uint32_t frameCount, std::uint32_t encoderThreads = defaultEncoderThreads());
+    ~PngSequenceSink() override;
 
-    // Creates the directory on the first call, then writes the PNG atomically (temporary name, then rename).
+    // Creates the directory and writes the frame on the first call, then queues the frames for the encoder
+    // threads; each PNG is written atomically (temporary name, then rename). Throws the error of an earlier frame
+    // that failed. Blocks while the queue is full. A sink destroyed without finish() still writes the frames it
+    // was given, unless one has failed.
     void write(std::uint32_t index, const RgbaImage& frame) override;
-    void finish() override {}
+    // Waits until every queued frame is written; throws the first error.
+    void finish() override;
     // "out/frame_0000.png .. frame_0029.png", or the one file's name.
     std::string describe() const override;
 
 private:
+    void work();
+    void rethrow();
+
     FilePattern pattern_;
     std::uint32_t frameCount_;
     bool directoryReady_ = false;
+    bool firstWritten_ = false;
+
+    struct Job {
+        std::uint32_t index;
+        RgbaImage frame;
+    };
+    std::mutex mutex_;
+    std::condition_variable changed_;
+    std::deque<Job> queue_;
+    std::vector<RgbaImage> spare_; // images of written frames, reused so that nothing is allocated per frame
+    std::size_t busy_ = 0;         // frames being encoded
+    std::size_t capacity_ = 0;     // queued frames at most
+    bool stopping_ = false;
+    std::exception_ptr error_;
+    std::vector<std::thread> workers_;
 };
 
 } // namespace vkmorph

@@ -1,5 +1,7 @@
 #include "mesh/mesh.h"
 
+#include <algorithm>
+
 #include <cmath>
 
 #include <glm/common.hpp>
@@ -46,6 +48,26 @@ std::vector<glm::vec3> computeNormals(const std::vector<glm::vec3>& positions,
 
 bool sameTopology(const Mesh& a, const Mesh& b) {
     return a.positions.size() == b.positions.size() && a.triangles == b.triangles;
+}
+
+bool isClosedSurface(const Mesh& mesh) {
+    if (mesh.closed) return *mesh.closed;
+    if (mesh.triangles.empty()) return false;
+    std::vector<std::uint64_t> directed;
+    directed.reserve(mesh.triangles.size());
+    for (std::size_t i = 0; i < mesh.triangles.size(); i += 3)
+        for (int k = 0; k < 3; ++k) {
+            std::uint64_t a = mesh.triangles[i + k], b = mesh.triangles[i + (k + 1) % 3];
+            if (a == b) return false; // a degenerate triangle
+            directed.push_back(a << 32 | b);
+        }
+    std::sort(directed.begin(), directed.end());
+    for (std::size_t i = 0; i < directed.size(); ++i) {
+        if (i > 0 && directed[i] == directed[i - 1]) return false; // an edge used twice the same way
+        std::uint64_t reverse = directed[i] << 32 | directed[i] >> 32;
+        if (!std::binary_search(directed.begin(), directed.end(), reverse)) return false; // a boundary
+    }
+    return true;
 }
 
 } // namespace vkmorph

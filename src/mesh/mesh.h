@@ -3,6 +3,7 @@
 
 #include <array>
 #include <cstdint>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -28,6 +29,8 @@ struct Mesh {
     std::vector<std::uint32_t> points;  // vertices named by OBJ `p` elements
 
     bool normalsFromFile = false;       // false: computed area-weighted from the triangles
+    // Known to be a closed surface (see isClosedSurface) by whoever made it; unset: not known, computed on demand.
+    std::optional<bool> closed;
 
     std::size_t vertexCount() const { return positions.size(); }
     std::size_t triangleCount() const { return triangles.size() / 3; }
@@ -50,6 +53,11 @@ Bounds merge(const Bounds& a, const Bounds& b);
 // Area-weighted vertex normals from the triangles; vertices no triangle uses get (0, 0, 1).
 std::vector<glm::vec3> computeNormals(const std::vector<glm::vec3>& positions,
                                       const std::vector<std::uint32_t>& triangles);
+
+// True when every edge of the triangles joins exactly two of them, used once in each direction: a watertight,
+// consistently oriented surface, whose back faces are never visible from outside (unless it intersects itself).
+// Uses mesh.closed when set. Costs a sort of 3 x triangles edges.
+bool isClosedSurface(const Mesh& mesh);
 
 // True when b can be morphed from a vertex by vertex: same vertex count and the same triangles.
 bool sameTopology(const Mesh& a, const Mesh& b);

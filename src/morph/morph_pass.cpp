@@ -1,5 +1,8 @@
 #include "morph/morph_pass.h"
 
+#include <algorithm>
+#include <cstddef>
+#include <cstring>
 #include <string>
 
 #include "core/error.h"
@@ -11,35 +14,60 @@
 namespace vkmorph {
 namespace {
 
-constexpr VkBufferUsageFlags kInputUsage = VK_BUFFER_USAGE_STORAGE_BUFFER_BIT;
-constexpr VkBufferUsageFlags kOutputUsage =
-    VK_BUFFER_USAGE_STORAGE_BUFFER_BIT | VK_BUFFER_USAGE_VERTEX_BUFFER_BIT | VK_BUFFER_USAGE_TRANSFER_SRC_BIT;
+// The shaders reach every buffer by address (no descriptor range limit); storage usage is what that needs.
+constexpr VkBufferUsageFlags kInputUsage =
+    VK_BUFFER_USAGE_STORAGE_BUFFER_BIT | VK_BUFFER_USAGE_SHADER_DEVICE_ADDRESS_BIT;
+constexpr VkBufferUsageFlags kOutputUsage = kInputUsage | VK_BUFFER_USAGE_VERTEX_BUFFER_BIT |
+                                            VK_BUFFER_USAGE_TRANSFER_SRC_BIT;
+
+// The table of buffer addresses morph.comp reads (its MorphBuffers block, std430: seven uvec2).
+struct MorphBuffers {
+    shader::address shapes, colors, texcoords, phase, morphed, morphedColors, morphedTexcoords;
+};
+static_assert(sizeof(MorphBuffers) == 56);
+static_assert(offsetof(shader::MorphParams, from) == 16, "std430: the vec4 array starts 16-byte aligned");
+static_assert(sizeof(shader::MorphParams) <= 128, "push constants: 128 bytes on every device");
 // The surface pass fetches the morphed vertices as vertex attributes, the overlay passes read them in the vertex
 // shader as a storage buffer.
 constexpr VkPipelineStageFlags2 kReaders =
     VK_PIPELINE_STAGE_2_VERTEX_ATTRIBUTE_INPUT_BIT | VK_PIPELINE_STAGE_2_VERTEX_SHADER_BIT;
 
-void checkStorageLimit(const gpu::Context& context, VkDeviceSize bytes, std::size_t vertices, const char* what) {
-    VkDeviceSize limit = context.limits().maxStorageBufferRange;
+// All shapes' values of one attribute, shape after shape, as floats; `width` floats per vertex.
+template <class Get>
+gpu::Buffer uploadShapes(gpu::Context& context, const std::vector<const Mesh*>& shapes, std::size_t width, Get get) {
+    std::size_t n = shapes[0]->vertexCount();
+    std::size_t bytesPerShape = n * width * sizeof(float);
+    return gpu::uploadBuffer(context, shapes.size() * bytesPerShape, kInputUsage, [&](void* destination) {
+        auto* bytes = static_cast<std::byte*>(destination);
+        for (std::size_t k = 0; k < shapes.size(); ++k) std::memcpy(bytes + k * bytesPerShape, get(*shapes[k]), bytesPerShape);
+    });
+}
+
+// The largest buffer: the shapes' positions or normals, or the morphed vertices.
+void checkBufferSize(const gpu::Context& context, VkDeviceSize bytes, std::size_t vertices) {
+    VkDeviceSize limit = std::min<VkDeviceSize>(context.maxBufferSize(), context.maxAllocationSize());
     if (bytes > limit)
-        throw Error(ErrorKind::Input, "the morph has " + std::to_string(vertices) + " vertices: its " + what + " (" +
-                                          std::to_string(bytes >> 20) + " MiB) exceeds maxStorageBufferRange (" +
+        throw Error(ErrorKind::Input, "the morph has " + std::to_string(vertices) + " vertices: a buffer of " +
+                                          std::to_string(bytes >> 20) + " MiB exceeds the largest buffer (" +
                                           std::to_string(limit >> 20) + " MiB) of " + context.info().name);
 }
 
-// All shapes' values of one attribute, shape after shape, as floats; `width` floats per vertex.
-template <class Get>
-gpu::Buffer uploadShapes(gpu::Context& context, const std::vector<const Mesh*>& shapes, std::size_t width, Get get,
-                         const char* what) {
-    std::vector<float> data;
+// Every shape's positions and normals, shape after shape, in the layout of the morphed vertices
+// (MORPHED_VERTEX_FLOATS: position xyz, normal xyz, two unused floats).
+gpu::Buffer uploadVertices(gpu::Context& context, const std::vector<const Mesh*>& shapes) {
     std::size_t n = shapes[0]->vertexCount();
-    data.reserve(shapes.size() * n * width);
-    for (const Mesh* shape : shapes) {
-        const float* values = get(*shape);
-        data.insert(data.end(), values, values + n * width);
-    }
-    checkStorageLimit(context, data.size() * sizeof(float), n, what);
-    return gpu::uploadBuffer(context, data.data(), data.size() * sizeof(float), kInputUsage);
+    VkDeviceSize bytes = VkDeviceSize(shapes.size()) * n * MORPHED_VERTEX_FLOATS * sizeof(float);
+    checkBufferSize(context, bytes, n);
+    return gpu::uploadBuffer(context, bytes, kInputUsage, [&](void* destination) {
+        auto* out = static_cast<float*>(destination);
+        for (const Mesh* shape : shapes)
+            for (std::size_t v = 0; v < n; ++v, out += MORPHED_VERTEX_FLOATS) {
+                const glm::vec3& p = shape->positions[v];
+                const glm::vec3& normal = shape->normals[v];
+                float vertex[MORPHED_VERTEX_FLOATS] = {p.x, p.y, p.z, normal.x, normal.y, normal.z, 0.0f, 0.0f};
+                std::memcpy(out, vertex, sizeof vertex);
+            }
+    });
 }
 
 gpu::Buffer placeholder(gpu::Context& context) {
@@ -102,6 +130,7 @@ MorphPass::MorphPass(gpu::Context& context, const std::vector<const Mesh*>& shap
                                           " values for a morph of " + std::to_string(base.vertexCount()) + " vertices");
     if (!(options.softness > 0.0f)) throw Error(ErrorKind::Usage, "the softness of per-vertex timing must be > 0");
 
+    context_ = &context;
     vertexCount_ = std::uint32_t(base.vertexCount());
     shapeCount_ = std::uint32_t(shapes.size());
     hasColors_ = allHave(shapes, [](const Mesh& m) { return !m.colors.empty(); });
@@ -110,13 +139,11 @@ MorphPass::MorphPass(gpu::Context& context, const std::vector<const Mesh*>& shap
     softness_ = options.softness;
 
     VkDeviceSize outputBytes = VkDeviceSize(vertexCount_) * MORPHED_VERTEX_FLOATS * sizeof(float);
-    checkStorageLimit(context, outputBytes, vertexCount_, "morphed vertex buffer");
-    positions_ = uploadShapes(context, shapes, 3, [](const Mesh& m) { return &m.positions[0].x; }, "positions");
-    normals_ = uploadShapes(context, shapes, 3, [](const Mesh& m) { return &m.normals[0].x; }, "normals");
-    colors_ = hasColors_ ? uploadShapes(context, shapes, 3, [](const Mesh& m) { return &m.colors[0].x; }, "colours")
+    checkBufferSize(context, outputBytes, vertexCount_);
+    shapes_ = uploadVertices(context, shapes);
+    colors_ = hasColors_ ? uploadShapes(context, shapes, 3, [](const Mesh& m) { return &m.colors[0].x; })
                          : placeholder(context);
-    texcoords_ = hasTexcoords_ ? uploadShapes(context, shapes, 2, [](const Mesh& m) { return &m.texcoords[0].x; },
-                                              "texture coordinates")
+    texcoords_ = hasTexcoords_ ? uploadShapes(context, shapes, 2, [](const Mesh& m) { return &m.texcoords[0].x; })
                                : placeholder(context);
     phase_ = hasPhase_ ? gpu::uploadBuffer(context, options.phase.data(), options.phase.size() * sizeof(float),
                                            kInputUsage)
@@ -127,11 +154,11 @@ MorphPass::MorphPass(gpu::Context& context, const std::vector<const Mesh*>& shap
                                  gpu::MemoryUse::DeviceLocal);
     morphedTexcoords_ = gpu::Buffer(context, hasTexcoords_ ? VkDeviceSize(vertexCount_) * 8 : 16, kOutputUsage,
                                     gpu::MemoryUse::DeviceLocal);
-    descriptors_ = gpu::StorageBufferSet(context,
-                                         {&positions_, &normals_, &colors_, &texcoords_, &phase_, &morphed_,
-                                          &morphedColors_, &morphedTexcoords_},
-                                         VK_SHADER_STAGE_COMPUTE_BIT);
-    pipeline_ = gpu::createComputePipeline(context, gpu::shaders::morphCompute(), descriptors_.layout(),
+    MorphBuffers table{shapes_.address(),  colors_.address(),        texcoords_.address(),
+                       phase_.address(),   morphed_.address(),       morphedColors_.address(),
+                       morphedTexcoords_.address()};
+    table_ = gpu::uploadBuffer(context, &table, sizeof table, kInputUsage);
+    pipeline_ = gpu::createComputePipeline(context, gpu::shaders::morphCompute(), VK_NULL_HANDLE,
                                            sizeof(shader::MorphParams));
 
     if (options.recomputeNormals && !base.triangles.empty()) {
@@ -140,10 +167,8 @@ MorphPass::MorphPass(gpu::Context& context, const std::vector<const Mesh*>& shap
         triangles_ = gpu::uploadBuffer(context, base.triangles.data(), base.triangles.size() * 4, kInputUsage);
         adjacencyStart_ = gpu::uploadBuffer(context, adjacency.start.data(), adjacency.start.size() * 4, kInputUsage);
         adjacency_ = gpu::uploadBuffer(context, adjacency.triangles.data(), adjacency.triangles.size() * 4, kInputUsage);
-        normalDescriptors_ = gpu::StorageBufferSet(context, {&morphed_, &triangles_, &adjacencyStart_, &adjacency_},
-                                                   VK_SHADER_STAGE_COMPUTE_BIT);
-        normalPipeline_ = gpu::createComputePipeline(context, gpu::shaders::normalsCompute(),
-                                                     normalDescriptors_.layout(), sizeof(shader::NormalsParams));
+        normalPipeline_ = gpu::createComputePipeline(context, gpu::shaders::normalsCompute(), VK_NULL_HANDLE,
+                                                     sizeof(shader::NormalsParams));
     }
 }
 
@@ -156,10 +181,11 @@ void MorphPass::record(VkCommandBuffer cmd, const MorphWeights& weights) const {
                            VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT);
 
     shader::MorphParams params{
-        .progress = weights.progress,
-        .softness = softness_,
+        .buffers = table_.address(),
         .vertexCount = vertexCount_,
         .shapeCount = shapeCount_,
+        .progress = weights.progress,
+        .softness = softness_,
         .flags = (hasPhase_ ? MORPH_FLAG_PHASE : 0u) | (hasColors_ ? MORPH_FLAG_COLORS : 0u) |
                  (hasTexcoords_ ? MORPH_FLAG_TEXCOORDS : 0u),
     };
@@ -167,25 +193,24 @@ void MorphPass::record(VkCommandBuffer cmd, const MorphWeights& weights) const {
         params.from[k / 4][k % 4] = weights.from[k];
         params.to[k / 4][k % 4] = weights.to[k];
     }
-    VkDescriptorSet set = descriptors_.set();
     vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, pipeline_.handle());
-    vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, pipeline_.layout(), 0, 1, &set, 0, nullptr);
     vkCmdPushConstants(cmd, pipeline_.layout(), VK_SHADER_STAGE_COMPUTE_BIT, 0, sizeof(params), &params);
-    vkCmdDispatch(cmd, (vertexCount_ + MORPH_WORKGROUP_SIZE - 1) / MORPH_WORKGROUP_SIZE, 1, 1);
+    gpu::dispatchLinear(cmd, context_->limits(), vertexCount_, MORPH_WORKGROUP_SIZE);
 
     if (triangleCount_ > 0) {
         // The normal pass reads positions that other invocations of the morph pass wrote.
         gpu::bufferBarrier(cmd, morphed_.handle(), VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT,
                            VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT, VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT,
                            VK_ACCESS_2_SHADER_STORAGE_READ_BIT | VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT);
-        shader::NormalsParams normalParams{.vertexCount = vertexCount_};
-        VkDescriptorSet normalSet = normalDescriptors_.set();
+        shader::NormalsParams normalParams{.morphed = morphed_.address(),
+                                           .triangles = triangles_.address(),
+                                           .adjacencyStart = adjacencyStart_.address(),
+                                           .adjacency = adjacency_.address(),
+                                           .vertexCount = vertexCount_};
         vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, normalPipeline_.handle());
-        vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, normalPipeline_.layout(), 0, 1, &normalSet, 0,
-                                nullptr);
         vkCmdPushConstants(cmd, normalPipeline_.layout(), VK_SHADER_STAGE_COMPUTE_BIT, 0, sizeof(normalParams),
                            &normalParams);
-        vkCmdDispatch(cmd, (vertexCount_ + NORMALS_WORKGROUP_SIZE - 1) / NORMALS_WORKGROUP_SIZE, 1, 1);
+        gpu::dispatchLinear(cmd, context_->limits(), vertexCount_, NORMALS_WORKGROUP_SIZE);
     }
 
     for (const gpu::Buffer* out : {&morphed_, &morphedColors_})

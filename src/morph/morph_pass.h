@@ -11,7 +11,6 @@
 #include <vulkan/vulkan.h>
 
 #include "gpu/buffer.h"
-#include "gpu/descriptors.h"
 #include "gpu/pipeline.h"
 #include "mesh/mesh.h"
 
@@ -54,7 +53,7 @@ public:
     void record(VkCommandBuffer cmd, const MorphWeights& weights) const;
     void record(VkCommandBuffer cmd, float t) const { record(cmd, MorphWeights::between(shapeCount_, 0, 1, t)); }
 
-    // Morphed vertices: MORPHED_VERTEX_FLOATS floats each (position xyz, unit normal xyz).
+    // Morphed vertices: MORPHED_VERTEX_FLOATS floats each (position xyz, unit normal xyz, two unused).
     const gpu::Buffer& output() const { return morphed_; }
     // Blended colours (3 floats per vertex) and texture coordinates (2), when every shape has them.
     const gpu::Buffer* colors() const { return hasColors_ ? &morphedColors_ : nullptr; }
@@ -63,18 +62,18 @@ public:
     std::uint32_t shapeCount() const { return shapeCount_; }
 
 private:
+    const gpu::Context* context_ = nullptr;
     std::uint32_t vertexCount_ = 0;
     std::uint32_t shapeCount_ = 0;
     bool hasColors_ = false, hasTexcoords_ = false, hasPhase_ = false;
     float softness_ = 0.25f;
-    gpu::Buffer positions_, normals_, colors_, texcoords_, phase_;
+    gpu::Buffer shapes_, colors_, texcoords_, phase_;
     gpu::Buffer morphed_, morphedColors_, morphedTexcoords_;
-    gpu::StorageBufferSet descriptors_;
+    gpu::Buffer table_; // the addresses of the buffers above, for the shader
     gpu::Pipeline pipeline_;
     // The normal pass, with MorphPassOptions::recomputeNormals.
     std::uint32_t triangleCount_ = 0;
     gpu::Buffer triangles_, adjacencyStart_, adjacency_;
-    gpu::StorageBufferSet normalDescriptors_;
     gpu::Pipeline normalPipeline_;
 };
 

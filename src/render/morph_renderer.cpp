@@ -1,12 +1,15 @@
 #include "render/morph_renderer.h"
 
 #include <algorithm>
+#include <cstdlib>
+#include <deque>
 #include <numeric>
 #include <optional>
 
 #include "core/error.h"
 #include "gpu/context.h"
 #include "gpu/frame_commands.h"
+#include "gpu/timestamps.h"
 #include "mesh/transform.h"
 #include "render/offscreen_target.h"
 #include "render/overlay_pass.h"
@@ -45,6 +48,15 @@ void checkSettings(const RenderSettings& s, const Mesh& mesh) {
         throw Error(ErrorKind::Usage, "--vertex-size must be in (0, 256] pixels");
 }
 
+// Back faces of a closed surface never show, so lavapipe need not set them up (half the triangles). The check
+// sorts the edges; past a few million triangles only a mesh that says it is closed (Mesh::closed) is culled.
+bool cullBackFaces(const Mesh& topology) {
+    if (const char* off = std::getenv("VKMORPH_NO_CULL"); off && *off) return false;
+    constexpr std::size_t kLargestChecked = 4'000'000;
+    if (!topology.closed && topology.triangleCount() > kLargestChecked) return false;
+    return isClosedSurface(topology);
+}
+
 const Transform& modelTransform(const RenderSettings& s, std::uint32_t key) {
     static const Transform identity;
     return key < s.models.size() ? s.models[key] : identity;
@@ -59,10 +71,19 @@ struct MorphRenderer::Segment {
     std::optional<OverlayPass> points;
 };
 
+// Frames in flight in the pipelined path: enough for the host to read and encode one frame while the device
+// draws the next and the one after is recorded.
+constexpr std::uint32_t kFramesInFlight = 3;
+
 struct MorphRenderer::Passes {
     OffscreenTarget target;
-    gpu::FrameCommands commands;
+    // One per frame slot; renderFrame and recordFrame use slot 0.
+    std::vector<std::unique_ptr<gpu::FrameCommands>> slots;
+    std::deque<std::uint32_t> pending; // slots submitted and not yet received, oldest first
+    std::uint32_t nextSlot = 0;
     std::vector<std::unique_ptr<Segment>> segments;
+    std::unique_ptr<gpu::Timestamps> timestamps; // made by the first renderFrameMeasured
+    gpu::Context* context = nullptr;
 };
 
 MorphRenderer::MorphRenderer(gpu::Context& context, const Mesh& start, const Mesh& end,
@@ -97,10 +118,16 @@ MorphRenderer::MorphRenderer(gpu::Context& context, std::vector<MorphSegment> se
     }
 
     passes_.reset(new Passes{
-        .target = OffscreenTarget(context, settings.width, settings.height, settings.samples),
-        .commands = gpu::FrameCommands(context),
+        .target = OffscreenTarget(context, settings.width, settings.height, settings.samples, kFramesInFlight),
+        .slots = {},
+        .pending = {},
+        .nextSlot = 0,
         .segments = {},
+        .timestamps = nullptr,
+        .context = &context,
     });
+    for (std::uint32_t i = 0; i < kFramesInFlight; ++i)
+        passes_->slots.push_back(std::make_unique<gpu::FrameCommands>(context));
     const RenderModes& modes = settings.modes;
     VkFormat color = OffscreenTarget::kColorFormat, depth = passes_->target.depthFormat();
     VkSampleCountFlagBits samples = passes_->target.samples();
@@ -116,6 +143,7 @@ MorphRenderer::MorphRenderer(gpu::Context& context, std::vector<MorphSegment> se
                                      SurfacePassConfig{.shading = settings.shading,
                                                        .depthOnly = !modes.surface,
                                                        .vertexColors = settings.vertexColors,
+                                                       .cullBackFaces = cullBackFaces(s.start),
                                                        .baseColor = settings.baseColor,
                                                        .colorFormat = color,
                                                        .depthFormat = depth,
@@ -130,16 +158,80 @@ MorphRenderer::MorphRenderer(gpu::Context& context, std::vector<MorphSegment> se
     }
 }
 
-MorphRenderer::~MorphRenderer() = default;
+MorphRenderer::~MorphRenderer() {
+    // Frames still in flight (a run that failed while writing one out) use the passes' buffers and pipelines.
+    for (auto& slot : passes_->slots) {
+        try {
+            slot->wait();
+        } catch (...) {} // a lost device: nothing more to wait for
+    }
+}
 
 std::uint32_t MorphRenderer::segmentCount() const { return std::uint32_t(passes_->segments.size()); }
 
 void MorphRenderer::renderFrame(std::uint32_t segment, float t, RgbaImage& into, float sequenceFraction) {
-    VkCommandBuffer cmd = passes_->commands.begin();
+    if (!passes_->pending.empty())
+        throw Error(ErrorKind::Usage, "renderFrame with pipelined frames pending: receive them first");
+    submit(segment, t, sequenceFraction);
+    receive(into);
+}
+
+void MorphRenderer::submit(std::uint32_t segment, float t, float sequenceFraction) {
+    Passes& p = *passes_;
+    if (p.pending.size() >= p.slots.size())
+        throw Error(ErrorKind::Usage, "submit: " + std::to_string(p.slots.size()) +
+                                          " frames are in flight already; receive one first");
+    std::uint32_t slot = p.nextSlot;
+    gpu::FrameCommands& commands = *p.slots[slot];
+    VkCommandBuffer cmd = commands.begin();
     record(cmd, segment, nullptr, t, sequenceFraction, nullptr);
-    passes_->target.endRenderingAndCopy(cmd);
-    passes_->commands.submitAndWait();
-    passes_->target.read(into);
+    p.target.endRenderingAndCopy(cmd, slot);
+    commands.submit();
+    p.pending.push_back(slot);
+    p.nextSlot = (slot + 1) % std::uint32_t(p.slots.size());
+}
+
+void MorphRenderer::receive(RgbaImage& into) {
+    Passes& p = *passes_;
+    if (p.pending.empty()) throw Error(ErrorKind::Usage, "receive: no frame was submitted");
+    std::uint32_t slot = p.pending.front();
+    p.slots[slot]->wait();
+    p.pending.pop_front();
+    p.target.read(into, slot);
+}
+
+std::uint32_t MorphRenderer::pending() const { return std::uint32_t(passes_->pending.size()); }
+
+std::uint32_t MorphRenderer::framesInFlight() const { return std::uint32_t(passes_->slots.size()); }
+
+MorphRenderer::StageTimes MorphRenderer::renderFrameMeasured(std::uint32_t segmentIndex, float t, RgbaImage& into,
+                                                             float sequenceFraction) {
+    Passes& p = *passes_;
+    if (!p.pending.empty())
+        throw Error(ErrorKind::Usage, "renderFrameMeasured with pipelined frames pending: receive them first");
+    if (!p.timestamps) p.timestamps = std::make_unique<gpu::Timestamps>(*p.context, 3);
+    Segment& segment = segmentAt(segmentIndex);
+    gpu::FrameCommands& commands = *p.slots[0];
+    const gpu::Timestamps& clock = *p.timestamps;
+    // Separate submissions: timestamps within one are written when the batch is processed, not as each part ends.
+    VkCommandBuffer cmd = commands.begin();
+    clock.begin(cmd, 0);
+    recordMorph(cmd, segment, nullptr, t);
+    clock.end(cmd, 0);
+    commands.submitAndWait();
+    cmd = commands.begin();
+    clock.begin(cmd, 1);
+    recordRaster(cmd, segment, sequenceFraction, nullptr);
+    p.target.endRendering(cmd);
+    clock.end(cmd, 1);
+    commands.submitAndWait();
+    cmd = commands.begin();
+    clock.begin(cmd, 2);
+    p.target.copyToReadback(cmd, 0);
+    clock.end(cmd, 2);
+    commands.submitAndWait();
+    p.target.read(into, 0);
+    return {.morph = clock.milliseconds(0), .raster = clock.milliseconds(1), .readback = clock.milliseconds(2)};
 }
 
 void MorphRenderer::recordFrame(VkCommandBuffer cmd, std::uint32_t segment, float t, const ExternalColorTarget& target,
@@ -150,28 +242,44 @@ void MorphRenderer::recordFrame(VkCommandBuffer cmd, std::uint32_t segment, floa
 
 void MorphRenderer::renderFrame(std::uint32_t segment, const MorphWeights& weights, RgbaImage& into,
                                 float sequenceFraction) {
-    VkCommandBuffer cmd = passes_->commands.begin();
+    Passes& p = *passes_;
+    if (!p.pending.empty())
+        throw Error(ErrorKind::Usage, "renderFrame with pipelined frames pending: receive them first");
+    VkCommandBuffer cmd = p.slots[0]->begin();
     record(cmd, segment, &weights, 0.0f, sequenceFraction, nullptr);
-    passes_->target.endRenderingAndCopy(cmd);
-    passes_->commands.submitAndWait();
-    passes_->target.read(into);
+    p.target.endRenderingAndCopy(cmd, 0);
+    p.slots[0]->submitAndWait();
+    p.target.read(into, 0);
+}
+
+MorphRenderer::Segment& MorphRenderer::segmentAt(std::uint32_t index) const {
+    if (index >= passes_->segments.size())
+        throw Error(ErrorKind::Usage, "segment " + std::to_string(index) + " of a morph of " +
+                                          std::to_string(passes_->segments.size()));
+    return *passes_->segments[index];
 }
 
 void MorphRenderer::record(VkCommandBuffer cmd, std::uint32_t segmentIndex, const MorphWeights* weights, float t,
                            float sequenceFraction, const ExternalColorTarget* external) {
-    const RenderSettings& s = settings_;
-    Passes& p = *passes_;
-    if (segmentIndex >= p.segments.size())
-        throw Error(ErrorKind::Usage, "segment " + std::to_string(segmentIndex) + " of a morph of " +
-                                          std::to_string(p.segments.size()));
-    Segment& segment = *p.segments[segmentIndex];
-    std::uint32_t width = p.target.width(), height = p.target.height();
-    CameraSetup camera = setupCamera(bounds_, float(width) / float(height), s.camera, s.light, sequenceFraction);
+    Segment& segment = segmentAt(segmentIndex);
+    recordMorph(cmd, segment, weights, t);
+    recordRaster(cmd, segment, sequenceFraction, external);
+}
 
+void MorphRenderer::recordMorph(VkCommandBuffer cmd, Segment& segment, const MorphWeights* weights, float t) const {
     if (weights)
         segment.morph.record(cmd, *weights);
     else
         segment.morph.record(cmd, MorphWeights::between(segment.morph.shapeCount(), 0, 1, t));
+}
+
+void MorphRenderer::recordRaster(VkCommandBuffer cmd, Segment& segment, float sequenceFraction,
+                                 const ExternalColorTarget* external) const {
+    const RenderSettings& s = settings_;
+    Passes& p = *passes_;
+    std::uint32_t width = p.target.width(), height = p.target.height();
+    CameraSetup camera = setupCamera(bounds_, float(width) / float(height), s.camera, s.light, sequenceFraction);
+
     p.target.beginRendering(cmd, s.background, external);
     if (segment.surface) {
         shader::RasterParams params{

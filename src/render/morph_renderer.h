@@ -41,6 +41,7 @@ public:
 
     // The frame of `segment` at morph parameter `t` (0 = its start, 1 = its end), written into `into` (reused
     // between frames). `sequenceFraction` (0 at the first frame of the sequence, 1 at the last) turns the orbit.
+    // Waits for the frame; no pipelined frame may be pending (see submit).
     void renderFrame(std::uint32_t segment, float t, RgbaImage& into, float sequenceFraction = 0.0f);
     void renderFrame(float t, RgbaImage& into, float sequenceFraction = 0.0f) {
         renderFrame(0, t, into, sequenceFraction);
@@ -48,6 +49,21 @@ public:
     RgbaImage renderFrame(float t, float sequenceFraction = 0.0f);
     // The frame of `segment` with explicit shape weights (see MorphWeights: blend shapes).
     void renderFrame(std::uint32_t segment, const MorphWeights& weights, RgbaImage& into, float sequenceFraction = 0.0f);
+
+    // Pipelined frames: submit() records and submits a frame and returns at once; receive() waits for the oldest
+    // submitted frame and reads it into `into`. Up to framesInFlight() frames may be pending: submit() throws a
+    // Usage Error beyond that, so a caller receives one first. Frames come back in the order they were submitted.
+    void submit(std::uint32_t segment, float t, float sequenceFraction = 0.0f);
+    void receive(RgbaImage& into);
+    std::uint32_t pending() const;
+    std::uint32_t framesInFlight() const;
+
+    // For the benchmark: the frame in three submissions (morph, raster, readback copy), each waited for and timed
+    // by GPU timestamps; the times in milliseconds.
+    struct StageTimes {
+        double morph = 0, raster = 0, readback = 0;
+    };
+    StageTimes renderFrameMeasured(std::uint32_t segment, float t, RgbaImage& into, float sequenceFraction = 0.0f);
 
     // Records the frame into the application's command buffer, drawing into its image instead of reading back:
     // see ExternalColorTarget for the layouts and the barrier it needs afterwards. The image must be
@@ -63,8 +79,12 @@ public:
 private:
     void record(VkCommandBuffer cmd, std::uint32_t segment, const MorphWeights* weights, float t,
                 float sequenceFraction, const ExternalColorTarget* external);
-
     struct Segment;
+    Segment& segmentAt(std::uint32_t index) const;
+    void recordMorph(VkCommandBuffer cmd, Segment& segment, const MorphWeights* weights, float t) const;
+    void recordRaster(VkCommandBuffer cmd, Segment& segment, float sequenceFraction,
+                      const ExternalColorTarget* external) const;
+
     struct Passes;
     RenderSettings settings_;
     Bounds bounds_;

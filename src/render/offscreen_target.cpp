@@ -1,5 +1,6 @@
 #include "render/offscreen_target.h"
 
+#include <algorithm>
 #include <cstring>
 #include <string>
 
@@ -18,7 +19,7 @@ VkImageAspectFlags depthAspect(VkFormat format) {
 } // namespace
 
 OffscreenTarget::OffscreenTarget(gpu::Context& context, std::uint32_t width, std::uint32_t height,
-                                 std::uint32_t samples) {
+                                 std::uint32_t samples, std::uint32_t readbackSlots) {
     std::string supported;
     if (!gpu::supportsSampleCount(context, samples, &supported))
         throw Error(ErrorKind::Usage, "--msaa " + std::to_string(samples) + ": " + context.info().name +
@@ -34,8 +35,9 @@ OffscreenTarget::OffscreenTarget(gpu::Context& context, std::uint32_t width, std
     VkFormat depthFormat = gpu::chooseDepthFormat(context);
     depth_ = gpu::Image(context, width, height, depthFormat, VK_IMAGE_USAGE_DEPTH_STENCIL_ATTACHMENT_BIT,
                         depthAspect(depthFormat), samples_);
-    readback_ = gpu::Buffer(context, VkDeviceSize(width) * height * 4, VK_BUFFER_USAGE_TRANSFER_DST_BIT,
-                            gpu::MemoryUse::Readback);
+    for (std::uint32_t i = 0; i < std::max(readbackSlots, 1u); ++i)
+        readback_.emplace_back(context, VkDeviceSize(width) * height * 4, VK_BUFFER_USAGE_TRANSFER_DST_BIT,
+                               gpu::MemoryUse::Readback);
 }
 
 void OffscreenTarget::beginRendering(VkCommandBuffer cmd, const glm::vec4& background,
@@ -96,8 +98,8 @@ void OffscreenTarget::beginRendering(VkCommandBuffer cmd, const glm::vec4& backg
     vkCmdBeginRendering(cmd, &info);
 }
 
-void OffscreenTarget::endRenderingAndCopy(VkCommandBuffer cmd) const {
-    vkCmdEndRendering(cmd);
+void OffscreenTarget::copyToReadback(VkCommandBuffer cmd, std::uint32_t slot) const {
+    const gpu::Buffer& readback = readback_.at(slot);
     gpu::imageBarrier(cmd, color_.handle(), VK_IMAGE_ASPECT_COLOR_BIT, VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL,
                       VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL, VK_PIPELINE_STAGE_2_COLOR_ATTACHMENT_OUTPUT_BIT,
                       VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT, VK_PIPELINE_STAGE_2_COPY_BIT,
@@ -111,18 +113,19 @@ void OffscreenTarget::endRenderingAndCopy(VkCommandBuffer cmd) const {
         .imageOffset = {0, 0, 0},
         .imageExtent = {width(), height(), 1},
     };
-    vkCmdCopyImageToBuffer(cmd, color_.handle(), VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL, readback_.handle(), 1,
+    vkCmdCopyImageToBuffer(cmd, color_.handle(), VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL, readback.handle(), 1,
                            &region);
-    gpu::bufferBarrier(cmd, readback_.handle(), VK_PIPELINE_STAGE_2_COPY_BIT, VK_ACCESS_2_TRANSFER_WRITE_BIT,
+    gpu::bufferBarrier(cmd, readback.handle(), VK_PIPELINE_STAGE_2_COPY_BIT, VK_ACCESS_2_TRANSFER_WRITE_BIT,
                        VK_PIPELINE_STAGE_2_HOST_BIT, VK_ACCESS_2_HOST_READ_BIT);
 }
 
-void OffscreenTarget::read(RgbaImage& into) const {
-    readback_.invalidate();
+void OffscreenTarget::read(RgbaImage& into, std::uint32_t slot) const {
+    const gpu::Buffer& readback = readback_.at(slot);
+    readback.invalidate();
     into.width = width();
     into.height = height();
     into.pixels.resize(std::size_t(width()) * height() * 4);
-    std::memcpy(into.pixels.data(), readback_.mapped(), into.pixels.size());
+    std::memcpy(into.pixels.data(), readback.mapped(), into.pixels.size());
 }
 
 } // namespace vkmorph

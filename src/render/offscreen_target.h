@@ -1,9 +1,11 @@
-// Where a frame is drawn: an RGBA8 colour image, a depth image, and the host buffer the colour is copied into.
+// Where a frame is drawn: an RGBA8 colour image, a depth image, and the host buffers the colour is copied into (one
+// per frame slot, so that the host can read one frame while the next ones are drawn).
 // With MSAA the colour and depth images are multisampled and the colour is resolved into a single-sample image at
 // the end of rendering, before the copy.
 #pragma once
 
 #include <cstdint>
+#include <vector>
 
 #include <glm/vec4.hpp>
 #include <vulkan/vulkan.h>
@@ -31,18 +33,24 @@ public:
     static constexpr VkFormat kColorFormat = VK_FORMAT_R8G8B8A8_UNORM;
 
     // Throws a Usage Error when the device cannot render with `samples` samples per pixel.
-    OffscreenTarget(gpu::Context& context, std::uint32_t width, std::uint32_t height, std::uint32_t samples = 1);
+    OffscreenTarget(gpu::Context& context, std::uint32_t width, std::uint32_t height, std::uint32_t samples = 1,
+                    std::uint32_t readbackSlots = 1);
 
     // Transitions both attachments, clears them (colour to `background`, depth to 1) and begins rendering, into
     // the target's own colour image or into `external`.
     void beginRendering(VkCommandBuffer cmd, const glm::vec4& background,
                         const ExternalColorTarget* external = nullptr) const;
-    // Ends rendering and copies the colour image into the readback buffer, visible to the host afterwards.
-    void endRenderingAndCopy(VkCommandBuffer cmd) const;
-    // Ends rendering into an external image (see ExternalColorTarget), without any copy.
+    // Ends rendering and copies the colour image into readback buffer `slot`, visible to the host afterwards.
+    void endRenderingAndCopy(VkCommandBuffer cmd, std::uint32_t slot = 0) const {
+        endRendering(cmd);
+        copyToReadback(cmd, slot);
+    }
+    // Ends rendering (into an external image, see ExternalColorTarget, nothing more is needed).
     void endRendering(VkCommandBuffer cmd) const { vkCmdEndRendering(cmd); }
-    // The copied frame; call after the frame's commands have been waited for.
-    void read(RgbaImage& into) const;
+    // Copies the rendered colour image into readback buffer `slot`.
+    void copyToReadback(VkCommandBuffer cmd, std::uint32_t slot = 0) const;
+    // The frame copied into `slot`; call after the copy's commands have been waited for.
+    void read(RgbaImage& into, std::uint32_t slot = 0) const;
 
     std::uint32_t width() const { return color_.width(); }
     std::uint32_t height() const { return color_.height(); }
@@ -54,7 +62,7 @@ private:
     gpu::Image multisampled_; // only with MSAA
     gpu::Image color_;        // single-sampled: rendered into, or resolved into with MSAA
     gpu::Image depth_;
-    gpu::Buffer readback_;
+    std::vector<gpu::Buffer> readback_;
 };
 
 } // namespace vkmorph

@@ -13,14 +13,13 @@ OverlayPass::OverlayPass(gpu::Context& context, OverlayKind kind, const std::vec
     // An empty storage buffer is not allowed; a single unused index stands in.
     std::vector<std::uint32_t> data = elements.empty() ? std::vector<std::uint32_t>{0, 0} : elements;
     elements_ = gpu::uploadBuffer(context, data.data(), data.size() * sizeof(std::uint32_t),
-                                  VK_BUFFER_USAGE_STORAGE_BUFFER_BIT);
-    descriptors_ = gpu::StorageBufferSet(context, {&morphed, &elements_}, VK_SHADER_STAGE_VERTEX_BIT);
+                                  VK_BUFFER_USAGE_STORAGE_BUFFER_BIT | VK_BUFFER_USAGE_SHADER_DEVICE_ADDRESS_BIT);
+    morphed_ = morphed.address();
     pipeline_ = gpu::createGraphicsPipeline(
         context, {
                      .vertexShader = gpu::shaders::overlayVertex(),
                      .fragmentShader = gpu::shaders::overlayFragment(),
                      .constants = {{SPEC_OVERLAY_KIND, std::uint32_t(kind == OverlayKind::Edges ? OVERLAY_EDGES : OVERLAY_POINTS)}},
-                     .setLayout = descriptors_.layout(),
                      .colorFormat = colorFormat,
                      .depthFormat = depthFormat,
                      // Tested against the surface, but not written: edges and markers never hide each other.
@@ -31,16 +30,16 @@ OverlayPass::OverlayPass(gpu::Context& context, OverlayKind kind, const std::vec
                  });
 }
 
-void OverlayPass::record(VkCommandBuffer cmd, const shader::OverlayParams& params, std::uint32_t width,
+void OverlayPass::record(VkCommandBuffer cmd, shader::OverlayParams params, std::uint32_t width,
                          std::uint32_t height) const {
     if (count_ == 0) return;
     VkViewport viewport{0.0f, 0.0f, float(width), float(height), 0.0f, 1.0f};
     VkRect2D scissor{{0, 0}, {width, height}};
-    VkDescriptorSet set = descriptors_.set();
+    params.morphed = morphed_;
+    params.elements = elements_.address();
     vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipeline_.handle());
     vkCmdSetViewport(cmd, 0, 1, &viewport);
     vkCmdSetScissor(cmd, 0, 1, &scissor);
-    vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipeline_.layout(), 0, 1, &set, 0, nullptr);
     vkCmdPushConstants(cmd, pipeline_.layout(), VK_SHADER_STAGE_VERTEX_BIT | VK_SHADER_STAGE_FRAGMENT_BIT, 0,
                        sizeof(params), &params);
     vkCmdDraw(cmd, 6 * count_, 1, 0, 0);

@@ -8,7 +8,6 @@
 #include <vulkan/vulkan.h>
 
 #include "gpu/buffer.h"
-#include "gpu/descriptors.h"
 #include "gpu/pipeline.h"
 #include "shared.h"
 
@@ -20,18 +19,19 @@ enum class OverlayKind { Edges, Points };
 
 class OverlayPass {
 public:
-    // `elements`: two vertex indices per edge, or one per marker. `morphed` is read as a storage buffer.
+    // `elements`: two vertex indices per edge, or one per marker. `morphed` is read by address.
     OverlayPass(gpu::Context& context, OverlayKind kind, const std::vector<std::uint32_t>& elements,
                 const gpu::Buffer& morphed, VkFormat colorFormat, VkFormat depthFormat, VkSampleCountFlagBits samples);
 
-    // Draws inside an active dynamic rendering scope of a width x height target.
-    void record(VkCommandBuffer cmd, const shader::OverlayParams& params, std::uint32_t width,
+    // Draws inside an active dynamic rendering scope of a width x height target (fills in the addresses of
+    // `params`).
+    void record(VkCommandBuffer cmd, shader::OverlayParams params, std::uint32_t width,
                 std::uint32_t height) const;
 
 private:
     std::uint32_t count_ = 0; // edges or markers
     gpu::Buffer elements_;
-    gpu::StorageBufferSet descriptors_;
+    VkDeviceAddress morphed_ = 0;
     gpu::Pipeline pipeline_;
 };
 

@@ -36,16 +36,19 @@ SurfacePass::SurfacePass(gpu::Context& context, const Mesh& topology, const Surf
     colors_ = gpu::uploadBuffer(context, colors.data(), colors.size() * sizeof(glm::vec3),
                                 VK_BUFFER_USAGE_VERTEX_BUFFER_BIT);
 
+    // Gouraud (the default) has shaders of its own with a single varying: cheaper per triangle on lavapipe.
+    bool gouraud = config.shading == Shading::Gouraud;
     pipeline_ = gpu::createGraphicsPipeline(
         context, {
-                     .vertexShader = gpu::shaders::surfaceVertex(),
-                     .fragmentShader = gpu::shaders::surfaceFragment(),
+                     .vertexShader = gouraud ? gpu::shaders::gouraudVertex() : gpu::shaders::surfaceVertex(),
+                     .fragmentShader = gouraud ? gpu::shaders::gouraudFragment() : gpu::shaders::surfaceFragment(),
                      .vertexStrides = {MORPHED_VERTEX_FLOATS * sizeof(float),
                                        perVertex ? std::uint32_t(sizeof(glm::vec3)) : 0u},
                      .attributes = {{0, 0, VK_FORMAT_R32G32B32_SFLOAT, 0},
                                     {1, 0, VK_FORMAT_R32G32B32_SFLOAT, 3 * sizeof(float)},
                                     {2, 1, VK_FORMAT_R32G32B32_SFLOAT, 0}},
                      .constants = {{SPEC_SHADING, shadingConstant(config.shading)}},
+                     .cullMode = VkCullModeFlags(config.cullBackFaces ? VK_CULL_MODE_BACK_BIT : VK_CULL_MODE_NONE),
                      .colorFormat = config.colorFormat,
                      .depthFormat = config.depthFormat,
                      .colorWrite = !config.depthOnly,

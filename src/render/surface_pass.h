@@ -20,6 +20,9 @@ struct SurfacePassConfig {
     Shading shading = Shading::Gouraud;
     bool depthOnly = false;
     bool vertexColors = true;    // use topology.colors when there are any
+    // Skip triangles that face away: only right for closed, consistently oriented meshes, whose back faces are
+    // always hidden behind front faces (see closedSurface).
+    bool cullBackFaces = false;
     glm::vec3 baseColor{1.0f};   // otherwise every vertex has this colour
     VkFormat colorFormat = VK_FORMAT_R8G8B8A8_UNORM;
     VkFormat depthFormat = VK_FORMAT_D32_SFLOAT;

@@ -52,7 +52,7 @@ struct DeviceOptions {
 };
 
 // The application's Vulkan objects. The device must be Vulkan 1.3 with the dynamicRendering,
-// synchronization2 and maintenance4 features enabled; `queue` must do graphics and compute. vkmorph never destroys
+// synchronization2, maintenance4 and (Vulkan 1.2) bufferDeviceAddress features enabled; `queue` must do graphics and compute. vkmorph never destroys
 // them, and they must outlive the Engine.
 struct ApplicationDevice {
     VkInstance instance = VK_NULL_HANDLE;

@@ -1,48 +1,57 @@
-// A mesh too large for the device (issue 6, item 5): the morph pass refuses it before allocating anything, with an
-// error that names the limit, rather than creating buffers the device cannot bind as storage buffers.
+// A morph larger than one storage-buffer binding can reach (lavapipe's maxStorageBufferRange, 128 MiB): the
+// shaders reach their buffers by address, so it is blended completely and correctly (issue 5, scale).
 #include <catch2/catch.hpp>
 
+#include <cstring>
 #include <string>
 
-#include "core/error.h"
+#include "gpu/buffer.h"
+#include "gpu/frame_commands.h"
 #include "morph/morph_pass.h"
 #include "shared.h"
 #include "support/validated_context.h"
 
 using namespace vkmorph;
-using Catch::Matchers::Contains;
 
-TEST_CASE("a morph past maxStorageBufferRange fails with an error naming the limit", "[gpu][morph][limits]") {
+TEST_CASE("a morph past maxStorageBufferRange is blended to its last vertex", "[gpu][morph][limits]") {
     gpu::Context& context = test::validatedContext();
     test::ValidationScope validation(context);
     const VkDeviceSize limit = context.limits().maxStorageBufferRange; // lavapipe: 128 MiB
     const VkDeviceSize bytesPerVertex = MORPHED_VERTEX_FLOATS * sizeof(float);
-    // One vertex more than the morphed vertex buffer can hold: 5,592,406 on lavapipe, 128 MiB of positions and
-    // normals on the host.
+    // The morphed vertices alone are past the limit: 4,194,305 vertices on lavapipe.
     const std::size_t vertices = std::size_t(limit / bytesPerVertex) + 1;
     if (vertices > 12'000'000) {
         WARN("maxStorageBufferRange of " << context.info().name << " is " << (limit >> 20)
-                                         << " MiB: a mesh past it needs too much host memory for a test");
+                                         << " MiB: a mesh past it needs too much memory for a test");
         return;
     }
-    Mesh mesh;
-    mesh.source = "generated mesh";
-    mesh.positions.assign(vertices, glm::vec3(0.0f));
-    mesh.normals.assign(vertices, glm::vec3(0.0f, 0.0f, 1.0f));
-
-    std::string message;
-    ErrorKind kind = ErrorKind::Runtime;
-    try {
-        MorphPass pass(context, mesh, mesh);
-        FAIL("a morph pass of " << vertices << " vertices was created");
-    } catch (const Error& e) {
-        message = e.what();
-        kind = e.kind();
+    Mesh start, end;
+    start.source = "generated start";
+    end.source = "generated end";
+    start.positions.resize(vertices);
+    end.positions.resize(vertices);
+    for (std::size_t i = 0; i < vertices; ++i) {
+        start.positions[i] = glm::vec3(float(i % 1024), float(i / 1024), 0.0f);
+        end.positions[i] = start.positions[i] + glm::vec3(2.0f, 4.0f, 8.0f);
     }
-    INFO(message);
-    CHECK(kind == ErrorKind::Input);
-    CHECK_THAT(message, Contains(std::to_string(vertices) + " vertices"));
-    CHECK_THAT(message, Contains("exceeds maxStorageBufferRange (" + std::to_string(limit >> 20) + " MiB)"));
-    CHECK_THAT(message, Contains(context.info().name));
+    start.normals.assign(vertices, glm::vec3(0.0f, 0.0f, 1.0f));
+    end.normals = start.normals;
+
+    MorphPass pass(context, start, end);
+    gpu::FrameCommands commands(context);
+    pass.record(commands.begin(), 0.25f);
+    commands.submitAndWait();
+    std::vector<std::byte> bytes = gpu::downloadBuffer(context, pass.output());
+    REQUIRE(bytes.size() == vertices * bytesPerVertex);
+    for (std::size_t i : {std::size_t(0), vertices / 2, vertices - 2, vertices - 1}) {
+        float v[MORPHED_VERTEX_FLOATS];
+        std::memcpy(v, bytes.data() + i * bytesPerVertex, sizeof v);
+        INFO("vertex " << i);
+        glm::vec3 expected = start.positions[i] + glm::vec3(0.5f, 1.0f, 2.0f);
+        CHECK(v[0] == Approx(expected.x));
+        CHECK(v[1] == Approx(expected.y));
+        CHECK(v[2] == Approx(expected.z));
+        CHECK(v[5] == Approx(1.0f));
+    }
     CHECK(validation.messages() == 0);
 }

@@ -1,0 +1,23 @@
+#version 460
+#extension GL_GOOGLE_include_directive : require
+#include "shared.h"
+
+// The surface pass for Gouraud shading: lighting per vertex and one interpolated colour, nothing else. lavapipe
+// sets up every varying of every triangle, so the general surface.vert (five varyings, for flat and Phong
+// shading) costs more per triangle than this needs (README: Performance).
+
+layout(location = 0) in vec3 position;
+layout(location = 1) in vec3 normal;
+layout(location = 2) in vec3 albedo; // per-vertex colours, or one colour for all (binding stride 0)
+
+layout(push_constant) uniform Push { RasterParams params; };
+
+layout(location = 0) out vec3 gouraud;
+
+void main() {
+    gl_Position = params.viewProjection * vec4(position, 1.0);
+    // The lighting of the original program: ambient + diffuse * max(0, N.L), evaluated per vertex.
+    vec3 toLight = normalize(params.lightPosition.xyz - position);
+    float diffuse = max(dot(normal, toLight), 0.0);
+    gouraud = min(albedo * (params.lighting.x + params.lighting.y * diffuse * params.lightColor.rgb), vec3(1.0));
+}

@@ -1,0 +1,35 @@
+// What `vkmorph bench` prints and writes: a table on the terminal, CSV (one line per row) and JSON (everything).
+#pragma once
+
+#include <cstdint>
+#include <cstdio>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "bench/bench_run.h"
+#include "bench/startup_probe.h"
+#include "bench/stream_probe.h"
+
+namespace vkmorph::bench {
+
+struct BenchReport {
+    std::string device;                  // the device's name
+    std::string driver;
+    std::string lavapipeThreads;         // LP_NUM_THREADS as set, or "default"
+    std::uint32_t encoderThreads = 1;
+    std::optional<StreamResult> stream;  // measured in the same run
+    std::optional<StartupResult> startup;
+    std::vector<BenchRow> rows;
+};
+
+// The CSV columns (see README: Performance): one header line, then one line per row.
+std::string csvHeader();
+std::string csvLine(const BenchReport& report, const BenchRow& row);
+std::string toJson(const BenchReport& report);
+
+// A fixed-width table of the rows, then the STREAM and startup figures.
+void printRow(std::FILE* out, const BenchReport& report, const BenchRow& row, bool header);
+void printSummary(std::FILE* out, const BenchReport& report);
+
+} // namespace vkmorph::bench

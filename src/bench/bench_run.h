@@ -1,0 +1,55 @@
+// One row of `vkmorph bench`: a morph rendered in one mode, measured per stage. The device stages (morph compute,
+// raster, readback copy) come from GPU timestamps, each in its own submission; PNG encoding and whole frames
+// from host clocks; then the same frames through the pipelined path into PNG files, for the steady-state rate.
+#pragma once
+
+#include <cstdint>
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include "bench/stats.h"
+#include "render/morph_renderer.h"
+#include "render/render_settings.h"
+
+namespace vkmorph::gpu { class Context; }
+
+namespace vkmorph::bench {
+
+struct BenchOptions {
+    std::uint32_t width = 512;
+    std::uint32_t height = 512;
+    std::uint32_t minFrames = 5;     // measured frames per row at least ...
+    std::uint32_t maxFrames = 200;   // ... and at most, taking frames until `seconds` have passed
+    double seconds = 1.0;
+    std::uint32_t encoderThreads = 1; // PNG encoder threads of the pipelined path
+    std::filesystem::path scratch;    // where the pipelined path writes its PNG files (emptied after each row)
+};
+
+struct BenchRow {
+    std::string model;               // "generated" or the OBJ file name
+    std::size_t vertices = 0, triangles = 0, edges = 0;
+    std::string mode;                // "surface", "wire", "wire+points", ...
+    std::uint32_t width = 0, height = 0, frames = 0;
+    Spread morph, raster, readback;  // ms, GPU timestamps
+    Spread encode;                   // ms, host: one frame to PNG in memory
+    Spread serial;                   // ms, host: one whole frame, one submission, waited for and read
+    double pipelinedMs = 0;          // ms per frame, host: frames in flight into PNG files, in steady state
+    double bytesPerVertex = 0;       // what the morph pass reads and writes per vertex
+
+    double frameMs() const { return morph.median + raster.median + readback.median; }
+    // The stage that bounds the pipelined rate: the device's work (its stages run one after another on one
+    // queue) or the encoders' (encode time shared by the encoder threads).
+    double slowestStageMs(std::uint32_t encoderThreads) const;
+    double morphVerticesPerSecond() const { return morph.median > 0 ? double(vertices) / morph.median * 1e3 : 0; }
+    double rasterTrianglesPerSecond() const {
+        return raster.median > 0 ? double(triangles) / raster.median * 1e3 : 0;
+    }
+    double morphGigabytesPerSecond() const { return morphVerticesPerSecond() * bytesPerVertex / 1e9; }
+};
+
+// Renders `segments` (one morph, its segments' start meshes giving the counts) in `modes` and measures it.
+BenchRow measureRow(gpu::Context& context, const std::string& model, std::vector<MorphSegment> segments,
+                    const RenderModes& modes, const BenchOptions& options);
+
+} // namespace vkmorph::bench

@@ -1,0 +1,193 @@
+// `vkmorph bench`: morph throughput against vertex count, per stage, per mode (see README: Performance).
+#include <charconv>
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include <CLI/CLI.hpp>
+
+#include "bench/bench_report.h"
+#include "cli/commands.h"
+#include "cli/render_job.h"
+#include "core/error.h"
+#include "core/option_values.h"
+#include "gpu/context.h"
+#include "io/atomic_file.h"
+#include "io/png_sequence_sink.h"
+#include "mesh/sphere_pair.h"
+
+namespace vkmorph::cli {
+namespace {
+
+namespace fs = std::filesystem;
+
+// The original program's table (8 .. 40,062 vertices), then far larger.
+const char* const kDefaultCounts =
+    "8,281,1136,2210,5530,7338,10194,25075,35986,40062,100000,250000,1000000,4000000,16000000";
+
+struct BenchCommand {
+    std::string counts = kDefaultCounts;
+    bool countsGiven = false;
+    std::string model, modelEnd;
+    std::string modes = "surface,wire,wire+points";
+    std::string size = "512x512";
+    std::uint32_t frames = 5;
+    double seconds = 1.0;
+    int encoderThreads = -1;
+    std::string csv, json;
+    bool noStream = false, noStartup = false;
+    std::string device;
+    bool validate = false;
+};
+
+std::vector<std::string> split(const std::string& text) {
+    std::vector<std::string> parts;
+    std::size_t start = 0;
+    while (start <= text.size()) {
+        std::size_t comma = text.find(',', start);
+        if (comma == std::string::npos) comma = text.size();
+        if (comma > start) parts.push_back(text.substr(start, comma - start));
+        start = comma + 1;
+    }
+    return parts;
+}
+
+// "10194", "100k", "16M".
+std::size_t parseCount(const std::string& text) {
+    std::size_t value = 0, scale = 1;
+    std::string digits = text;
+    if (!digits.empty() && (digits.back() == 'k' || digits.back() == 'K')) scale = 1000, digits.pop_back();
+    else if (!digits.empty() && digits.back() == 'M') scale = 1000000, digits.pop_back();
+    auto [ptr, ec] = std::from_chars(digits.data(), digits.data() + digits.size(), value);
+    if (digits.empty() || ec != std::errc() || ptr != digits.data() + digits.size() || value == 0 ||
+        value > (std::size_t(1) << 31) / scale)
+        throw Error(ErrorKind::Usage, "--counts: \"" + text + "\" is not a vertex count (e.g. 10194, 100k, 16M)");
+    return value * scale;
+}
+
+std::vector<MorphSegment> generatedMorph(std::size_t vertices, const RenderModes& modes) {
+    SpherePair pair = makeSpherePair(vertices, modes.wire || modes.points || modes.hiddenLine);
+    std::vector<MorphSegment> segments(1);
+    segments[0].start = std::move(pair.sphere);
+    segments[0].end = std::move(pair.cube);
+    return segments;
+}
+
+// A model to another (through the correspondence `vkmorph render` would use), or to itself scaled by 1.5.
+std::vector<MorphSegment> modelMorph(const BenchCommand& c) {
+    RenderJob job;
+    job.meshes = {c.model, c.modelEnd.empty() ? c.model : c.modelEnd};
+    job.quiet = true;
+    PreparedMorph morph = prepareMorph(job);
+    if (c.modelEnd.empty()) {
+        Mesh& end = morph.segments[0].end;
+        glm::vec3 center = computeBounds(end).center();
+        for (glm::vec3& p : end.positions) p = center + 1.5f * (p - center);
+    }
+    return std::move(morph.segments);
+}
+
+void writeOutput(const std::string& path, const std::string& text) {
+    if (path.empty()) return;
+    writeFileAtomic(path, std::vector<std::uint8_t>(text.begin(), text.end()));
+}
+
+int runBench(const BenchCommand& c) {
+    bench::BenchOptions options;
+    parseSize("size", c.size, options.width, options.height);
+    if (c.frames == 0) throw Error(ErrorKind::Usage, "--frames must be at least 1");
+    if (!(c.seconds >= 0 && c.seconds <= 3600)) throw Error(ErrorKind::Usage, "--seconds must be in [0, 3600]");
+    options.minFrames = c.frames;
+    options.seconds = c.seconds;
+    options.encoderThreads = c.encoderThreads >= 0 ? std::uint32_t(c.encoderThreads) : defaultEncoderThreads();
+    std::vector<RenderModes> modes;
+    for (const std::string& m : split(c.modes)) modes.push_back(parseModes(m));
+    if (modes.empty()) throw Error(ErrorKind::Usage, "--modes: no mode given");
+    std::vector<std::size_t> counts;
+    if (c.model.empty() || c.countsGiven)
+        for (const std::string& n : split(c.counts)) counts.push_back(parseCount(n));
+    if (!c.modelEnd.empty() && c.model.empty()) throw Error(ErrorKind::Usage, "--model-end needs --model");
+
+    std::error_code error;
+    fs::path scratch = fs::temp_directory_path(error) / ("vkmorph-bench-" + std::to_string(::getpid()));
+    struct Cleanup {
+        fs::path dir;
+        ~Cleanup() {
+            std::error_code ignored;
+            fs::remove_all(dir, ignored);
+        }
+    } cleanup{scratch};
+    options.scratch = scratch / "frames";
+
+    bench::BenchReport report;
+    report.encoderThreads = options.encoderThreads;
+    const char* lp = std::getenv("LP_NUM_THREADS");
+    report.lavapipeThreads = lp && *lp ? lp : "default";
+    // The startup probe first: the children must not share the machine with the rows.
+    if (!c.noStartup) {
+        fs::create_directories(scratch);
+        report.startup = bench::measureStartup("/proc/self/exe", options.width, options.height, scratch, 3,
+                                               c.device);
+    }
+    if (!c.noStream) report.stream = bench::measureStream();
+
+    gpu::Context context(gpu::ContextOptions{.validation = c.validate, .device = c.device});
+    report.device = context.info().name;
+    report.driver = context.info().driver;
+    printSummary(stdout, report);
+    bool header = true;
+    auto run = [&](const std::string& model, auto make) {
+        for (const RenderModes& m : modes) {
+            report.rows.push_back(bench::measureRow(context, model, make(m), m, options));
+            printRow(stdout, report, report.rows.back(), header);
+            header = false;
+        }
+    };
+    for (std::size_t n : counts) run("generated", [&](const RenderModes& m) { return generatedMorph(n, m); });
+    if (!c.model.empty()) {
+        std::string name = fs::path(c.model).filename().string();
+        if (!c.modelEnd.empty()) name += "->" + fs::path(c.modelEnd).filename().string();
+        run(name, [&](const RenderModes&) { return modelMorph(c); });
+    }
+    std::string csv = bench::csvHeader();
+    for (const bench::BenchRow& row : report.rows) csv += bench::csvLine(report, row);
+    writeOutput(c.csv, csv);
+    writeOutput(c.json, bench::toJson(report));
+    if (std::uint32_t messages = context.validationMessageCount()) {
+        std::fprintf(stderr, "vkmorph: error: %u validation messages\n", messages);
+        return 1;
+    }
+    return 0;
+}
+
+} // namespace
+
+void addBenchCommand(CLI::App& app, Action& run) {
+    auto c = std::make_shared<BenchCommand>();
+    CLI::App* cmd = app.add_subcommand(
+        "bench", "Measure morph and frame throughput against vertex count, per stage and per mode");
+    cmd->add_option("--counts", c->counts, "Vertex counts of the generated sphere -> rounded cube morph, e.g. "
+                                            "10194,100k,1M (default: the original program's table, then up to 16M)")
+        ->each([c](const std::string&) { c->countsGiven = true; });
+    cmd->add_option("--model", c->model, "Also measure this OBJ model, morphing into --model-end or into itself "
+                                         "scaled by 1.5 (then only the model, unless --counts is given)");
+    cmd->add_option("--model-end", c->modelEnd, "The model --model morphs into");
+    cmd->add_option("--modes", c->modes, "Comma-separated render modes (default surface,wire,wire+points)");
+    cmd->add_option("-s,--size", c->size, "Frame size WxH (default 512x512)");
+    cmd->add_option("--frames", c->frames, "Measured frames per row, at least (default 5)");
+    cmd->add_option("--seconds", c->seconds, "Keep measuring a row for this long (default 1)");
+    cmd->add_option("--encoder-threads", c->encoderThreads,
+                    "PNG encoder threads of the pipelined path (default: VKMORPH_ENCODER_THREADS, else 1)");
+    cmd->add_option("--csv", c->csv, "Write the rows as CSV to this file");
+    cmd->add_option("--json", c->json, "Write everything as JSON to this file");
+    cmd->add_flag("--no-stream", c->noStream, "Skip the STREAM memory-bandwidth probe");
+    cmd->add_flag("--no-startup", c->noStartup, "Skip the cold and warm start-up probe");
+    cmd->add_option("--device", c->device, "Vulkan device by index or name (see `vkmorph devices`)");
+    cmd->add_flag("--validate", c->validate, "Run under the Vulkan validation layer (slow; for testing)");
+    cmd->callback([&run, c] { run = [c] { return runBench(*c); }; });
+}
+
+} // namespace vkmorph::cli

@@ -1,0 +1,77 @@
+// `vkmorph bench`: every row measured and written as CSV and JSON; bad options refused.
+#include <catch2/catch.hpp>
+
+#include <algorithm>
+#include <filesystem>
+#include <sstream>
+
+#include <nlohmann/json.hpp>
+
+#include "support/cli_runner.h"
+#include "support/validated_context.h"
+
+using namespace vkmorph;
+namespace fs = std::filesystem;
+using test::CliResult;
+using test::readText;
+using test::runCli;
+
+TEST_CASE("vkmorph bench measures every count and mode into CSV and JSON", "[cli][gpu][bench]") {
+    fs::path dir = test::testOutputDir("cli-bench");
+    CliResult r = runCli("bench --counts 8,2210 --modes surface,wire+points -s 64x48 --frames 2 --seconds 0 "
+                         "--no-startup --csv b.csv --json b.json",
+                         dir);
+    INFO(r.output);
+    REQUIRE(r.exitCode == 0);
+    CHECK_THAT(r.output, Catch::Contains("STREAM add:"));
+    CHECK_THAT(r.output, Catch::Contains("wire+points"));
+
+    std::istringstream csv(readText(dir / "b.csv"));
+    std::string header, line;
+    std::getline(csv, header);
+    auto columns = [](const std::string& text) { return std::count(text.begin(), text.end(), ',') + 1; };
+    std::vector<std::string> rows;
+    while (std::getline(csv, line)) rows.push_back(line);
+    REQUIRE(rows.size() == 4);
+    for (const std::string& row : rows) CHECK(columns(row) == columns(header));
+    CHECK(rows[0].find(",generated,8,12,0,surface,64,48,") != std::string::npos);
+    CHECK(rows[3].find(",generated,2210,4416,6624,wire+points,64,48,") != std::string::npos);
+
+    nlohmann::json json = nlohmann::json::parse(readText(dir / "b.json"));
+    REQUIRE(json["rows"].size() == 4);
+    CHECK(json["stream"]["gb_per_s"].get<double>() > 0);
+    for (const auto& row : json["rows"]) {
+        CHECK(row["morph"]["median_ms"].get<double>() > 0);
+        CHECK(row["raster"]["median_ms"].get<double>() > 0);
+        CHECK(row["readback"]["median_ms"].get<double>() > 0);
+        CHECK(row["encode"]["median_ms"].get<double>() > 0);
+        CHECK(row["pipelined_ms"].get<double>() > 0);
+        CHECK(row["frames"].get<int>() >= 2);
+    }
+}
+
+TEST_CASE("vkmorph bench measures start-up cold and warm, and a model", "[cli][gpu][bench]") {
+    fs::path dir = test::testOutputDir("cli-bench-startup");
+    CliResult r = runCli("bench --model " VKMORPH_MODELS_DIR "/spot.obj --modes surface -s 64x48 --frames 1 "
+                         "--seconds 0 --no-stream --json b.json",
+                         dir);
+    INFO(r.output);
+    REQUIRE(r.exitCode == 0);
+    nlohmann::json json = nlohmann::json::parse(readText(dir / "b.json"));
+    CHECK(json["startup"]["cold"]["median_ms"].get<double>() > 0);
+    CHECK(json["startup"]["warm"]["median_ms"].get<double>() > 0);
+    REQUIRE(json["rows"].size() == 1);
+    CHECK(json["rows"][0]["model"] == "spot.obj");
+    CHECK(json["rows"][0]["vertices"].get<int>() > 2000);
+}
+
+TEST_CASE("vkmorph bench refuses bad options", "[cli][bench]") {
+    fs::path dir = test::testOutputDir("cli-bench-errors");
+    for (const char* args : {"--counts 0", "--counts ten", "--counts 5G", "--modes nothing", "--size 0x0",
+                             "--frames 0", "--model-end x.obj", "--model missing.obj"}) {
+        CliResult r = runCli(std::string("bench --no-startup --no-stream ") + args, dir);
+        INFO(args << "\n" << r.output);
+        CHECK(r.exitCode == 2);
+        CHECK_THAT(r.output, Catch::Contains("error"));
+    }
+}
