@@ -22,6 +22,10 @@ layout(buffer_reference, std430, buffer_reference_align = 8) readonly buffer Mor
 
 layout(push_constant) uniform Push { MorphParams params; };
 
+// The same shapes as texels: lavapipe gathers texel fetches, while it loads through addresses lane by lane.
+layout(constant_id = SPEC_TEXEL_SHAPES) const uint texelShapes = 1;
+layout(set = 0, binding = 0) uniform samplerBuffer shapeTexels;
+
 vec3 load3(Floats data, uint k, uint i) {
     uint o = 3 * (k * params.vertexCount + i);
     return vec3(data.v[o], data.v[o + 1], data.v[o + 2]);
@@ -48,7 +52,14 @@ void main() {
         precise float w = params.from[k / 4][k % 4] * r + params.to[k / 4][k % 4] * s;
         if (w == 0.0) continue;
         uint o = 2 * (k * params.vertexCount + i);
-        vec4 a = shapes.v[o], b = shapes.v[o + 1];
+        vec4 a, b;
+        if (texelShapes != 0u) {
+            a = texelFetch(shapeTexels, int(o));
+            b = texelFetch(shapeTexels, int(o + 1));
+        } else {
+            a = shapes.v[o];
+            b = shapes.v[o + 1];
+        }
         p += w * a.xyz;
         n += w * vec3(a.w, b.xy);
         if ((params.flags & MORPH_FLAG_COLORS) != 0u) c += w * load3(colors, k, i);

@@ -25,7 +25,7 @@ using address = std::uint64_t; // a VkDeviceAddress
 #endif
 
 // Invocations per workgroup of the morph pass.
-#define MORPH_WORKGROUP_SIZE 64
+#define MORPH_WORKGROUP_SIZE 256
 
 // The morphed vertex buffer the raster pass draws from: position xyz, unit normal xyz and two unused floats, so
 // that a vertex is two vec4: lavapipe's shaders load and store a vec4 at the cost of one float (README:
@@ -42,6 +42,10 @@ struct NormalsParams {
     address adjacency;      // triangle ids
     uint vertexCount;
 };
+
+// Morph pass specialization constant: 1 = read the shapes through the uniform texel buffer at set 0, binding 0
+// (RGBA32F, two texels per vertex), 0 = by address (when they are more texels than the device allows).
+#define SPEC_TEXEL_SHAPES 0
 
 // At most this many shapes (keyframes or blend-shape targets, the base included) in one morph pass.
 #define MORPH_MAX_SHAPES 8

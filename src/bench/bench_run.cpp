@@ -90,7 +90,7 @@ BenchRow measureRow(gpu::Context& context, const std::string& model, std::vector
 
     // The pipelined path as `vkmorph render` runs it, into real files. Timed from the first frame received to
     // the last written, so that the frames in flight at the start do not count as a cost of the steady state.
-    std::uint32_t frames = std::max(row.frames, 8u);
+    std::uint32_t frames = std::max(row.frames, 6u);
     std::filesystem::create_directories(options.scratch);
     {
         PngSequenceSink sink(FilePattern((options.scratch / "frame_%06d.png").string()), frames,

@@ -9,6 +9,7 @@
 
 #include <spawn.h>
 #include <sys/wait.h>
+#include <unistd.h>
 
 #include "core/error.h"
 
@@ -51,9 +52,19 @@ double runOnce(const fs::path& executable, const std::vector<std::string>& args,
     if (spawned != 0)
         throw Error(ErrorKind::Runtime, "startup probe: cannot run " + executable.string() + ": " +
                                             std::strerror(spawned));
+    // Timed to the moment the PNG appears (it is renamed into place whole), not to the exit: tearing the device
+    // down afterwards is no part of the wait for the first frame.
     int status = 0;
-    while (waitpid(pid, &status, 0) < 0 && errno == EINTR) {}
-    double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+    double ms = -1;
+    for (;;) {
+        if (ms < 0 && fs::exists(png))
+            ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+        pid_t done = waitpid(pid, &status, WNOHANG);
+        if (done == pid) break;
+        if (done < 0 && errno != EINTR) break;
+        ::usleep(250);
+    }
+    if (ms < 0) ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
     if (!WIFEXITED(status) || WEXITSTATUS(status) != 0 || !fs::exists(png))
         throw Error(ErrorKind::Runtime, "startup probe: `" + executable.string() + " render` failed (status " +
                                             std::to_string(status) + ")");

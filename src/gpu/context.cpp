@@ -7,6 +7,7 @@
 #include <cstring>
 
 #include "gpu/check.h"
+#include "gpu/pipeline_cache_file.h"
 
 namespace vkmorph::gpu {
 namespace {
@@ -359,14 +360,30 @@ void Context::createOwnObjects() {
         .queueFamilyIndex = queueFamily_,
     };
     check(vkCreateCommandPool(device_, &poolInfo, nullptr, &setupPool_), "vkCreateCommandPool");
-    VkPipelineCacheCreateInfo cacheInfo{.sType = VK_STRUCTURE_TYPE_PIPELINE_CACHE_CREATE_INFO};
-    check(vkCreatePipelineCache(device_, &cacheInfo, nullptr, &pipelineCache_), "vkCreatePipelineCache");
+    // Seeded from the file an earlier run saved (see pipeline_cache_file.h); saved again in release().
+    VkPhysicalDeviceProperties props;
+    vkGetPhysicalDeviceProperties(physical_, &props);
+    pipelineCachePath_ = pipelineCachePath(props);
+    std::vector<std::uint8_t> saved = readPipelineCache(pipelineCachePath_, props);
+    VkPipelineCacheCreateInfo cacheInfo{
+        .sType = VK_STRUCTURE_TYPE_PIPELINE_CACHE_CREATE_INFO,
+        .initialDataSize = saved.size(),
+        .pInitialData = saved.empty() ? nullptr : saved.data(),
+    };
+    if (vkCreatePipelineCache(device_, &cacheInfo, nullptr, &pipelineCache_) != VK_SUCCESS) {
+        cacheInfo.initialDataSize = 0; // a driver may still refuse data it wrote itself: start empty
+        cacheInfo.pInitialData = nullptr;
+        check(vkCreatePipelineCache(device_, &cacheInfo, nullptr, &pipelineCache_), "vkCreatePipelineCache");
+    }
 }
 
 Context::~Context() { release(); }
 
 void Context::release() {
-    if (device_ && pipelineCache_) vkDestroyPipelineCache(device_, pipelineCache_, nullptr);
+    if (device_ && pipelineCache_) {
+        writePipelineCache(pipelineCachePath_, device_, pipelineCache_);
+        vkDestroyPipelineCache(device_, pipelineCache_, nullptr);
+    }
     pipelineCache_ = VK_NULL_HANDLE;
     if (adopted_) {
         // Only what vkmorph made; the application's queue may be busy with its own work, so wait for ours only.

@@ -4,6 +4,7 @@
 
 #include <atomic>
 #include <cstdint>
+#include <filesystem>
 #include <functional>
 #include <string>
 #include <vector>
@@ -70,7 +71,8 @@ public:
     VkDeviceSize maxAllocationSize() const { return maxAllocationSize_; }
     bool validationEnabled() const { return messenger_ != VK_NULL_HANDLE; }
     // Shared by every pipeline made on this context, so that renderers made one after another (a batch of jobs)
-    // find their pipelines compiled already where the driver caches them.
+    // find their pipelines compiled already where the driver caches them; loaded from and saved to disk between
+    // runs (see pipeline_cache_file.h).
     VkPipelineCache pipelineCache() const { return pipelineCache_; }
 
     // Validation messages of severity warning or error since the context was made.
@@ -100,6 +102,7 @@ private:
     std::uint32_t queueFamily_ = 0;
     VkCommandPool setupPool_ = VK_NULL_HANDLE;
     VkPipelineCache pipelineCache_ = VK_NULL_HANDLE;
+    std::filesystem::path pipelineCachePath_; // where it is saved (empty: not saved)
     DeviceInfo info_;
     VkPhysicalDeviceLimits limits_{};
     VkDeviceSize maxBufferSize_ = 0, maxAllocationSize_ = 0;

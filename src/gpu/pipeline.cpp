@@ -67,17 +67,43 @@ void Pipeline::release() {
     layout_ = VK_NULL_HANDLE;
 }
 
+namespace {
+
+// The VkSpecializationInfo of a list of 32-bit constants (it points into this object).
+struct Specialization {
+    std::vector<VkSpecializationMapEntry> entries;
+    std::vector<std::uint32_t> values;
+    VkSpecializationInfo info{};
+
+    explicit Specialization(const std::vector<SpecializationConstant>& constants) {
+        for (const SpecializationConstant& c : constants) {
+            entries.push_back({.constantID = c.id, .offset = std::uint32_t(values.size() * 4), .size = 4});
+            values.push_back(c.value);
+        }
+        info = {.mapEntryCount = std::uint32_t(entries.size()),
+                .pMapEntries = entries.data(),
+                .dataSize = values.size() * 4,
+                .pData = values.data()};
+    }
+    Specialization(const Specialization&) = delete;
+};
+
+} // namespace
+
 Pipeline createComputePipeline(Context& context, std::span<const std::uint32_t> spirv,
-                               VkDescriptorSetLayout setLayout, std::uint32_t pushConstantSize) {
+                               VkDescriptorSetLayout setLayout, std::uint32_t pushConstantSize,
+                               const std::vector<SpecializationConstant>& constants) {
     VkDevice device = context.device();
     ShaderModule shader(device, spirv);
     VkPipelineLayout layout = createLayout(device, setLayout, pushConstantSize, VK_SHADER_STAGE_COMPUTE_BIT);
+    Specialization specialization(constants);
     VkComputePipelineCreateInfo info{
         .sType = VK_STRUCTURE_TYPE_COMPUTE_PIPELINE_CREATE_INFO,
         .stage = {.sType = VK_STRUCTURE_TYPE_PIPELINE_SHADER_STAGE_CREATE_INFO,
                   .stage = VK_SHADER_STAGE_COMPUTE_BIT,
                   .module = shader.module,
-                  .pName = "main"},
+                  .pName = "main",
+                  .pSpecializationInfo = &specialization.info},
         .layout = layout,
     };
     VkPipeline pipeline = VK_NULL_HANDLE;
@@ -96,30 +122,19 @@ Pipeline createGraphicsPipeline(Context& context, const GraphicsPipelineDesc& de
     VkPipelineLayout layout = createLayout(device, desc.setLayout, desc.pushConstantSize,
                                            VK_SHADER_STAGE_VERTEX_BIT | VK_SHADER_STAGE_FRAGMENT_BIT);
 
-    std::vector<VkSpecializationMapEntry> entries;
-    std::vector<std::uint32_t> values;
-    for (const SpecializationConstant& c : desc.constants) {
-        entries.push_back({.constantID = c.id, .offset = std::uint32_t(values.size() * 4), .size = 4});
-        values.push_back(c.value);
-    }
-    VkSpecializationInfo specialization{
-        .mapEntryCount = std::uint32_t(entries.size()),
-        .pMapEntries = entries.data(),
-        .dataSize = values.size() * 4,
-        .pData = values.data(),
-    };
+    Specialization constants(desc.constants);
 
     VkPipelineShaderStageCreateInfo stages[] = {
         {.sType = VK_STRUCTURE_TYPE_PIPELINE_SHADER_STAGE_CREATE_INFO,
          .stage = VK_SHADER_STAGE_VERTEX_BIT,
          .module = vertex.module,
          .pName = "main",
-         .pSpecializationInfo = &specialization},
+         .pSpecializationInfo = &constants.info},
         {.sType = VK_STRUCTURE_TYPE_PIPELINE_SHADER_STAGE_CREATE_INFO,
          .stage = VK_SHADER_STAGE_FRAGMENT_BIT,
          .module = fragment.module,
          .pName = "main",
-         .pSpecializationInfo = &specialization},
+         .pSpecializationInfo = &constants.info},
     };
     std::vector<VkVertexInputBindingDescription> bindings;
     for (std::uint32_t i = 0; i < desc.vertexStrides.size(); ++i)

@@ -33,9 +33,6 @@ private:
     VkPipelineBindPoint bindPoint_ = VK_PIPELINE_BIND_POINT_GRAPHICS;
 };
 
-Pipeline createComputePipeline(Context& context, std::span<const std::uint32_t> spirv,
-                               VkDescriptorSetLayout setLayout, std::uint32_t pushConstantSize);
-
 struct VertexAttribute {
     std::uint32_t location;
     std::uint32_t binding;
@@ -48,6 +45,10 @@ struct SpecializationConstant {
     std::uint32_t id;
     std::uint32_t value;
 };
+
+Pipeline createComputePipeline(Context& context, std::span<const std::uint32_t> spirv,
+                               VkDescriptorSetLayout setLayout, std::uint32_t pushConstantSize,
+                               const std::vector<SpecializationConstant>& constants = {});
 
 struct GraphicsPipelineDesc {
     std::span<const std::uint32_t> vertexShader;

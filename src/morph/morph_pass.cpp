@@ -9,14 +9,16 @@
 #include "gpu/barriers.h"
 #include "gpu/context.h"
 #include "gpu/shaders.h"
+#include "gpu/texel_buffers.h"
 #include "shared.h"
 
 namespace vkmorph {
 namespace {
 
 // The shaders reach every buffer by address (no descriptor range limit); storage usage is what that needs.
-constexpr VkBufferUsageFlags kInputUsage =
-    VK_BUFFER_USAGE_STORAGE_BUFFER_BIT | VK_BUFFER_USAGE_SHADER_DEVICE_ADDRESS_BIT;
+constexpr VkBufferUsageFlags kInputUsage = VK_BUFFER_USAGE_STORAGE_BUFFER_BIT |
+                                           VK_BUFFER_USAGE_SHADER_DEVICE_ADDRESS_BIT |
+                                           VK_BUFFER_USAGE_UNIFORM_TEXEL_BUFFER_BIT;
 constexpr VkBufferUsageFlags kOutputUsage = kInputUsage | VK_BUFFER_USAGE_VERTEX_BUFFER_BIT |
                                             VK_BUFFER_USAGE_TRANSFER_SRC_BIT;
 
@@ -71,7 +73,7 @@ gpu::Buffer uploadVertices(gpu::Context& context, const std::vector<const Mesh*>
 }
 
 gpu::Buffer placeholder(gpu::Context& context) {
-    float zero[4] = {};
+    float zero[8] = {};
     return gpu::uploadBuffer(context, zero, sizeof zero, kInputUsage);
 }
 
@@ -140,7 +142,14 @@ MorphPass::MorphPass(gpu::Context& context, const std::vector<const Mesh*>& shap
 
     VkDeviceSize outputBytes = VkDeviceSize(vertexCount_) * MORPHED_VERTEX_FLOATS * sizeof(float);
     checkBufferSize(context, outputBytes, vertexCount_);
+    placeholder_ = placeholder(context);
     shapes_ = uploadVertices(context, shapes);
+    // Texel fetches where the device has room for the shapes' texels (the index is a 32-bit int in the shader).
+    std::uint64_t texels = std::uint64_t(shapes.size()) * vertexCount_ * (MORPHED_VERTEX_FLOATS / 4);
+    texelShapes_ = texels <= std::min<std::uint64_t>(context.limits().maxTexelBufferElements, 0x7fffffff);
+    shapeTexels_ = gpu::TexelBufferSet(
+        context, {{texelShapes_ ? &shapes_ : &placeholder_, VK_FORMAT_R32G32B32A32_SFLOAT}},
+        VK_SHADER_STAGE_COMPUTE_BIT);
     colors_ = hasColors_ ? uploadShapes(context, shapes, 3, [](const Mesh& m) { return &m.colors[0].x; })
                          : placeholder(context);
     texcoords_ = hasTexcoords_ ? uploadShapes(context, shapes, 2, [](const Mesh& m) { return &m.texcoords[0].x; })
@@ -158,8 +167,9 @@ MorphPass::MorphPass(gpu::Context& context, const std::vector<const Mesh*>& shap
                        phase_.address(),   morphed_.address(),       morphedColors_.address(),
                        morphedTexcoords_.address()};
     table_ = gpu::uploadBuffer(context, &table, sizeof table, kInputUsage);
-    pipeline_ = gpu::createComputePipeline(context, gpu::shaders::morphCompute(), VK_NULL_HANDLE,
-                                           sizeof(shader::MorphParams));
+    pipeline_ = gpu::createComputePipeline(context, gpu::shaders::morphCompute(), shapeTexels_.layout(),
+                                           sizeof(shader::MorphParams),
+                                           {{SPEC_TEXEL_SHAPES, texelShapes_ ? 1u : 0u}});
 
     if (options.recomputeNormals && !base.triangles.empty()) {
         VertexTriangles adjacency = vertexTriangles(base.vertexCount(), base.triangles);
@@ -193,7 +203,9 @@ void MorphPass::record(VkCommandBuffer cmd, const MorphWeights& weights) const {
         params.from[k / 4][k % 4] = weights.from[k];
         params.to[k / 4][k % 4] = weights.to[k];
     }
+    VkDescriptorSet texels = shapeTexels_.set();
     vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, pipeline_.handle());
+    vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, pipeline_.layout(), 0, 1, &texels, 0, nullptr);
     vkCmdPushConstants(cmd, pipeline_.layout(), VK_SHADER_STAGE_COMPUTE_BIT, 0, sizeof(params), &params);
     gpu::dispatchLinear(cmd, context_->limits(), vertexCount_, MORPH_WORKGROUP_SIZE);
 

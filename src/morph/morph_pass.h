@@ -12,6 +12,7 @@
 
 #include "gpu/buffer.h"
 #include "gpu/pipeline.h"
+#include "gpu/texel_buffers.h"
 #include "mesh/mesh.h"
 
 namespace vkmorph {
@@ -70,6 +71,9 @@ private:
     gpu::Buffer shapes_, colors_, texcoords_, phase_;
     gpu::Buffer morphed_, morphedColors_, morphedTexcoords_;
     gpu::Buffer table_; // the addresses of the buffers above, for the shader
+    gpu::Buffer placeholder_;
+    bool texelShapes_ = false;      // the shapes are read as texels (see SPEC_TEXEL_SHAPES)
+    gpu::TexelBufferSet shapeTexels_;
     gpu::Pipeline pipeline_;
     // The normal pass, with MorphPassOptions::recomputeNormals.
     std::uint32_t triangleCount_ = 0;

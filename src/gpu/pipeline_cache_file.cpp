@@ -1,0 +1,78 @@
+#include "gpu/pipeline_cache_file.h"
+
+#include <cstdio>
+#include <cstdlib>
+#include <cstring>
+#include <fstream>
+#include <iterator>
+#include <string>
+#include <system_error>
+
+#include <unistd.h>
+
+namespace vkmorph::gpu {
+namespace fs = std::filesystem;
+
+fs::path pipelineCachePath(const VkPhysicalDeviceProperties& device) {
+    const char* off = std::getenv("VKMORPH_PIPELINE_CACHE");
+    if (off && std::string(off) == "0") return {};
+    fs::path base;
+    if (const char* xdg = std::getenv("XDG_CACHE_HOME"); xdg && *xdg == '/') base = xdg;
+    else if (const char* home = std::getenv("HOME"); home && *home) base = fs::path(home) / ".cache";
+    else return {};
+    char name[96];
+    std::snprintf(name, sizeof name, "pipelines-%04x-%04x-", device.vendorID, device.deviceID);
+    std::string file = name;
+    for (std::uint8_t byte : device.pipelineCacheUUID) {
+        char hex[3];
+        std::snprintf(hex, sizeof hex, "%02x", byte);
+        file += hex;
+    }
+    return base / "vkmorph" / (file + ".bin");
+}
+
+std::vector<std::uint8_t> readPipelineCache(const fs::path& path, const VkPhysicalDeviceProperties& device) {
+    if (path.empty()) return {};
+    std::ifstream in(path, std::ios::binary);
+    if (!in) return {};
+    std::vector<std::uint8_t> data((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    // VkPipelineCacheHeaderVersionOne: length, version, vendor, device, UUID. Drivers check it too, but a file
+    // from another device or a damaged one is dropped here rather than handed over.
+    VkPipelineCacheHeaderVersionOne header{};
+    if (data.size() < sizeof header) return {};
+    std::memcpy(&header, data.data(), sizeof header);
+    bool ours = header.headerSize >= sizeof header && header.headerSize <= data.size() &&
+                header.headerVersion == VK_PIPELINE_CACHE_HEADER_VERSION_ONE && header.vendorID == device.vendorID &&
+                header.deviceID == device.deviceID &&
+                std::memcmp(header.pipelineCacheUUID, device.pipelineCacheUUID, VK_UUID_SIZE) == 0;
+    return ours ? data : std::vector<std::uint8_t>{};
+}
+
+bool writePipelineCache(const fs::path& path, VkDevice device, VkPipelineCache cache) {
+    if (path.empty() || !cache) return false;
+    std::size_t size = 0;
+    if (vkGetPipelineCacheData(device, cache, &size, nullptr) != VK_SUCCESS || size == 0) return false;
+    std::vector<std::uint8_t> data(size);
+    if (vkGetPipelineCacheData(device, cache, &size, data.data()) != VK_SUCCESS) return false;
+    data.resize(size);
+    std::error_code error;
+    fs::create_directories(path.parent_path(), error);
+    if (error) return false;
+    fs::path temporary = path;
+    temporary += ".tmp-" + std::to_string(::getpid());
+    {
+        std::ofstream out(temporary, std::ios::binary | std::ios::trunc);
+        out.write(reinterpret_cast<const char*>(data.data()), std::streamsize(data.size()));
+        out.close();
+        if (!out) {
+            fs::remove(temporary, error);
+            return false;
+        }
+    }
+    fs::rename(temporary, path, error);
+    if (!error) return true;
+    fs::remove(temporary, error);
+    return false;
+}
+
+} // namespace vkmorph::gpu

@@ -1,0 +1,42 @@
+// A descriptor set of uniform texel buffers (binding i = views[i]) with the views, layout and pool it needs. The
+// morph pass reads its shapes through one: lavapipe fetches texels with vector gathers, while its storage-buffer
+// and buffer-address loads go one SIMD lane at a time (README: Performance).
+#pragma once
+
+#include <vector>
+
+#include <vulkan/vulkan.h>
+
+namespace vkmorph::gpu {
+
+class Buffer;
+class Context;
+
+struct TexelView {
+    const Buffer* buffer;
+    VkFormat format;
+};
+
+class TexelBufferSet {
+public:
+    TexelBufferSet() = default;
+    // The buffers must have VK_BUFFER_USAGE_UNIFORM_TEXEL_BUFFER_BIT and hold at most maxTexelBufferElements texels.
+    TexelBufferSet(Context& context, const std::vector<TexelView>& views, VkShaderStageFlags stages);
+    ~TexelBufferSet();
+    TexelBufferSet(TexelBufferSet&& other) noexcept;
+    TexelBufferSet& operator=(TexelBufferSet&& other) noexcept;
+
+    VkDescriptorSetLayout layout() const { return layout_; }
+    VkDescriptorSet set() const { return set_; }
+
+private:
+    void release();
+
+    VkDevice device_ = VK_NULL_HANDLE;
+    std::vector<VkBufferView> views_;
+    VkDescriptorSetLayout layout_ = VK_NULL_HANDLE;
+    VkDescriptorPool pool_ = VK_NULL_HANDLE;
+    VkDescriptorSet set_ = VK_NULL_HANDLE;
+};
+
+} // namespace vkmorph::gpu
