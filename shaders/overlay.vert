@@ -11,14 +11,23 @@ layout(constant_id = SPEC_OVERLAY_KIND) const uint kind = OVERLAY_EDGES;
 
 layout(buffer_reference, std430, buffer_reference_align = 16) readonly buffer Vertices { vec4 v[]; }; // see MORPHED_VERTEX_FLOATS
 layout(buffer_reference, std430, buffer_reference_align = 4) readonly buffer Uints { uint v[]; };
-layout(buffer_reference, std430, buffer_reference_align = 8) readonly buffer Edges { uvec2 v[]; };
 
 layout(push_constant) uniform Push { OverlayParams params; };
+
+// The same data as texels: lavapipe gathers texel fetches, while it loads through addresses lane by lane.
+layout(constant_id = SPEC_OVERLAY_TEXELS) const uint texels = 1;
+layout(set = 0, binding = 0) uniform samplerBuffer vertexTexels;
+layout(set = 0, binding = 1) uniform usamplerBuffer elementTexels;
+
+uint elementAt(uint i) {
+    return texels != 0u ? texelFetch(elementTexels, int(i)).x : Uints(params.elements).v[i];
+}
 
 layout(location = 0) noperspective out vec2 local; // edges: x = pixels along the edge; markers: position in [-1, 1]^2
 
 vec4 clipPosition(uint vertex) {
-    return params.viewProjection * vec4(Vertices(params.morphed).v[2 * vertex].xyz, 1.0);
+    vec3 p = texels != 0u ? texelFetch(vertexTexels, int(2 * vertex)).xyz : Vertices(params.morphed).v[2 * vertex].xyz;
+    return params.viewProjection * vec4(p, 1.0);
 }
 
 vec2 toPixels(vec4 clip) { return (clip.xy / clip.w * 0.5 + 0.5) * params.sizing.zw; }
@@ -38,9 +47,8 @@ void main() {
     float halfSize = 0.5 * params.sizing.x;
 
     if (kind == OVERLAY_EDGES) {
-        uvec2 ends = Edges(params.elements).v[element];
-        vec4 a = clipPosition(ends.x);
-        vec4 b = clipPosition(ends.y);
+        vec4 a = clipPosition(elementAt(2 * element));
+        vec4 b = clipPosition(elementAt(2 * element + 1));
         vec2 pa = toPixels(a), pb = toPixels(b);
         float len = length(pb - pa);
         vec2 along = len > 1e-6 ? (pb - pa) / len : vec2(1.0, 0.0);
@@ -51,7 +59,7 @@ void main() {
         gl_Position = toClip(p, q.x == 1 ? b : a);
         local = vec2(q.x == 1 ? len + halfSize : -halfSize, side);
     } else {
-        vec4 c = clipPosition(Uints(params.elements).v[element]);
+        vec4 c = clipPosition(elementAt(element));
         vec2 offset = vec2(q.x == 1 ? 1.0 : -1.0, q.y == 1 ? 1.0 : -1.0);
         gl_Position = toClip(toPixels(c) + offset * halfSize, c);
         local = offset;

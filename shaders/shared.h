@@ -96,8 +96,11 @@ struct OverlayParams {
     address elements;    // vertex indices: two per edge, or one per marker
 };
 
-// Overlay pass specialization constant: what the elements buffer holds.
+// Overlay pass specialization constants: what the elements buffer holds, and whether the vertices and elements
+// are read as texels (set 0: binding 0 the morphed vertices as RGBA32F, binding 1 the elements as R32_UINT) or,
+// past maxTexelBufferElements, by address.
 #define SPEC_OVERLAY_KIND 0
+#define SPEC_OVERLAY_TEXELS 1
 #define OVERLAY_EDGES 0  // two vertex indices per edge
 #define OVERLAY_POINTS 1 // one vertex index per marker
 

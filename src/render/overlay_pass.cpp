@@ -12,14 +12,28 @@ OverlayPass::OverlayPass(gpu::Context& context, OverlayKind kind, const std::vec
     count_ = std::uint32_t(elements.size() / perElement);
     // An empty storage buffer is not allowed; a single unused index stands in.
     std::vector<std::uint32_t> data = elements.empty() ? std::vector<std::uint32_t>{0, 0} : elements;
-    elements_ = gpu::uploadBuffer(context, data.data(), data.size() * sizeof(std::uint32_t),
-                                  VK_BUFFER_USAGE_STORAGE_BUFFER_BIT | VK_BUFFER_USAGE_SHADER_DEVICE_ADDRESS_BIT);
+    constexpr VkBufferUsageFlags kUsage = VK_BUFFER_USAGE_STORAGE_BUFFER_BIT |
+                                          VK_BUFFER_USAGE_SHADER_DEVICE_ADDRESS_BIT |
+                                          VK_BUFFER_USAGE_UNIFORM_TEXEL_BUFFER_BIT;
+    elements_ = gpu::uploadBuffer(context, data.data(), data.size() * sizeof(std::uint32_t), kUsage);
     morphed_ = morphed.address();
+    // Texel fetches where both fit in maxTexelBufferElements (the morphed vertices are two texels each).
+    std::uint64_t limit = context.limits().maxTexelBufferElements;
+    texels_ = morphed.size() / 16 <= limit && data.size() <= limit;
+    std::uint32_t zero[4] = {};
+    placeholder_ = gpu::uploadBuffer(context, zero, sizeof zero, kUsage);
+    texelSet_ = gpu::TexelBufferSet(context,
+                                    {{texels_ ? &morphed : &placeholder_, VK_FORMAT_R32G32B32A32_SFLOAT},
+                                     {texels_ ? &elements_ : &placeholder_, VK_FORMAT_R32_UINT}},
+                                    VK_SHADER_STAGE_VERTEX_BIT);
     pipeline_ = gpu::createGraphicsPipeline(
         context, {
                      .vertexShader = gpu::shaders::overlayVertex(),
                      .fragmentShader = gpu::shaders::overlayFragment(),
-                     .constants = {{SPEC_OVERLAY_KIND, std::uint32_t(kind == OverlayKind::Edges ? OVERLAY_EDGES : OVERLAY_POINTS)}},
+                     .constants = {{SPEC_OVERLAY_KIND,
+                                    std::uint32_t(kind == OverlayKind::Edges ? OVERLAY_EDGES : OVERLAY_POINTS)},
+                                   {SPEC_OVERLAY_TEXELS, texels_ ? 1u : 0u}},
+                     .setLayout = texelSet_.layout(),
                      .colorFormat = colorFormat,
                      .depthFormat = depthFormat,
                      // Tested against the surface, but not written: edges and markers never hide each other.
@@ -37,7 +51,9 @@ void OverlayPass::record(VkCommandBuffer cmd, shader::OverlayParams params, std:
     VkRect2D scissor{{0, 0}, {width, height}};
     params.morphed = morphed_;
     params.elements = elements_.address();
+    VkDescriptorSet set = texelSet_.set();
     vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipeline_.handle());
+    vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipeline_.layout(), 0, 1, &set, 0, nullptr);
     vkCmdSetViewport(cmd, 0, 1, &viewport);
     vkCmdSetScissor(cmd, 0, 1, &scissor);
     vkCmdPushConstants(cmd, pipeline_.layout(), VK_SHADER_STAGE_VERTEX_BIT | VK_SHADER_STAGE_FRAGMENT_BIT, 0,

@@ -9,6 +9,7 @@
 
 #include "gpu/buffer.h"
 #include "gpu/pipeline.h"
+#include "gpu/texel_buffers.h"
 #include "shared.h"
 
 namespace vkmorph {
@@ -32,6 +33,9 @@ private:
     std::uint32_t count_ = 0; // edges or markers
     gpu::Buffer elements_;
     VkDeviceAddress morphed_ = 0;
+    bool texels_ = false; // read as texels (see SPEC_OVERLAY_TEXELS)
+    gpu::Buffer placeholder_;
+    gpu::TexelBufferSet texelSet_;
     gpu::Pipeline pipeline_;
 };
 
