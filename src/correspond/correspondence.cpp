@@ -40,13 +40,14 @@ std::string_view methodName(CorrespondenceMethod method) {
     case CorrespondenceMethod::Index: return "index";
     case CorrespondenceMethod::Project: return "project";
     case CorrespondenceMethod::TwoWay: return "two-way";
+    case CorrespondenceMethod::Sphere: return "sphere";
     }
     return "?";
 }
 
 std::optional<CorrespondenceMethod> parseMethod(std::string_view name) {
     for (const auto m : {CorrespondenceMethod::Auto, CorrespondenceMethod::Index, CorrespondenceMethod::Project,
-                         CorrespondenceMethod::TwoWay})
+                         CorrespondenceMethod::TwoWay, CorrespondenceMethod::Sphere})
         if (methodName(m) == name) return m;
     return std::nullopt;
 }
@@ -66,6 +67,21 @@ MorphTopology buildCorrespondence(const Mesh& a, const Mesh& b, CorrespondenceMe
         out.method = "same topology, vertex by vertex";
     } else if (method == CorrespondenceMethod::Index) {
         out = byIndex(a, b);
+    } else if (method == CorrespondenceMethod::Auto || method == CorrespondenceMethod::Sphere) {
+        for (const Mesh* mesh : {&a, &b})
+            if (mesh->triangles.empty())
+                throw inputError(mesh->source, 0,
+                                 "has no faces: morphing between meshes of different topology needs triangles on both");
+        std::string whyNot;
+        if (std::optional<MorphTopology> sphere = buildSphereMorph(a, b, {}, &whyNot)) {
+            sphere->seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
+            return std::move(*sphere);
+        }
+        out = buildProjection(a, b);
+        const std::string twoWay = "two-way closest-point projection";
+        if (out.method.rfind(twoWay, 0) == 0) out.method.insert(twoWay.size(), " (no sphere map: " + whyNot + ")");
+        out.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
+        return out;
     } else {
         ProjectionOptions options;
         options.twoWay = method != CorrespondenceMethod::Project;

@@ -16,13 +16,14 @@
 namespace vkmorph {
 
 enum class CorrespondenceMethod {
-    Auto,    // vertex by vertex when the two have the same vertices and triangles, else TwoWay
+    Auto,    // vertex by vertex when the two have the same vertices and triangles, else Sphere, else TwoWay
     Index,   // the original program's mode, kept to show the difference: vertex i of A goes to vertex i % nB of B
     Project, // one-sided: A's triangles, refined, with A's vertices going to their closest points on B
     TwoWay,  // A's and B's triangles together, each projected onto the other mesh at its other end
+    Sphere,  // A's and B's triangles together, each mapped through a common spherical parameterisation (genus 0)
 };
 
-// "auto", "index", "project", "two-way": the names the CLI and job files use.
+// "auto", "index", "project", "two-way", "sphere": the names the CLI and job files use.
 std::string_view methodName(CorrespondenceMethod method);
 // The method with that name, or none.
 std::optional<CorrespondenceMethod> parseMethod(std::string_view name);
@@ -41,7 +42,10 @@ struct MorphTopology {
 //
 // Index: the shared mesh is A (its vertices, triangles, edges); end vertex i is B's vertex i % nB, so a longer B
 // is truncated and a shorter one repeated cyclically. Visibly wrong unless the meshes correspond by index.
-// Auto: same vertex count and same triangles gives the two meshes unchanged ("vertex by vertex"); else TwoWay.
+// Auto: same vertex count and same triangles gives the two meshes unchanged ("vertex by vertex"); else Sphere
+// when both meshes can be made closed genus-0 manifolds (a continuous map: no cracks between the ends), else
+// TwoWay, whose method string then says why not ("two-way closest-point projection (no sphere map: teapot.obj:
+// 4 pieces): …"). Sphere asked for explicitly falls back the same way.
 MorphTopology buildCorrespondence(const Mesh& a, const Mesh& b, CorrespondenceMethod method = CorrespondenceMethod::Auto);
 
 } // namespace vkmorph

@@ -4,7 +4,11 @@
 #include <chrono>
 
 #include "core/error.h"
+#include "correspond/fidelity.h"
 #include "correspond/refine.h"
+#include <cstdio>
+#include <cstdlib>
+#include "correspond/sphere_param.h"
 #include "correspond/triangle_bvh.h"
 #include "correspond/two_ended_mesh.h"
 
@@ -37,9 +41,11 @@ void dropUnused(TwoEndedMesh& m) {
         if (remap[v] == SurfaceHit::none) continue;
         remap[v] = next;
         for (auto& end : m.ends) end[next] = end[v];
+        if (!m.chart.empty()) m.chart[next] = m.chart[v], m.viaClosest[next] = m.viaClosest[v];
         ++next;
     }
     for (auto& end : m.ends) end.resize(next);
+    if (!m.chart.empty()) m.chart.resize(next), m.viaClosest.resize(next);
     for (std::uint32_t& v : m.triangles) v = remap[v];
 }
 
@@ -86,7 +92,214 @@ std::string count(std::size_t n) {
     return out;
 }
 
+// One end's genus-0 surface on the sphere, as a map from the common sphere onto the end's input surface.
+class SphereTarget final : public ChartTarget {
+public:
+    // `toOwn` takes a point of the common frame into the embedding's own.
+    SphereTarget(const GenusZeroMesh& g, const SphereLocator& locator, const ProjectionTarget& real,
+                 const glm::dmat3& toOwn = glm::dmat3(1.0))
+        : g_(g), locator_(locator), real_(real), toOwn_(toOwn) {}
+    SurfacePoint map(const glm::dvec3& c, bool* viaClosest) const override {
+        const SphereLocator::Hit hit = locator_.locate(toOwn_ * c);
+        const SurfacePoint p = interpolatePoint(g_.mesh, hit.triangle, glm::vec3(hit.barycentric));
+        const bool filled = g_.filled[hit.triangle] != 0;
+        if (viaClosest) *viaClosest = filled;
+        // In a filled hole: the input's surface nearest to the fill, which on the hole's rim is the point itself.
+        return filled ? real_.project(p.position) : p;
+    }
+    // Where the map puts own direction s, without the fall-back (for the search below).
+    glm::vec3 position(const glm::dvec3& s) const {
+        const SphereLocator::Hit hit = locator_.locate(s);
+        const std::uint32_t* c = &g_.mesh.triangles[3 * std::size_t(hit.triangle)];
+        return float(hit.barycentric.x) * g_.mesh.positions[c[0]] + float(hit.barycentric.y) * g_.mesh.positions[c[1]] +
+               float(hit.barycentric.z) * g_.mesh.positions[c[2]];
+    }
+
+private:
+    const GenusZeroMesh& g_;
+    const SphereLocator& locator_;
+    const ProjectionTarget& real_;
+    glm::dmat3 toOwn_;
+};
+
+glm::dmat3 axisAngle(glm::dvec3 axis, double angle) {
+    axis = glm::normalize(axis);
+    const double c = std::cos(angle), s = std::sin(angle), t = 1.0 - c;
+    const double x = axis.x, y = axis.y, z = axis.z;
+    // Column-major: m[col][row].
+    return glm::dmat3(t * x * x + c, t * x * y + s * z, t * x * z - s * y, t * x * y - s * z, t * y * y + c,
+                      t * y * z + s * x, t * x * z + s * y, t * y * z - s * x, t * z * z + c);
+}
+
+// The rotation R (B's embedding into A's: common = R * own B) under which corresponding points are nearest: the
+// mean squared distance between each sampled vertex of A and the point of B at the same place on the sphere, and
+// the same from B, over rotations about `start` (coarse directions and angles, then finer about the best).
+glm::dmat3 bestRotation(const glm::dmat3& start, const GenusZeroMesh& ga, const std::vector<glm::dvec3>& sa,
+                        const SphereTarget& onA, const GenusZeroMesh& gb, const std::vector<glm::dvec3>& sb,
+                        const SphereTarget& onB) {
+    auto samples = [](const GenusZeroMesh& g, std::size_t count) {
+        std::vector<std::uint32_t> out;
+        const std::size_t n = g.mesh.vertexCount(), stride = std::max<std::size_t>(1, n / count);
+        for (std::size_t v = 0; v < n; v += stride) out.push_back(static_cast<std::uint32_t>(v));
+        return out;
+    };
+    const std::vector<std::uint32_t> va = samples(ga, 300), vb = samples(gb, 300);
+    auto cost = [&](const glm::dmat3& r) {
+        double sum = 0.0;
+        const glm::dmat3 back = glm::transpose(r);
+        for (const std::uint32_t v : va) {
+            const glm::vec3 d = ga.mesh.positions[v] - onB.position(back * sa[v]);
+            sum += glm::dot(d, d) / double(va.size());
+        }
+        for (const std::uint32_t v : vb) {
+            const glm::vec3 d = gb.mesh.positions[v] - onA.position(r * sb[v]);
+            sum += glm::dot(d, d) / double(vb.size());
+        }
+        return sum;
+    };
+    glm::dmat3 best = start;
+    double bestCost = cost(start);
+    // Axes on a Fibonacci sphere; angles in steps, then the steps shrink about the best.
+    double step = M_PI / 3.0;
+    for (int round = 0; round < 4; ++round, step *= 0.4) {
+        const glm::dmat3 centre = best;
+        const int axes = round == 0 ? 40 : 16, angles = round == 0 ? 5 : 2;
+        for (int i = 0; i < axes; ++i) {
+            const double z = 1.0 - (2.0 * i + 1.0) / axes, r = std::sqrt(std::max(0.0, 1.0 - z * z));
+            const double phi = i * M_PI * (3.0 - std::sqrt(5.0));
+            const glm::dvec3 axis(r * std::cos(phi), r * std::sin(phi), z);
+            for (int k = 1; k <= angles; ++k) {
+                const glm::dmat3 candidate = axisAngle(axis, step * k) * centre;
+                const double c = cost(candidate);
+                if (c < bestCost) bestCost = c, best = candidate;
+            }
+        }
+    }
+    return best;
+}
+
+// Appends the input surface's triangles of g (not its fills), exact at end `exactEnd`, mapped through the
+// sphere (`sphere`, in the common frame) onto the other end.
+void addSpherePart(TwoEndedMesh& m, const GenusZeroMesh& g, const std::vector<glm::dvec3>& sphere, int exactEnd,
+                   const ChartTarget& other) {
+    const int projected = 1 - exactEnd;
+    std::vector<std::uint32_t> remap(g.mesh.vertexCount(), SurfaceHit::none);
+    std::size_t triangles = 0;
+    for (std::size_t t = 0; t < g.mesh.triangleCount(); ++t) {
+        if (g.filled[t]) continue;
+        ++triangles;
+        for (int k = 0; k < 3; ++k) {
+            const std::uint32_t v = g.mesh.triangles[3 * t + k];
+            if (remap[v] == SurfaceHit::none) {
+                remap[v] = static_cast<std::uint32_t>(m.vertexCount());
+                bool viaClosest = false;
+                m.ends[exactEnd].push_back(vertexPoint(g.mesh, v));
+                m.ends[projected].push_back(other.map(sphere[v], &viaClosest));
+                m.chart.push_back(sphere[v]);
+                m.viaClosest.push_back(viaClosest);
+            }
+            m.triangles.push_back(remap[v]);
+        }
+    }
+    m.projectedEnd.insert(m.projectedEnd.end(), triangles, static_cast<std::uint8_t>(projected));
+}
+
 } // namespace
+
+std::optional<MorphTopology> buildSphereMorph(const Mesh& a, const Mesh& b, const ProjectionOptions& options,
+                                              std::string* whyNot) {
+    const auto started = std::chrono::steady_clock::now();
+    auto refuse = [&](const Mesh& mesh, const std::string& why) -> std::optional<MorphTopology> {
+        if (whyNot) {
+            const auto slash = mesh.source.find_last_of('/');
+            *whyNot = (slash == std::string::npos ? mesh.source : mesh.source.substr(slash + 1)) + ": " + why;
+        }
+        return std::nullopt;
+    };
+    std::string why;
+    std::optional<GenusZeroMesh> ga = makeGenusZero(a, &why);
+    if (!ga) return refuse(a, why);
+    std::optional<GenusZeroMesh> gb = makeGenusZero(b, &why);
+    if (!gb) return refuse(b, why);
+    std::optional<SphereEmbedding> ea = embedOnSphere(*ga, &why);
+    if (!ea) return refuse(a, why);
+    std::optional<SphereEmbedding> eb = embedOnSphere(*gb, &why);
+    if (!eb) return refuse(b, why);
+    const bool debug = std::getenv("VKMORPH_SPHERE_DEBUG") != nullptr;
+    auto lap = [&, last = started](const char* what) mutable {
+        const auto now = std::chrono::steady_clock::now();
+        if (debug) std::fprintf(stderr, "  %s: %.0f ms\n", what, 1000 * std::chrono::duration<double>(now - last).count());
+        last = now;
+    };
+    lap("genus 0 + embeddings");
+    const SphereLocator locateA(ga->mesh.triangles, ea->points), locateB(gb->mesh.triangles, eb->points);
+    const TriangleBvh bvhA(a.positions, a.triangles), bvhB(b.positions, b.triangles);
+    const ProjectionTarget targets[2] = {{a, bvhA}, {b, bvhB}};
+    const SphereTarget ownA(*ga, locateA, targets[0]), ownB(*gb, locateB, targets[1]);
+    const glm::dmat3 rotation = bestRotation(alignEmbeddings(*ga, ea->points, *gb, eb->points), *ga, ea->points,
+                                             ownA, *gb, eb->points, ownB);
+    lap("locators + rotation");
+    for (glm::dvec3& s : eb->points) s = rotation * s; // B's part's parameters, in the common frame (A's)
+    const SphereTarget mapA(*ga, locateA, targets[0]), mapB(*gb, locateB, targets[1], glm::transpose(rotation));
+    TwoEndedMesh m;
+    addSpherePart(m, *ga, ea->points, 0, mapB);
+    addSpherePart(m, *gb, eb->points, 1, mapA);
+
+    RefineLimits limits;
+    limits.tolerance[0] = static_cast<float>(options.tolerance * computeBounds(a).diagonal());
+    limits.tolerance[1] = static_cast<float>(options.tolerance * computeBounds(b).diagonal());
+    limits.spacing[0] = static_cast<float>(options.spacing * computeBounds(a).diagonal());
+    limits.spacing[1] = static_cast<float>(options.spacing * computeBounds(b).diagonal());
+    limits.maxStretch = static_cast<float>(options.maxStretch);
+    // The map stretches some parts a lot (the bunny's ears grow from a small part of spot), and splitting mends
+    // every edge of a continuous map eventually: more passes than for the projection.
+    limits.maxPasses = options.maxPasses + 6;
+    limits.maxVertices = options.maxVertices;
+    const ChartTarget* charts[2] = {&mapA, &mapB};
+    lap("parts");
+    const RefineReport report = refine(m, targets, limits, charts);
+    lap("refine");
+    dropUnused(m);
+    if (std::getenv("VKMORPH_SPHERE_DEBUG")) {
+        for (const float t : {0.0f, 0.5f, 1.0f}) {
+            Mesh part[2];
+            for (std::size_t i = 0; i < m.triangles.size() / 3; ++i) {
+                Mesh& p = part[m.projectedEnd[i]];
+                for (int k = 0; k < 3; ++k) {
+                    const std::uint32_t v = m.triangles[3 * i + k];
+                    p.triangles.push_back(static_cast<std::uint32_t>(p.positions.size()));
+                    p.positions.push_back((1.0f - t) * m.ends[0][v].position + t * m.ends[1][v].position);
+                }
+            }
+            const double d = computeBounds(a).diagonal();
+            std::fprintf(stderr, "parts at t=%.1f: A-part -> B-part %.3f %%, B-part -> A-part %.3f %%\n", t,
+                         100 * directedHausdorff(part[1], part[0], 0.002 * d) / d,
+                         100 * directedHausdorff(part[0], part[1], 0.002 * d) / d);
+        }
+    }
+
+    MorphTopology out;
+    const std::vector<Edge> edges = triangleEdges(m.triangles);
+    out.start = endMesh(m.ends[0], a, m, edges);
+    out.end = endMesh(m.ends[1], b, m, edges);
+    auto repairs = [](const GenusZeroMesh& g) {
+        std::string r;
+        if (g.holesFilled > 0) r += ", " + count(g.holesFilled) + (g.holesFilled == 1 ? " hole" : " holes") + " closed";
+        if (g.pinchesSplit > 0) r += ", " + count(g.pinchesSplit) + " pinched vertex split";
+        return r;
+    };
+    out.method = "sphere map (both on one sphere, continuous): " + count(a.triangleCount()) +
+                 " triangles of the start and " + count(b.triangleCount()) +
+                 " of the end, each mapped through the sphere onto the other" + repairs(*ga) + repairs(*gb) +
+                 ", refined to " + count(m.vertexCount()) + " vertices and " + count(m.triangles.size() / 3) +
+                 " triangles in " + std::to_string(report.passes) + " passes";
+    if (report.tornEdges > 0)
+        out.method += ", " + count(report.tornEdges) + " edges torn where the map falls into a hole";
+    if (report.limited > 0) out.method += " (" + count(report.limited) + " of them at the refinement limit)";
+    if (report.leftOff > 0) out.method += ", " + count(report.leftOff) + " edges left off the surface at the limit";
+    out.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
+    return out;
+}
 
 MorphTopology buildProjection(const Mesh& a, const Mesh& b, const ProjectionOptions& options) {
     const auto started = std::chrono::steady_clock::now();

@@ -31,6 +31,8 @@
 #pragma once
 
 #include <cstddef>
+#include <optional>
+#include <string>
 
 #include "correspond/correspondence.h"
 
@@ -49,5 +51,17 @@ struct ProjectionOptions {
 
 // Builds the projection morph from a to b. Both must have triangles (an Input Error names the one that has none).
 MorphTopology buildProjection(const Mesh& a, const Mesh& b, const ProjectionOptions& options = {});
+
+// The continuous alternative for genus-0 pairs (sphere_param.h): both meshes made closed genus-0 manifolds
+// (small holes closed, pinched vertices split), embedded on the unit sphere, the embeddings aligned, and then the
+// same two-part shared mesh as the two-way projection, but with each vertex going to the point of the other mesh
+// at the same place on the sphere instead of its closest point. The map is continuous (a bijection between the
+// two closed surfaces), so no edge is torn and every frame between the ends is as closed as the inputs: A's part
+// is A's own closed surface at every t, B's part B's. Refined as the projection is, and faithful by the same
+// bound. Where the map lands in a hole that the parameterisation closed (the bunny's base), the closest point of
+// the real surface is taken instead, and only there edges can tear: the hole opens as t goes to 1. None, with
+// the reason in *whyNot, when a mesh cannot be made genus 0 (several pieces, handles, non-manifold edges).
+std::optional<MorphTopology> buildSphereMorph(const Mesh& a, const Mesh& b, const ProjectionOptions& options = {},
+                                              std::string* whyNot = nullptr);
 
 } // namespace vkmorph

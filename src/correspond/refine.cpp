@@ -28,9 +28,19 @@ struct Split {
 };
 
 // The vertex placed on edge (u, v) of a triangle projected at end e.
-void addMidpoint(TwoEndedMesh& m, const Split& s, const ProjectionTarget& target) {
+void addMidpoint(TwoEndedMesh& m, const Split& s, const ProjectionTarget& target, const ChartTarget* chart) {
     const int e = s.projectedEnd, x = 1 - e;
     const SurfacePoint exact = midpoint(m.ends[x][s.u], m.ends[x][s.v]);
+    if (chart != nullptr) {
+        const glm::dvec3 c = 0.5 * (m.chart[s.u] + m.chart[s.v]);
+        bool viaClosest = false;
+        const SurfacePoint mapped = chart->map(c, &viaClosest);
+        m.ends[x].push_back(exact);
+        m.ends[e].push_back(mapped);
+        m.chart.push_back(c);
+        m.viaClosest.push_back(viaClosest);
+        return;
+    }
     const glm::vec3 pu = m.ends[e][s.u].position, pv = m.ends[e][s.v].position;
     const SurfacePoint natural = target.project(exact.position);
     const SurfacePoint walked = target.project(0.5f * (pu + pv));
@@ -173,6 +183,11 @@ std::size_t tear(TwoEndedMesh& m, const ProjectionTarget (&targets)[2], const st
             const SurfacePoint same = m.ends[x][c[k]]; // a copy: push_back may move the vector
             m.ends[x].push_back(same);
             m.ends[e].push_back(at);
+            if (!m.chart.empty()) {
+                const glm::dvec3 chart = m.chart[c[k]];
+                m.chart.push_back(chart);
+                m.viaClosest.push_back(1);
+            }
             c[k] = copy;
         };
         if (keep >= 0) {
@@ -190,7 +205,8 @@ std::size_t tear(TwoEndedMesh& m, const ProjectionTarget (&targets)[2], const st
 
 } // namespace
 
-RefineReport refine(TwoEndedMesh& m, const ProjectionTarget (&targets)[2], const RefineLimits& limits) {
+RefineReport refine(TwoEndedMesh& m, const ProjectionTarget (&targets)[2], const RefineLimits& limits,
+                    const ChartTarget* const (&charts)[2]) {
     RefineReport report;
     std::vector<std::uint32_t> dirty(m.triangles.size() / 3);
     for (std::uint32_t t = 0; t < dirty.size(); ++t) dirty[t] = t;
@@ -202,13 +218,21 @@ RefineReport refine(TwoEndedMesh& m, const ProjectionTarget (&targets)[2], const
         std::vector<Split> splits;
         for (const Split& s : offSurfaceEdges(m, targets, limits, dirty)) {
             if (torn.count(edgeKey(s.u, s.v)) > 0) continue;
-            if (stretch(m, s) > limits.maxStretch) torn.insert(edgeKey(s.u, s.v));
+            const bool mayJump = charts[s.projectedEnd] == nullptr || m.viaClosest[s.u] || m.viaClosest[s.v];
+            if (mayJump && stretch(m, s) > limits.maxStretch) torn.insert(edgeKey(s.u, s.v));
             else splits.push_back(s);
         }
         if (splits.empty()) break;
         if (pass == limits.maxPasses || m.vertexCount() + splits.size() > limits.maxVertices) {
-            for (const Split& s : splits) torn.insert(edgeKey(s.u, s.v));
-            report.limited = splits.size();
+            // Through a chart, only an edge that may jump is torn; the others stay whole, a little off.
+            for (const Split& s : splits) {
+                if (charts[s.projectedEnd] == nullptr || m.viaClosest[s.u] || m.viaClosest[s.v]) {
+                    torn.insert(edgeKey(s.u, s.v));
+                    ++report.limited;
+                } else {
+                    ++report.leftOff;
+                }
+            }
             break;
         }
 
@@ -216,7 +240,7 @@ RefineReport refine(TwoEndedMesh& m, const ProjectionTarget (&targets)[2], const
         std::unordered_map<std::uint64_t, std::uint32_t> newVertex;
         for (const Split& s : splits) {
             newVertex[edgeKey(s.u, s.v)] = static_cast<std::uint32_t>(m.vertexCount());
-            addMidpoint(m, s, targets[s.projectedEnd]);
+            addMidpoint(m, s, targets[s.projectedEnd], charts[s.projectedEnd]);
         }
         report.splits += splits.size();
         ++report.passes;

@@ -22,10 +22,13 @@ struct RefineLimits {
     std::size_t maxVertices = 0;       // no pass starts that would go beyond this many vertices
 };
 
+inline constexpr const ChartTarget* noCharts[2] = {nullptr, nullptr};
+
 struct RefineReport {
     int passes = 0;                    // passes that split something
     std::size_t splits = 0;            // edges split, i.e. vertices added by splitting
     std::size_t limited = 0;           // edges still off the surface when a limit stopped the splitting (torn too)
+    std::size_t leftOff = 0;           // through a chart: edges still off the surface at a limit, left whole
     std::size_t tornEdges = 0;         // edges torn
     std::size_t detachedTriangles = 0; // triangles detached from a neighbour at their projected end
 };
@@ -48,6 +51,12 @@ struct RefineReport {
 // splitting, is torn instead: each triangle beside it is detached from the other at the projected end (see
 // tear() in refine.cpp) and laid flat on the surface. At the exact end the two sides still meet, so nothing
 // shows there; in between, a crack opens along the tear (the other mesh's triangles are there to cover it).
-RefineReport refine(TwoEndedMesh& mesh, const ProjectionTarget (&targets)[2], const RefineLimits& limits);
+//
+// With `charts` (a morph through a common parameterisation, mesh.chart filled in), a new vertex's projected
+// point is instead the chart's map at the average of the edge's two parameters: the map is continuous, so splitting
+// always mends an edge and only edges with a corner that fell back to a closest point (viaClosest) are torn by
+// their stretch; the rest are split until they lie on the surface or a limit stops it.
+RefineReport refine(TwoEndedMesh& mesh, const ProjectionTarget (&targets)[2], const RefineLimits& limits,
+                    const ChartTarget* const (&charts)[2] = noCharts);
 
 } // namespace vkmorph

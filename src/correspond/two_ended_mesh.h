@@ -8,6 +8,8 @@
 #include <cstdint>
 #include <vector>
 
+#include <glm/vec3.hpp>
+
 #include "correspond/surface_point.h"
 #include "correspond/triangle_bvh.h"
 #include "mesh/mesh.h"
@@ -18,8 +20,22 @@ struct TwoEndedMesh {
     std::vector<SurfacePoint> ends[2];       // [0]: at t=0 (on A), [1]: at t=1 (on B); one entry per vertex each
     std::vector<std::uint32_t> triangles;    // 3 indices each, counter-clockwise seen from outside at the exact end
     std::vector<std::uint8_t> projectedEnd;  // per triangle: the end (0 or 1) at which its vertices are projected
+    // Only for a morph through a common parameterisation (sphere_param.h), else empty. Per vertex: its point in
+    // the common parameter space, linear over each triangle at the vertex's exact end (so an edge's midpoint there
+    // has the average of its ends'), and whether its projected point came from a closest point instead of the
+    // map (where the map lands in a hole that the target mesh has and its parameterisation filled).
+    std::vector<glm::dvec3> chart;
+    std::vector<std::uint8_t> viaClosest;
 
     std::size_t vertexCount() const { return ends[0].size(); }
+};
+
+// A map from the common parameter space onto one end's surface (sphere_param.h's embeddings), for refine.h.
+class ChartTarget {
+public:
+    virtual ~ChartTarget() = default;
+    // The surface point at parameter c, and in *viaClosest whether the map had to fall back to a closest point.
+    virtual SurfacePoint map(const glm::dvec3& c, bool* viaClosest) const = 0;
 };
 
 // One end's surface: the mesh and the hierarchy for finding points on it.

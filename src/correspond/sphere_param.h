@@ -1,0 +1,91 @@
+// A common spherical parameterisation for genus-0 meshes: what makes a morph between two different meshes
+// continuous, so that no edge tears in the frames between the ends (see buildSphereMorph in projection.h).
+//
+// Three steps, each its own function:
+// 1. makeGenusZero: a closed genus-0 manifold from a mesh that nearly is one. Degenerate triangles (a repeated
+//    corner) and loose vertices are dropped, a vertex where two fans of triangles touch (cow.obj has one) is split
+//    into one copy per fan, and every hole is closed by a fan of triangles around a new centre vertex (the
+//    bunny's five holes in its base), marked as filled so that the morph knows they are not the input's surface.
+//    Anything else (several pieces, non-manifold edges, handles) is refused with the reason.
+// 2. embedOnSphere: a bijection of that surface onto the unit sphere, piecewise linear on the chords: each vertex
+//    gets a unit vector, and no triangle is flipped (every triangle's corners run counter-clockwise seen from
+//    outside, det(a, b, c) > 0), so the spherical triangles tile the sphere once. How: the surface is cut along
+//    a simple cycle into two discs of about equal size (a disc grown triangle by triangle from a seed, each step
+//    keeping it a disc); each disc is given a Tutte embedding (every inner vertex the average of its neighbours,
+//    the cycle on the unit circle by arc length), which is one-to-one by Tutte's theorem (Floater 2003) once no
+//    edge joins two cycle vertices across a disc (such chords are split first); the two discs go onto the two
+//    hemispheres by inverse stereographic projection, which is conformal, so it keeps the triangles' orientation.
+//    The rare near-degenerate triangle that still comes out flipped is repaired by moving its vertices.
+//    Then the embedding is relaxed on the sphere (see embedOnSphere) so that the two hemispheres meet smoothly.
+// 3. SphereLocator: which spherical triangle of an embedding holds a direction, and where in it (central
+//    projection onto the chord triangle), so that a point of one mesh finds its partner on the other.
+#pragma once
+
+#include <cstddef>
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <glm/mat3x3.hpp>
+#include <glm/vec3.hpp>
+
+#include "correspond/triangle_bvh.h"
+#include "mesh/mesh.h"
+
+namespace vkmorph {
+
+struct GenusZeroMesh {
+    Mesh mesh;                        // a closed, consistently wound genus-0 manifold; only used vertices
+    std::vector<std::uint8_t> filled; // per triangle: 1 where it closes a hole (no part of the input's surface)
+    std::size_t holesFilled = 0;
+    double filledArea = 0.0;          // the fill triangles' area over the input's (holes up to 5 % are filled)
+    std::size_t pinchesSplit = 0;     // vertices split because several fans of triangles met there
+    std::size_t degenerateDropped = 0; // triangles with a repeated corner left out
+};
+
+// The genus-0 surface of `mesh` (see above), or none with the reason in *whyNot ("3 pieces", "genus 2", …).
+std::optional<GenusZeroMesh> makeGenusZero(const Mesh& mesh, std::string* whyNot = nullptr);
+
+struct SphereEmbedding {
+    std::vector<glm::dvec3> points; // per vertex of the GenusZeroMesh: a unit vector
+    std::size_t repairedFlips = 0;  // triangles that came out flipped and were repaired
+    int relaxIterations = 0;
+};
+
+// Embeds g on the unit sphere. May split edges of g (at their midpoints, on the same flat triangles, so the
+// surface is unchanged; the new vertices' attributes are interpolated). None, with the reason, when the result
+// still has flipped triangles (not seen on the test meshes).
+std::optional<SphereEmbedding> embedOnSphere(GenusZeroMesh& g, std::string* whyNot = nullptr);
+
+// Triangles whose corners on the sphere are not counter-clockwise seen from outside (det(a, b, c) <= 0), and
+// points that are not unit vectors (to 1e-9).
+std::size_t flippedTriangles(const std::vector<std::uint32_t>& triangles, const std::vector<glm::dvec3>& sphere);
+std::size_t offSphere(const std::vector<glm::dvec3>& sphere);
+
+// A rotation R that best aligns the embedding of b with that of a, for points at equal positions (R * sb
+// meets sa): the orthogonal Procrustes solution for the area-weighted correlations between sphere direction and
+// (centred) position of each mesh, so that parts of the two shapes that point the same way (heads, feet) meet.
+glm::dmat3 alignEmbeddings(const GenusZeroMesh& a, const std::vector<glm::dvec3>& sa, const GenusZeroMesh& b,
+                           const std::vector<glm::dvec3>& sb);
+
+class SphereLocator {
+public:
+    // Over an embedding with no flipped triangles; keeps copies.
+    SphereLocator(const std::vector<std::uint32_t>& triangles, const std::vector<glm::dvec3>& sphere);
+
+    struct Hit {
+        std::uint32_t triangle = 0;
+        glm::dvec3 barycentric{1.0, 0.0, 0.0}; // of the central projection of s onto the chord triangle
+    };
+    // The triangle whose spherical triangle holds the direction s (not necessarily unit), and where.
+    Hit locate(const glm::dvec3& s) const;
+
+private:
+    std::vector<std::uint32_t> triangles_;
+    std::vector<glm::dvec3> sphere_;
+    std::vector<std::uint32_t> neighbour_; // 3 per triangle: across edge k (corners k, k + 1)
+    TriangleBvh bvh_;
+};
+
+} // namespace vkmorph

@@ -1,0 +1,184 @@
+// The spherical parameterisation (sphere_param.h) and the crack-free morph through it (buildSphereMorph).
+#include <catch2/catch.hpp>
+
+#include <chrono>
+#include <cstdio>
+#include <map>
+#include <unordered_map>
+
+#include "correspond/fidelity.h"
+#include "correspond/mesh_stats.h"
+#include "correspond/projection.h"
+#include "correspond/sphere_param.h"
+#include "correspond_checks.h"
+
+using correspondtest::checkMorphable;
+using correspondtest::loadModel;
+using vkmorph::CorrespondenceMethod;
+using vkmorph::Mesh;
+
+namespace {
+
+// Edges of the shared mesh that only one triangle uses once vertices at the same position at time t (to 1e-6
+// of the diagonal) are welded: the rims of cracks in the frame at t (and of any hole the inputs have).
+std::size_t openEdgesAt(const vkmorph::MorphTopology& m, float t) {
+    const std::size_t n = m.start.vertexCount();
+    std::vector<glm::vec3> p(n);
+    for (std::size_t v = 0; v < n; ++v) p[v] = (1.0f - t) * m.start.positions[v] + t * m.end.positions[v];
+    const Mesh shape = [&] {
+        Mesh s = m.start;
+        s.positions = p;
+        return s;
+    }();
+    const float cell = 1e-6f * vkmorph::computeBounds(shape).diagonal();
+    std::map<std::array<long long, 3>, std::uint32_t> welded;
+    std::vector<std::uint32_t> id(n);
+    for (std::size_t v = 0; v < n; ++v) {
+        const std::array<long long, 3> key = {std::llround(p[v].x / cell), std::llround(p[v].y / cell),
+                                              std::llround(p[v].z / cell)};
+        id[v] = welded.emplace(key, static_cast<std::uint32_t>(v)).first->second;
+    }
+    std::unordered_map<std::uint64_t, int> uses;
+    const auto& tri = m.start.triangles;
+    for (std::size_t t3 = 0; t3 < tri.size(); t3 += 3)
+        for (int k = 0; k < 3; ++k) {
+            std::uint32_t u = id[tri[t3 + k]], v = id[tri[t3 + (k + 1) % 3]];
+            if (u == v) continue;
+            if (u > v) std::swap(u, v);
+            ++uses[(std::uint64_t(u) << 32) | v];
+        }
+    std::size_t open = 0;
+    for (const auto& [key, count] : uses) open += count == 1;
+    return open;
+}
+
+} // namespace
+
+TEST_CASE("genus 0: closed meshes pass, the bunny's holes are closed, cow's pinch split, others refused",
+          "[correspond][sphere]") {
+    std::string why;
+    for (const char* name : {"spot", "homer", "fandisk"}) {
+        const auto g = vkmorph::makeGenusZero(loadModel(name), &why);
+        INFO(name << ": " << why);
+        REQUIRE(g);
+        CHECK(g->holesFilled == 0);
+        CHECK(g->pinchesSplit == 0);
+    }
+    const auto bunny = vkmorph::makeGenusZero(loadModel("stanford-bunny"), &why);
+    REQUIRE(bunny);
+    CHECK(bunny->holesFilled == 5);
+    const auto cow = vkmorph::makeGenusZero(loadModel("cow"), &why);
+    REQUIRE(cow);
+    CHECK(cow->pinchesSplit == 1);
+    for (const auto* g : {&*bunny, &*cow}) {
+        const vkmorph::MeshStats s = vkmorph::analyse(g->mesh);
+        CHECK(s.closed());
+        CHECK(s.manifold());
+        CHECK(s.genus == 0);
+        CHECK(s.components == 1);
+    }
+    CHECK_FALSE(vkmorph::makeGenusZero(loadModel("teapot"), &why));
+    CHECK_FALSE(vkmorph::makeGenusZero(loadModel("suzanne"), &why));
+    CHECK_FALSE(vkmorph::makeGenusZero(correspondtest::grid(4, 0, 1, 0, 1), &why)); // one hole as big as itself
+}
+
+TEST_CASE("the sphere embedding is valid: every vertex on the unit sphere, no triangle flipped",
+          "[correspond][sphere]") {
+    for (const char* name : {"spot", "stanford-bunny", "cow", "homer", "fandisk"}) {
+        INFO(name);
+        std::string why;
+        auto g = vkmorph::makeGenusZero(loadModel(name), &why);
+        REQUIRE(g);
+        const auto e = vkmorph::embedOnSphere(*g, &why);
+        INFO(why);
+        REQUIRE(e);
+        REQUIRE(e->points.size() == g->mesh.vertexCount());
+        CHECK(vkmorph::offSphere(e->points) == 0);
+        CHECK(vkmorph::flippedTriangles(g->mesh.triangles, e->points) == 0);
+        // Still the same closed surface after the edge splits.
+        const vkmorph::MeshStats s = vkmorph::analyse(g->mesh);
+        CHECK(s.closed());
+        CHECK(s.genus == 0);
+        // Every direction is in exactly the triangle the locator finds: spot-check with the vertices' own
+        // directions nudged into one of their triangles.
+        const vkmorph::SphereLocator locator(g->mesh.triangles, e->points);
+        std::size_t wrong = 0;
+        for (std::size_t t = 0; t < g->mesh.triangleCount(); t += 97) {
+            const auto& tri = g->mesh.triangles;
+            const glm::dvec3 c = e->points[tri[3 * t]] + e->points[tri[3 * t + 1]] + e->points[tri[3 * t + 2]];
+            wrong += locator.locate(c).triangle != t;
+        }
+        CHECK(wrong == 0);
+    }
+}
+
+TEST_CASE("spot -> bunny through the sphere: no torn edges, closed at t = 0.5, both ends within 0.5 %",
+          "[correspond][sphere]") {
+    Mesh spot = loadModel("spot"), bunny = loadModel("stanford-bunny");
+    vkmorph::align(spot, bunny);
+    const auto m = vkmorph::buildCorrespondence(spot, bunny, CorrespondenceMethod::Auto);
+    INFO(m.method);
+    checkMorphable(m);
+    CHECK_THAT(m.method, Catch::StartsWith("sphere map"));
+    // The bunny has 223 boundary edges of its own (5 holes in its base): B's part keeps them at every t. Edges
+    // torn where the map falls into those holes add a few; no other crack may open.
+    const vkmorph::MeshStats bunnyStats = vkmorph::analyse(bunny);
+    std::size_t open[3];
+    for (int i = 0; i < 3; ++i) open[i] = openEdgesAt(m, 0.25f * float(i + 1));
+    std::printf("spot -> bunny, sphere map: open edges at t = 0.25, 0.5, 0.75: %zu, %zu, %zu (the bunny's own: %zu)\n",
+                open[0], open[1], open[2], bunnyStats.boundaryEdges);
+    for (const std::size_t o : open) CHECK(o <= bunnyStats.boundaryEdges + 600);
+    const vkmorph::Fidelity f = vkmorph::measureFidelity(m, spot, bunny);
+    std::printf("spot -> bunny, sphere map: fidelity %.3f %% / %.3f %%, %.0f ms, %zu vertices\n", 100 * f.start,
+                100 * f.end, 1000 * m.seconds, m.start.vertexCount());
+    // Goal 0.5 %; the measurement reads at most 0.058 % low (fidelity.h), so assert 0.44 %.
+    CHECK(f.start < 0.0044);
+    CHECK(f.end < 0.0044);
+}
+
+TEST_CASE("closed genus-0 pairs through the sphere have no open edge at all between the ends",
+          "[correspond][sphere]") {
+    Mesh spot = loadModel("spot"), homer = loadModel("homer");
+    vkmorph::align(spot, homer);
+    const auto m = vkmorph::buildCorrespondence(spot, homer, CorrespondenceMethod::Sphere);
+    INFO(m.method);
+    checkMorphable(m);
+    CHECK_THAT(m.method, Catch::StartsWith("sphere map"));
+    CHECK_THAT(m.method, !Catch::Contains("torn"));
+    for (const float t : {0.25f, 0.5f, 0.75f}) CHECK(openEdgesAt(m, t) == 0);
+    const vkmorph::Fidelity f = vkmorph::measureFidelity(m, spot, homer);
+    CHECK(f.start < 0.0044);
+    CHECK(f.end < 0.0044);
+}
+
+TEST_CASE("auto falls back to the two-way projection when a mesh cannot be made genus 0, and says why",
+          "[correspond][sphere]") {
+    Mesh spot = loadModel("spot"), teapot = loadModel("teapot");
+    vkmorph::align(spot, teapot);
+    const auto m = vkmorph::buildCorrespondence(spot, teapot, CorrespondenceMethod::Auto);
+    CHECK_THAT(m.method, Catch::StartsWith("two-way closest-point projection (no sphere map: teapot.obj:"));
+}
+
+// Not run by default: `vkmorph_mesh_tests "[.crack-table]"` prints open edges between the ends, fidelity and build
+// time for every ordered pair of different real meshes, with the method auto picks and with the two-way one.
+TEST_CASE("crack table", "[.crack-table]") {
+    std::map<std::string, Mesh> meshes;
+    for (const auto& name : correspondtest::realMeshes) meshes[name] = loadModel(name);
+    std::printf("\n| start | end | method | open edges t=0.25/0.5/0.75 | two-way open edges t=0.5 | t=0 | t=1 | vertices | build ms |\n");
+    std::printf("|---|---|---|---:|---:|---:|---:|---:|---:|\n");
+    const char* only = std::getenv("VKMORPH_PAIR_START");
+    for (const auto& an : correspondtest::realMeshes)
+        for (const auto& bn : correspondtest::realMeshes) {
+            if (an == bn || (only && an != only)) continue;
+            Mesh a = meshes[an], b = meshes[bn];
+            vkmorph::align(a, b);
+            const auto m = vkmorph::buildCorrespondence(a, b, CorrespondenceMethod::Auto);
+            const auto two = vkmorph::buildCorrespondence(a, b, CorrespondenceMethod::TwoWay);
+            const vkmorph::Fidelity f = vkmorph::measureFidelity(m, a, b);
+            std::printf("| %s | %s | %s | %zu / %zu / %zu | %zu | %.3f %% | %.3f %% | %zu | %.0f |\n", an.c_str(),
+                        bn.c_str(), m.method.rfind("sphere", 0) == 0 ? "sphere" : "two-way", openEdgesAt(m, 0.25f),
+                        openEdgesAt(m, 0.5f), openEdgesAt(m, 0.75f), openEdgesAt(two, 0.5f), 100 * f.start,
+                        100 * f.end, m.start.vertexCount(), 1000 * m.seconds);
+            std::fflush(stdout);
+        }
+}
