@@ -143,7 +143,7 @@ glm::dmat3 bestRotation(const glm::dmat3& start, const GenusZeroMesh& ga, const 
         for (std::size_t v = 0; v < n; v += stride) out.push_back(static_cast<std::uint32_t>(v));
         return out;
     };
-    const std::vector<std::uint32_t> va = samples(ga, 300), vb = samples(gb, 300);
+    const std::vector<std::uint32_t> va = samples(ga, 160), vb = samples(gb, 160);
     auto cost = [&](const glm::dmat3& r) {
         double sum = 0.0;
         const glm::dmat3 back = glm::transpose(r);
@@ -221,6 +221,8 @@ std::optional<MorphTopology> buildSphereMorph(const Mesh& a, const Mesh& b, cons
     if (!ga) return refuse(a, why);
     std::optional<GenusZeroMesh> gb = makeGenusZero(b, &why);
     if (!gb) return refuse(b, why);
+    if (std::getenv("VKMORPH_SPHERE_DEBUG"))
+        std::fprintf(stderr, "  genus 0: %.0f ms\n", 1000 * std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count());
     std::optional<SphereEmbedding> ea = embedOnSphere(*ga, &why);
     if (!ea) return refuse(a, why);
     std::optional<SphereEmbedding> eb = embedOnSphere(*gb, &why);

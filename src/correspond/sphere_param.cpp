@@ -1,6 +1,7 @@
 #include "correspond/sphere_param.h"
 
 #include <algorithm>
+#include <chrono>
 #include <cstdio>
 #include <cstdlib>
 #include <cmath>
@@ -52,16 +53,19 @@ std::uint32_t appendBlend(Mesh& m, const std::vector<std::uint32_t>& of, const s
 
 double det(const glm::dvec3& a, const glm::dvec3& b, const glm::dvec3& c) { return glm::dot(a, glm::cross(b, c)); }
 
-// For each corner 3t + k, the triangle across edge (corner k, corner k + 1); none on a boundary. Manifold input.
+// For each corner 3t + k, the triangle across edge (corner k, corner k + 1); none on a boundary. Each undirected
+// edge must be used at most twice (a manifold): sorted by edge, the two sides of one edge sit together.
 std::vector<std::uint32_t> neighbours(const std::vector<std::uint32_t>& tris) {
-    std::unordered_map<std::uint64_t, std::uint32_t> side; // directed edge -> corner
-    side.reserve(tris.size() * 2);
-    for (std::uint32_t c = 0; c < tris.size(); ++c) side[directedKey(tris[c], tris[c - c % 3 + (c % 3 + 1) % 3])] = c;
+    std::vector<std::pair<std::uint64_t, std::uint32_t>> sides(tris.size());
+    for (std::uint32_t c = 0; c < tris.size(); ++c) sides[c] = {edgeKey(tris[c], tris[c - c % 3 + (c % 3 + 1) % 3]), c};
+    std::sort(sides.begin(), sides.end());
     std::vector<std::uint32_t> out(tris.size(), none);
-    for (std::uint32_t c = 0; c < tris.size(); ++c) {
-        const auto it = side.find(directedKey(tris[c - c % 3 + (c % 3 + 1) % 3], tris[c]));
-        if (it != side.end()) out[c] = it->second / 3;
-    }
+    for (std::size_t i = 0; i + 1 < sides.size(); ++i)
+        if (sides[i].first == sides[i + 1].first) {
+            out[sides[i].second] = sides[i + 1].second / 3;
+            out[sides[i + 1].second] = sides[i].second / 3;
+            ++i;
+        }
     return out;
 }
 
@@ -119,42 +123,77 @@ void solveLaplacian(const std::vector<std::uint32_t>& offsets, const std::vector
                     const std::vector<std::uint32_t>& unknownIndex, const std::vector<std::uint32_t>& unknowns,
                     const std::vector<glm::dvec2>& b, std::vector<glm::dvec2>& x) {
     const std::size_t n = unknowns.size();
+    // The rows over the unknowns alone, compact.
+    std::vector<std::uint32_t> rowStart(n + 1, 0), columns;
+    std::vector<double> diagonal(n);
+    columns.reserve(7 * n);
+    for (std::size_t i = 0; i < n; ++i) {
+        const std::uint32_t v = unknowns[i];
+        diagonal[i] = double(offsets[v + 1] - offsets[v]);
+        for (std::uint32_t k = offsets[v]; k < offsets[v + 1]; ++k)
+            if (unknownIndex[adjacency[k]] != none) columns.push_back(unknownIndex[adjacency[k]]);
+        rowStart[i + 1] = static_cast<std::uint32_t>(columns.size());
+    }
     auto apply = [&](const std::vector<glm::dvec2>& in, std::vector<glm::dvec2>& out) {
         for (std::size_t i = 0; i < n; ++i) {
-            const std::uint32_t v = unknowns[i];
             glm::dvec2 sum(0.0);
-            for (std::uint32_t k = offsets[v]; k < offsets[v + 1]; ++k) {
-                const std::uint32_t j = unknownIndex[adjacency[k]];
-                if (j != none) sum += in[j];
-            }
-            out[i] = double(offsets[v + 1] - offsets[v]) * in[i] - sum;
+            for (std::uint32_t k = rowStart[i]; k < rowStart[i + 1]; ++k) sum += in[columns[k]];
+            out[i] = diagonal[i] * in[i] - sum;
         }
     };
-    std::vector<glm::dvec2> r(n), p(n), q(n);
+    // Symmetric Gauss-Seidel preconditioner: z = M^-1 r with M = (D + L) D^-1 (D + U); rows sorted, so each row's
+    // columns below i come first.
+    std::vector<std::uint32_t> split(n);
+    for (std::size_t i = 0; i < n; ++i) {
+        std::sort(columns.begin() + rowStart[i], columns.begin() + rowStart[i + 1]);
+        split[i] = static_cast<std::uint32_t>(
+            std::lower_bound(columns.begin() + rowStart[i], columns.begin() + rowStart[i + 1], std::uint32_t(i)) -
+            columns.begin());
+    }
+    auto precondition = [&](const std::vector<glm::dvec2>& in, std::vector<glm::dvec2>& out) {
+        for (std::size_t i = 0; i < n; ++i) {
+            glm::dvec2 sum = in[i];
+            for (std::uint32_t k = rowStart[i]; k < split[i]; ++k) sum += out[columns[k]];
+            out[i] = sum / diagonal[i];
+        }
+        for (std::size_t i = n; i-- > 0;) {
+            glm::dvec2 sum = diagonal[i] * out[i];
+            for (std::uint32_t k = split[i]; k < rowStart[i + 1]; ++k) sum += out[columns[k]];
+            out[i] = sum / diagonal[i];
+        }
+    };
+    std::vector<glm::dvec2> r(n), p(n), q(n), z(n);
     apply(x, q);
-    glm::dvec2 rr(0.0), bb(0.0);
+    glm::dvec2 rr(0.0), bb(0.0), rz(0.0);
     for (std::size_t i = 0; i < n; ++i) {
         r[i] = b[i] - q[i];
-        p[i] = r[i];
         rr += r[i] * r[i];
         bb += b[i] * b[i];
     }
+    precondition(r, z);
+    for (std::size_t i = 0; i < n; ++i) {
+        p[i] = z[i];
+        rz += r[i] * z[i];
+    }
     const glm::dvec2 goal = 1e-26 * glm::max(bb, glm::dvec2(1e-300));
     int it = 0;
-    for (; it < 20000 && (rr.x > goal.x || rr.y > goal.y); ++it) {
+    for (; it < 5000 && (rr.x > goal.x || rr.y > goal.y); ++it) {
         apply(p, q);
         glm::dvec2 pq(0.0);
         for (std::size_t i = 0; i < n; ++i) pq += p[i] * q[i];
-        const glm::dvec2 alpha(pq.x > 0 ? rr.x / pq.x : 0.0, pq.y > 0 ? rr.y / pq.y : 0.0);
-        glm::dvec2 next(0.0);
+        const glm::dvec2 alpha(pq.x > 0 ? rz.x / pq.x : 0.0, pq.y > 0 ? rz.y / pq.y : 0.0);
+        rr = glm::dvec2(0.0);
         for (std::size_t i = 0; i < n; ++i) {
             x[i] += alpha * p[i];
             r[i] -= alpha * q[i];
-            next += r[i] * r[i];
+            rr += r[i] * r[i];
         }
-        const glm::dvec2 beta(rr.x > 0 ? next.x / rr.x : 0.0, rr.y > 0 ? next.y / rr.y : 0.0);
-        rr = next;
-        for (std::size_t i = 0; i < n; ++i) p[i] = r[i] + beta * p[i];
+        precondition(r, z);
+        glm::dvec2 next(0.0);
+        for (std::size_t i = 0; i < n; ++i) next += r[i] * z[i];
+        const glm::dvec2 beta(rz.x > 0 ? next.x / rz.x : 0.0, rz.y > 0 ? next.y / rz.y : 0.0);
+        rz = next;
+        for (std::size_t i = 0; i < n; ++i) p[i] = z[i] + beta * p[i];
     }
     if (std::getenv("VKMORPH_SPHERE_DEBUG")) std::fprintf(stderr, "  CG: %zu unknowns, %d iterations\n", n, it);
 }
@@ -239,15 +278,13 @@ std::optional<GenusZeroMesh> makeGenusZero(const Mesh& mesh, std::string* whyNot
     }
     if (m.triangles.empty()) return refuse("no triangles");
 
-    // 2. Every edge of at most two triangles, running opposite ways.
-    {
-        std::unordered_map<std::uint64_t, int> uses;
-        uses.reserve(m.triangles.size());
-        for (std::size_t c = 0; c < m.triangles.size(); ++c) {
-            const std::uint32_t u = m.triangles[c], v = m.triangles[c - c % 3 + (c % 3 + 1) % 3];
-            if (++uses[directedKey(u, v)] > 1) return refuse("inconsistent winding or a non-manifold edge");
-        }
-    }
+    // 2. Every edge of at most two triangles, running opposite ways: no directed edge twice.
+    std::vector<std::uint64_t> directed(m.triangles.size());
+    for (std::size_t c = 0; c < m.triangles.size(); ++c)
+        directed[c] = directedKey(m.triangles[c], m.triangles[c - c % 3 + (c % 3 + 1) % 3]);
+    std::sort(directed.begin(), directed.end());
+    if (std::adjacent_find(directed.begin(), directed.end()) != directed.end())
+        return refuse("inconsistent winding or a non-manifold edge");
 
     // 3. Split vertices where several fans meet: corners joined across interior edges form the fans.
     {
@@ -282,13 +319,14 @@ std::optional<GenusZeroMesh> makeGenusZero(const Mesh& mesh, std::string* whyNot
     // 4. Close every hole by a fan around its centroid: boundary edge u -> v of a triangle, the hole runs v -> u.
     g.filled.assign(m.triangles.size() / 3, 0);
     {
-        std::unordered_map<std::uint64_t, std::uint32_t> directed;
+        // The pinch copies changed some corners: the directed edges again.
         for (std::size_t c = 0; c < m.triangles.size(); ++c)
-            directed[directedKey(m.triangles[c], m.triangles[c - c % 3 + (c % 3 + 1) % 3])] = 1;
+            directed[c] = directedKey(m.triangles[c], m.triangles[c - c % 3 + (c % 3 + 1) % 3]);
+        std::sort(directed.begin(), directed.end());
         std::unordered_map<std::uint32_t, std::uint32_t> holeNext; // v -> u along the hole
         for (std::size_t c = 0; c < m.triangles.size(); ++c) {
             const std::uint32_t u = m.triangles[c], v = m.triangles[c - c % 3 + (c % 3 + 1) % 3];
-            if (!directed.count(directedKey(v, u))) {
+            if (!std::binary_search(directed.begin(), directed.end(), directedKey(v, u))) {
                 if (holeNext.count(v)) return refuse("a vertex on two holes");
                 holeNext[v] = u;
             }
@@ -492,6 +530,7 @@ std::optional<SphereEmbedding> embedFrom(GenusZeroMesh& g, int axis, std::string
         }
     }
 
+    const auto t0 = std::chrono::steady_clock::now();
     // 3. Tutte embedding of both discs at once: cycle on the unit circle by arc length, the rest by CG.
     const std::size_t n = m.positions.size();
     std::vector<glm::dvec2> plane(n, glm::dvec2(0.0));
@@ -521,10 +560,15 @@ std::optional<SphereEmbedding> embedFrom(GenusZeroMesh& g, int axis, std::string
         for (std::size_t i = 0; i < unknowns.size(); ++i)
             for (std::uint32_t k = offsets[unknowns[i]]; k < offsets[unknowns[i] + 1]; ++k)
                 if (onRim[adjacency[k]]) b[i] += plane[adjacency[k]];
+        const auto c0 = std::chrono::steady_clock::now();
         solveLaplacian(offsets, adjacency, unknownIndex, unknowns, b, x);
+        if (std::getenv("VKMORPH_SPHERE_DEBUG"))
+            std::fprintf(stderr, "  cg: %.0f ms\n", 1000 * std::chrono::duration<double>(std::chrono::steady_clock::now() - c0).count());
         for (std::size_t i = 0; i < unknowns.size(); ++i) plane[unknowns[i]] = x[i];
     }
 
+    if (std::getenv("VKMORPH_SPHERE_DEBUG"))
+        std::fprintf(stderr, "  tutte: %.0f ms\n", 1000 * std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
     // 4. Onto the hemispheres: side 0 north, side 1 (mirrored in the plane, since its rim runs the other way) south.
     std::vector<std::uint8_t> vertexSide(n, 0);
     for (std::size_t t = 0; t < m.triangles.size() / 3; ++t)

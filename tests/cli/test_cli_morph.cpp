@@ -76,7 +76,12 @@ TEST_CASE("info reports topology and, for two meshes, the correspondence and its
     INFO(r.output);
     REQUIRE(r.exitCode == 0);
     CHECK_THAT(r.output, Catch::Contains("components") && Catch::Contains("genus") &&
-                             Catch::Contains("two-way") && Catch::Contains("fidelity") && Catch::Contains("%"));
+                             Catch::Contains("sphere map") && Catch::Contains("fidelity") && Catch::Contains("%"));
+    // A pair that cannot be made genus 0 says so and falls back to the two-way projection.
+    CliResult teapot = runCli("info '" + model("cow.obj") + "' '" + model("teapot.obj") + "'", dir);
+    INFO(teapot.output);
+    REQUIRE(teapot.exitCode == 0);
+    CHECK_THAT(teapot.output, Catch::Contains("two-way closest-point projection (no sphere map: teapot.obj"));
 }
 
 TEST_CASE("sweeps and weight maps time the morph per vertex", "[cli][gpu][sweep]") {
