@@ -1,6 +1,8 @@
 #include "correspond/correspondence.h"
 
 #include <chrono>
+#include <exception>
+#include <new>
 
 #include "core/error.h"
 #include "correspond/projection.h"
@@ -73,7 +75,15 @@ MorphTopology buildCorrespondence(const Mesh& a, const Mesh& b, CorrespondenceMe
                 throw inputError(mesh->source, 0,
                                  "has no faces: morphing between meshes of different topology needs triangles on both");
         std::string whyNot;
-        if (std::optional<MorphTopology> sphere = buildSphereMorph(a, b, {}, &whyNot)) {
+        std::optional<MorphTopology> sphere;
+        try {
+            sphere = buildSphereMorph(a, b, {}, &whyNot);
+        } catch (const std::bad_alloc&) {
+            throw;
+        } catch (const std::exception& e) { // a bug in the parameterisation must not lose the morph
+            whyNot = std::string("the parameterisation failed (") + e.what() + ")";
+        }
+        if (sphere) {
             sphere->seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
             return std::move(*sphere);
         }

@@ -4,10 +4,7 @@
 #include <chrono>
 
 #include "core/error.h"
-#include "correspond/fidelity.h"
 #include "correspond/refine.h"
-#include <cstdio>
-#include <cstdlib>
 #include "correspond/sphere_param.h"
 #include "correspond/triangle_bvh.h"
 #include "correspond/two_ended_mesh.h"
@@ -221,26 +218,16 @@ std::optional<MorphTopology> buildSphereMorph(const Mesh& a, const Mesh& b, cons
     if (!ga) return refuse(a, why);
     std::optional<GenusZeroMesh> gb = makeGenusZero(b, &why);
     if (!gb) return refuse(b, why);
-    if (std::getenv("VKMORPH_SPHERE_DEBUG"))
-        std::fprintf(stderr, "  genus 0: %.0f ms\n", 1000 * std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count());
     std::optional<SphereEmbedding> ea = embedOnSphere(*ga, &why);
     if (!ea) return refuse(a, why);
     std::optional<SphereEmbedding> eb = embedOnSphere(*gb, &why);
     if (!eb) return refuse(b, why);
-    const bool debug = std::getenv("VKMORPH_SPHERE_DEBUG") != nullptr;
-    auto lap = [&, last = started](const char* what) mutable {
-        const auto now = std::chrono::steady_clock::now();
-        if (debug) std::fprintf(stderr, "  %s: %.0f ms\n", what, 1000 * std::chrono::duration<double>(now - last).count());
-        last = now;
-    };
-    lap("genus 0 + embeddings");
     const SphereLocator locateA(ga->mesh.triangles, ea->points), locateB(gb->mesh.triangles, eb->points);
     const TriangleBvh bvhA(a.positions, a.triangles), bvhB(b.positions, b.triangles);
     const ProjectionTarget targets[2] = {{a, bvhA}, {b, bvhB}};
     const SphereTarget ownA(*ga, locateA, targets[0]), ownB(*gb, locateB, targets[1]);
     const glm::dmat3 rotation = bestRotation(alignEmbeddings(*ga, ea->points, *gb, eb->points), *ga, ea->points,
                                              ownA, *gb, eb->points, ownB);
-    lap("locators + rotation");
     for (glm::dvec3& s : eb->points) s = rotation * s; // B's part's parameters, in the common frame (A's)
     const SphereTarget mapA(*ga, locateA, targets[0]), mapB(*gb, locateB, targets[1], glm::transpose(rotation));
     TwoEndedMesh m;
@@ -258,28 +245,8 @@ std::optional<MorphTopology> buildSphereMorph(const Mesh& a, const Mesh& b, cons
     limits.maxPasses = options.maxPasses + 6;
     limits.maxVertices = options.maxVertices;
     const ChartTarget* charts[2] = {&mapA, &mapB};
-    lap("parts");
     const RefineReport report = refine(m, targets, limits, charts);
-    lap("refine");
     dropUnused(m);
-    if (std::getenv("VKMORPH_SPHERE_DEBUG")) {
-        for (const float t : {0.0f, 0.5f, 1.0f}) {
-            Mesh part[2];
-            for (std::size_t i = 0; i < m.triangles.size() / 3; ++i) {
-                Mesh& p = part[m.projectedEnd[i]];
-                for (int k = 0; k < 3; ++k) {
-                    const std::uint32_t v = m.triangles[3 * i + k];
-                    p.triangles.push_back(static_cast<std::uint32_t>(p.positions.size()));
-                    p.positions.push_back((1.0f - t) * m.ends[0][v].position + t * m.ends[1][v].position);
-                }
-            }
-            const double d = computeBounds(a).diagonal();
-            std::fprintf(stderr, "parts at t=%.1f: A-part -> B-part %.3f %%, B-part -> A-part %.3f %%\n", t,
-                         100 * directedHausdorff(part[1], part[0], 0.002 * d) / d,
-                         100 * directedHausdorff(part[0], part[1], 0.002 * d) / d);
-        }
-    }
-
     MorphTopology out;
     const std::vector<Edge> edges = triangleEdges(m.triangles);
     out.start = endMesh(m.ends[0], a, m, edges);

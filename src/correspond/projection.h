@@ -8,13 +8,15 @@
 //   it is exactly A, but at t=1 the parts of B that are nobody's closest point (the bunny's ears, seen from spot)
 //   are missing, so the B-to-shape half of the Hausdorff distance is large: 21 % of the diagonal for spot to
 //   bunny. Kept as CorrespondenceMethod::Project, to show that.
-// - A common spherical parameterisation (Alexa; Kraevoy & Sheffer's cross-parameterisation): the nicest
-//   in-between shapes and no cracks, but only for closed genus-0 manifolds: of the seven test meshes spot, homer
-//   and fandisk; cow is pinched at one vertex, the bunny has holes in its base, suzanne is three pieces with a
-//   non-manifold edge, the teapot four open pieces. And resampling both onto one template still needs a template
-//   fine enough for 0.5 %, and feature alignment to look good.
-// - Two-way projection (chosen): draw both meshes' triangles in one shared list. A's vertices go from A to their
-//   closest points on B, B's vertices from their closest points on A to B. At t=0, A's triangles are A itself and
+// - A common spherical parameterisation (Alexa; Kraevoy & Sheffer's cross-parameterisation; Praun & Hoppe): the
+//   nicest in-between shapes and no cracks, but only for closed genus-0 manifolds. Closed genus 0 as given are
+//   spot, homer and fandisk; cow is pinched at one vertex and the bunny has five holes in its base, both easily
+//   repaired (sphere_param.h), so five of the seven test meshes qualify; suzanne (three pieces, a non-manifold
+//   edge) and the teapot (four open pieces) do not. Resampling both onto one template would need a template fine
+//   enough for 0.5 %; instead the sphere map reuses the two-way construction below with the sphere's continuous
+//   map in place of closest points (buildSphereMorph): what `auto` uses for genus-0 pairs.
+// - Two-way projection (chosen for every other pair): draw both meshes' triangles in one shared list. A's
+//   vertices go from A to their closest points on B, B's vertices from their closest points on A to B. At t=0, A's triangles are A itself and
 //   B's lie on A, so every point of A is covered exactly and the shape is within the refinement bound of A; t=1
 //   likewise. It needs nothing of the topology, so every pair works, and both directions of the Hausdorff
 //   distance are bounded by construction rather than by luck. The price: about twice the triangles; at each end

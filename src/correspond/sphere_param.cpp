@@ -1,9 +1,6 @@
 #include "correspond/sphere_param.h"
 
 #include <algorithm>
-#include <chrono>
-#include <cstdio>
-#include <cstdlib>
 #include <cmath>
 #include <numeric>
 #include <queue>
@@ -176,8 +173,7 @@ void solveLaplacian(const std::vector<std::uint32_t>& offsets, const std::vector
         rz += r[i] * z[i];
     }
     const glm::dvec2 goal = 1e-26 * glm::max(bb, glm::dvec2(1e-300));
-    int it = 0;
-    for (; it < 5000 && (rr.x > goal.x || rr.y > goal.y); ++it) {
+    for (int it = 0; it < 5000 && (rr.x > goal.x || rr.y > goal.y); ++it) {
         apply(p, q);
         glm::dvec2 pq(0.0);
         for (std::size_t i = 0; i < n; ++i) pq += p[i] * q[i];
@@ -195,7 +191,6 @@ void solveLaplacian(const std::vector<std::uint32_t>& offsets, const std::vector
         rz = next;
         for (std::size_t i = 0; i < n; ++i) p[i] = z[i] + beta * p[i];
     }
-    if (std::getenv("VKMORPH_SPHERE_DEBUG")) std::fprintf(stderr, "  CG: %zu unknowns, %d iterations\n", n, it);
 }
 
 // Vertex adjacency (unique neighbours) in CSR form.
@@ -510,7 +505,6 @@ std::optional<SphereEmbedding> embedFrom(GenusZeroMesh& g, int axis, std::string
     std::vector<std::uint64_t> chords;
     std::unordered_map<std::uint32_t, std::uint32_t> rimNext;
     rimAndChords(onRim, chords, rimNext);
-    const std::size_t chordCount = chords.size();
     if (!chords.empty()) {
         splitEdges(m, chords, {&side, &g.filled});
         rimAndChords(onRim, chords, rimNext);
@@ -530,7 +524,6 @@ std::optional<SphereEmbedding> embedFrom(GenusZeroMesh& g, int axis, std::string
         }
     }
 
-    const auto t0 = std::chrono::steady_clock::now();
     // 3. Tutte embedding of both discs at once: cycle on the unit circle by arc length, the rest by CG.
     const std::size_t n = m.positions.size();
     std::vector<glm::dvec2> plane(n, glm::dvec2(0.0));
@@ -560,15 +553,10 @@ std::optional<SphereEmbedding> embedFrom(GenusZeroMesh& g, int axis, std::string
         for (std::size_t i = 0; i < unknowns.size(); ++i)
             for (std::uint32_t k = offsets[unknowns[i]]; k < offsets[unknowns[i] + 1]; ++k)
                 if (onRim[adjacency[k]]) b[i] += plane[adjacency[k]];
-        const auto c0 = std::chrono::steady_clock::now();
         solveLaplacian(offsets, adjacency, unknownIndex, unknowns, b, x);
-        if (std::getenv("VKMORPH_SPHERE_DEBUG"))
-            std::fprintf(stderr, "  cg: %.0f ms\n", 1000 * std::chrono::duration<double>(std::chrono::steady_clock::now() - c0).count());
         for (std::size_t i = 0; i < unknowns.size(); ++i) plane[unknowns[i]] = x[i];
     }
 
-    if (std::getenv("VKMORPH_SPHERE_DEBUG"))
-        std::fprintf(stderr, "  tutte: %.0f ms\n", 1000 * std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
     // 4. Onto the hemispheres: side 0 north, side 1 (mirrored in the plane, since its rim runs the other way) south.
     std::vector<std::uint8_t> vertexSide(n, 0);
     for (std::size_t t = 0; t < m.triangles.size() / 3; ++t)
@@ -615,28 +603,6 @@ std::optional<SphereEmbedding> embedFrom(GenusZeroMesh& g, int axis, std::string
         return true;
     };
     const std::size_t flippedAtFirst = flippedTriangles(m.triangles, s);
-    if (std::getenv("VKMORPH_SPHERE_DEBUG")) {
-        std::size_t planeFlips = 0;
-        double smallest = 1e300;
-        for (std::size_t t = 0; t < m.triangles.size() / 3; ++t) {
-            const glm::dvec2 a = plane[m.triangles[3 * t]], b = plane[m.triangles[3 * t + 1]], c = plane[m.triangles[3 * t + 2]];
-            const double area = (b.x - a.x) * (c.y - a.y) - (b.y - a.y) * (c.x - a.x);
-            const double signedArea = side[t] == 0 ? area : -area;
-            planeFlips += !(signedArea > 0);
-            smallest = std::min(smallest, signedArea);
-        }
-        for (std::size_t t = 0; t < m.triangles.size() / 3; ++t) {
-            const std::uint32_t* c = &m.triangles[3 * t];
-            if (det(s[c[0]], s[c[1]], s[c[2]]) > 0) continue;
-            std::fprintf(stderr, "  flip t%zu side %d rim %d%d%d |p| %.6f %.6f %.6f edges %.3g %.3g %.3g det %.3g\n", t, side[t],
-                         onRim[c[0]], onRim[c[1]], onRim[c[2]], glm::length(plane[c[0]]), glm::length(plane[c[1]]),
-                         glm::length(plane[c[2]]), glm::length(plane[c[0]] - plane[c[1]]),
-                         glm::length(plane[c[1]] - plane[c[2]]), glm::length(plane[c[2]] - plane[c[0]]),
-                         det(s[c[0]], s[c[1]], s[c[2]]));
-        }
-        std::fprintf(stderr, "sphere: %zu vertices, cycle %zu, %zu chords split, plane flips %zu (smallest %g), sphere flips %zu\n",
-                     n, cycle.size(), chordCount, planeFlips, smallest, flippedAtFirst);
-    }
     for (int round = 0; round < 200 && flippedTriangles(m.triangles, s) > 0; ++round)
         for (std::uint32_t v = 0; v < n; ++v)
             if (badAround(v) > 0) {

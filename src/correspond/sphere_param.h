@@ -15,8 +15,9 @@
 //    the cycle on the unit circle by arc length), which is one-to-one by Tutte's theorem (Floater 2003) once no
 //    edge joins two cycle vertices across a disc (such chords are split first); the two discs go onto the two
 //    hemispheres by inverse stereographic projection, which is conformal, so it keeps the triangles' orientation.
-//    The rare near-degenerate triangle that still comes out flipped is repaired by moving its vertices.
-//    Then the embedding is relaxed on the sphere (see embedOnSphere) so that the two hemispheres meet smoothly.
+//    Long thin triangles along the cycle can still come out flipped (the sphere's curvature): they are repaired
+//    by moving their vertices towards their neighbours' average where that flips nothing else, and when some
+//    stay flipped the cut is made again from another seed (six in all: the extremes of the bounding box).
 // 3. SphereLocator: which spherical triangle of an embedding holds a direction, and where in it (central
 //    projection onto the chord triangle), so that a point of one mesh finds its partner on the other.
 #pragma once
@@ -50,7 +51,6 @@ std::optional<GenusZeroMesh> makeGenusZero(const Mesh& mesh, std::string* whyNot
 struct SphereEmbedding {
     std::vector<glm::dvec3> points; // per vertex of the GenusZeroMesh: a unit vector
     std::size_t repairedFlips = 0;  // triangles that came out flipped and were repaired
-    int relaxIterations = 0;
 };
 
 // Embeds g on the unit sphere. May split edges of g (at their midpoints, on the same flat triangles, so the
