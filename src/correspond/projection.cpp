@@ -95,14 +95,31 @@ public:
     // `toOwn` takes a point of the common frame into the embedding's own.
     SphereTarget(const GenusZeroMesh& g, const SphereLocator& locator, const ProjectionTarget& real,
                  const glm::dmat3& toOwn = glm::dmat3(1.0))
-        : g_(g), locator_(locator), real_(real), toOwn_(toOwn) {}
+        : g_(g), locator_(locator), real_(real), toOwn_(toOwn), onSurface_(g.mesh.vertexCount(), 0) {
+        for (std::size_t t = 0; t < g.mesh.triangleCount(); ++t)
+            if (!g.filled[t])
+                for (int k = 0; k < 3; ++k) onSurface_[g.mesh.triangles[3 * t + k]] = 1;
+    }
     SurfacePoint map(const glm::dvec3& c, bool* viaClosest) const override {
         const SphereLocator::Hit hit = locator_.locate(toOwn_ * c);
-        const SurfacePoint p = interpolatePoint(g_.mesh, hit.triangle, glm::vec3(hit.barycentric));
         const bool filled = g_.filled[hit.triangle] != 0;
         if (viaClosest) *viaClosest = filled;
-        // In a filled hole: the input's surface nearest to the fill, which on the hole's rim is the point itself.
-        return filled ? real_.project(p.position) : p;
+        if (!filled) return interpolatePoint(g_.mesh, hit.triangle, glm::vec3(hit.barycentric));
+        // In a filled hole, whose fan triangles join a rim edge to the hole's centre: the fill collapses radially
+        // onto the rim, continuous everywhere but at the centre, so the hole opens as one round puncture there.
+        const std::uint32_t* corner = &g_.mesh.triangles[3 * std::size_t(hit.triangle)];
+        int off = -1, offCount = 0;
+        for (int k = 0; k < 3; ++k)
+            if (!onSurface_[corner[k]]) off = k, ++offCount;
+        if (offCount == 1) {
+            glm::dvec3 w = hit.barycentric;
+            w[off] = 0.0;
+            const double sum = w.x + w.y + w.z;
+            w = sum > 1e-12 ? w / sum : glm::dvec3(off != 0, off != 1, off != 2) * 0.5;
+            return interpolatePoint(g_.mesh, hit.triangle, glm::vec3(w));
+        }
+        // Otherwise (a fill triangle split inside): the input's surface nearest to the fill.
+        return real_.project(interpolatePoint(g_.mesh, hit.triangle, glm::vec3(hit.barycentric)).position);
     }
     // Where the map puts own direction s, without the fall-back (for the search below).
     glm::vec3 position(const glm::dvec3& s) const {
@@ -117,6 +134,7 @@ private:
     const SphereLocator& locator_;
     const ProjectionTarget& real_;
     glm::dmat3 toOwn_;
+    std::vector<std::uint8_t> onSurface_; // per vertex: used by a triangle of the input's surface
 };
 
 glm::dmat3 axisAngle(glm::dvec3 axis, double angle) {
