@@ -112,7 +112,7 @@ TEST_CASE("the sphere embedding is valid: every vertex on the unit sphere, no tr
     }
 }
 
-TEST_CASE("spot -> bunny through the sphere: no torn edges, closed at t = 0.5, both ends within 0.5 %",
+TEST_CASE("spot -> bunny through the sphere: closed between the ends but for the bunny's own holes, ends within 0.5 %",
           "[correspond][sphere]") {
     Mesh spot = loadModel("spot"), bunny = loadModel("stanford-bunny");
     vkmorph::align(spot, bunny);
@@ -120,14 +120,16 @@ TEST_CASE("spot -> bunny through the sphere: no torn edges, closed at t = 0.5, b
     INFO(m.method);
     checkMorphable(m);
     CHECK_THAT(m.method, Catch::StartsWith("sphere map"));
-    // The bunny has 223 boundary edges of its own (5 holes in its base): B's part keeps them at every t. Edges
-    // torn where the map falls into those holes add a few; no other crack may open.
+    // The bunny has 223 boundary edges of its own (5 holes in its base): B's part keeps them at every t. Where the
+    // map falls into those holes, A's part opens a puncture in each (about 160 open edges in all when this was
+    // written; the two-way projection has 7,787); no other crack may open, and nothing else is torn.
     const vkmorph::MeshStats bunnyStats = vkmorph::analyse(bunny);
     std::size_t open[3];
     for (int i = 0; i < 3; ++i) open[i] = openEdgesAt(m, 0.25f * float(i + 1));
     std::printf("spot -> bunny, sphere map: open edges at t = 0.25, 0.5, 0.75: %zu, %zu, %zu (the bunny's own: %zu)\n",
                 open[0], open[1], open[2], bunnyStats.boundaryEdges);
-    for (const std::size_t o : open) CHECK(o <= bunnyStats.boundaryEdges + 600);
+    for (const std::size_t o : open) CHECK(o <= bunnyStats.boundaryEdges + 250);
+    CHECK_THAT(m.method, !Catch::Contains("left off") && !Catch::Contains("refinement limit"));
     const vkmorph::Fidelity f = vkmorph::measureFidelity(m, spot, bunny);
     std::printf("spot -> bunny, sphere map: fidelity %.3f %% / %.3f %%, %.0f ms, %zu vertices\n", 100 * f.start,
                 100 * f.end, 1000 * m.seconds, m.start.vertexCount());
