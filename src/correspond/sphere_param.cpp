@@ -464,8 +464,10 @@ std::optional<SphereEmbedding> embedFrom(GenusZeroMesh& g, int axis, std::string
         for (bool changed = true; changed;) {
             changed = false;
             for (std::uint32_t t = 0; t < triangleCount; ++t) {
-                if (side[t] != 0 && shared(t) == 2) add(t), changed = true;
-                else if (side[t] == 0 && size > 1 && shared(t) == 1) {
+                // Within 40..60 % of the triangles, so that neither side shrinks to a few triangles whose
+                // corners all lie on the rim (a tetrahedron's last triangle would lie flat on the equator).
+                if (side[t] != 0 && shared(t) == 2 && 5 * (size + 1) <= 3 * triangleCount) add(t), changed = true;
+                else if (side[t] == 0 && 5 * (size - 1) >= 2 * triangleCount && shared(t) == 1) {
                     int e = 0;
                     while (side[across[3 * t + e]] != 0) ++e;
                     if (vertexUses[m.triangles[3 * t + (e + 2) % 3]] != 1) continue;

@@ -10,6 +10,7 @@
 #include "correspond/mesh_stats.h"
 #include "correspond/projection.h"
 #include "correspond/sphere_param.h"
+#include "mesh/demo_shapes.h"
 #include "correspond_checks.h"
 
 using correspondtest::checkMorphable;
@@ -182,5 +183,31 @@ TEST_CASE("crack table", "[.crack-table]") {
                         openEdgesAt(m, 0.5f), openEdgesAt(m, 0.75f), openEdgesAt(two, 0.5f), 100 * f.start,
                         100 * f.end, m.start.vertexCount(), 1000 * m.seconds);
             std::fflush(stdout);
+        }
+}
+
+TEST_CASE("the sphere map on small closed meshes: a tetrahedron, a cube, the demo shapes", "[correspond][sphere]") {
+    Mesh tetra;
+    tetra.source = "tetra";
+    tetra.positions = {{0, 0, 0}, {1, 0, 0}, {0, 1, 0}, {0, 0, 1}};
+    tetra.triangles = {0, 2, 1, 0, 1, 3, 0, 3, 2, 1, 2, 3};
+    tetra.normals = vkmorph::computeNormals(tetra.positions, tetra.triangles);
+    const std::vector<Mesh> shapes = {tetra, correspondtest::cube(glm::vec3(-0.5f)), vkmorph::demoSphere(6),
+                                      vkmorph::demoCube(3)};
+    for (std::size_t i = 0; i < shapes.size(); ++i)
+        for (std::size_t j = 0; j < shapes.size(); ++j) {
+            if (i == j) continue;
+            INFO(i << " -> " << j);
+            Mesh a = shapes[i], b = shapes[j];
+            vkmorph::align(a, b);
+            std::string why;
+            const auto m = vkmorph::buildSphereMorph(a, b, {}, &why);
+            INFO(why);
+            REQUIRE(m);
+            checkMorphable(*m);
+            CHECK(openEdgesAt(*m, 0.5f) == 0);
+            const vkmorph::Fidelity f = vkmorph::measureFidelity(*m, a, b);
+            CHECK(f.start < 0.0044);
+            CHECK(f.end < 0.0044);
         }
 }
