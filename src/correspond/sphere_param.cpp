@@ -681,17 +681,51 @@ glm::dmat3 alignEmbeddings(const GenusZeroMesh& a, const std::vector<glm::dvec3>
     return u * glm::transpose(v);
 }
 
+namespace {
+
+// The cell of a cube map of n x n cells per face that holds direction s.
+std::uint32_t cubeCell(const glm::dvec3& s, std::uint32_t n) {
+    const glm::dvec3 m = glm::abs(s);
+    const int axis = m.x >= m.y && m.x >= m.z ? 0 : m.y >= m.z ? 1 : 2;
+    const double major = m[axis] > 0.0 ? m[axis] : 1.0;
+    const double u = s[(axis + 1) % 3] / major, v = s[(axis + 2) % 3] / major;
+    auto index = [&](double x) {
+        return std::min<std::uint32_t>(n - 1, static_cast<std::uint32_t>(std::max(0.0, (x + 1.0) * 0.5 * n)));
+    };
+    const std::uint32_t face = 2 * axis + (s[axis] < 0.0);
+    return (face * n + index(u)) * n + index(v);
+}
+
+} // namespace
+
 SphereLocator::SphereLocator(const std::vector<std::uint32_t>& triangles, const std::vector<glm::dvec3>& sphere)
     : triangles_(triangles), sphere_(sphere), neighbour_(neighbours(triangles)),
       bvh_([&] {
           std::vector<glm::vec3> f(sphere.begin(), sphere.end());
           return TriangleBvh(f, triangles);
-      }()) {}
+      }()) {
+    // A start for the walk per cube-map cell, about two triangles a cell: the last triangle whose centroid falls
+    // in it, or for an empty cell the chord triangle nearest to the cell's centre.
+    const std::size_t count = triangles.size() / 3;
+    cells_ = static_cast<std::uint32_t>(std::clamp(std::sqrt(double(count) / 12.0), 4.0, 256.0));
+    cellStart_.assign(6 * std::size_t(cells_) * cells_, none);
+    for (std::uint32_t t = 0; t < count; ++t)
+        cellStart_[cubeCell(sphere[triangles[3 * t]] + sphere[triangles[3 * t + 1]] + sphere[triangles[3 * t + 2]],
+                            cells_)] = t;
+    for (std::uint32_t c = 0; c < cellStart_.size(); ++c) {
+        if (cellStart_[c] != none) continue;
+        const std::uint32_t face = c / (cells_ * cells_), i = c / cells_ % cells_, j = c % cells_;
+        glm::dvec3 d(0.0);
+        d[face / 2] = face % 2 ? -1.0 : 1.0;
+        d[(face / 2 + 1) % 3] = (i + 0.5) / cells_ * 2.0 - 1.0;
+        d[(face / 2 + 2) % 3] = (j + 0.5) / cells_ * 2.0 - 1.0;
+        const std::uint32_t t = bvh_.closest(glm::vec3(glm::normalize(d))).triangle;
+        cellStart_[c] = t == SurfaceHit::none ? 0 : t;
+    }
+}
 
 SphereLocator::Hit SphereLocator::locate(const glm::dvec3& direction) const {
     const glm::dvec3 s = glm::normalize(direction);
-    std::uint32_t t = bvh_.closest(glm::vec3(s)).triangle;
-    if (t == SurfaceHit::none) t = 0;
     const std::size_t count = triangles_.size() / 3;
     auto weights = [&](std::uint32_t tri) {
         const glm::dvec3 &a = sphere_[triangles_[3 * tri]], &b = sphere_[triangles_[3 * tri + 1]],
@@ -703,19 +737,29 @@ SphereLocator::Hit SphereLocator::locate(const glm::dvec3& direction) const {
         const double sum = w.x + w.y + w.z;
         return Hit{tri, sum > 0 ? w / sum : glm::dvec3(1.0 / 3.0)};
     };
-    // Walk towards s across the edge it lies beyond; from the closest chord triangle a step or two at most.
-    for (std::size_t step = 0; step < 64; ++step) {
-        const glm::dvec3 w = weights(t);
-        int worst = -1;
-        double most = -1e-15;
-        if (w.x < most) worst = 1, most = w.x; // opposite corner 0: edge (1, 2)
-        if (w.y < most) worst = 2, most = w.y; // edge (2, 0)
-        if (w.z < most) worst = 0, most = w.z; // edge (0, 1)
-        if (worst < 0) return hit(t, w);
-        t = neighbour_[3 * t + worst];
-        if (t == none) break;
-    }
-    // Exhaustively: the triangle with the largest smallest weight.
+    // Walk towards s across the edge it lies most beyond: from the cube map's start for its cell, then (should
+    // that wander) from the nearest chord triangle, then exhaustively.
+    auto walk = [&](std::uint32_t t, std::size_t steps, Hit& out) {
+        for (std::size_t step = 0; step < steps && t != none; ++step) {
+            const glm::dvec3 w = weights(t);
+            int worst = -1;
+            double most = -1e-15;
+            if (w.x < most) worst = 1, most = w.x; // opposite corner 0: edge (1, 2)
+            if (w.y < most) worst = 2, most = w.y; // edge (2, 0)
+            if (w.z < most) worst = 0, most = w.z; // edge (0, 1)
+            if (worst < 0) {
+                out = hit(t, w);
+                return true;
+            }
+            t = neighbour_[3 * t + worst];
+        }
+        return false;
+    };
+    Hit out;
+    if (walk(cellStart_[cubeCell(s, cells_)], 256, out)) return out;
+    const std::uint32_t nearest = bvh_.closest(glm::vec3(s)).triangle;
+    if (nearest != SurfaceHit::none && walk(nearest, 64, out)) return out;
+    // The triangle with the largest smallest weight.
     std::uint32_t best = 0;
     double bestMin = -std::numeric_limits<double>::infinity();
     for (std::uint32_t tri = 0; tri < count; ++tri) {

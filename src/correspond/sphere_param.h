@@ -86,6 +86,8 @@ private:
     std::vector<glm::dvec3> sphere_;
     std::vector<std::uint32_t> neighbour_; // 3 per triangle: across edge k (corners k, k + 1)
     TriangleBvh bvh_;
+    std::uint32_t cells_ = 0;              // cube map of directions, cells_ x cells_ per face
+    std::vector<std::uint32_t> cellStart_; // per cell: a triangle to start the walk from
 };
 
 } // namespace vkmorph
