@@ -63,7 +63,7 @@ PreparedMorph buildMorph(std::vector<Mesh> keyframes, const MorphSetup& job) {
         throw Error(ErrorKind::Usage, "a morph takes two or more meshes (A.obj B.obj [C.obj ...])");
     PreparedMorph morph;
     auto method = parseMethod(job.correspondence);
-    if (!method) parseChoice("correspondence", job.correspondence, {"auto", "two-way", "project", "index"});
+    if (!method) parseChoice("correspondence", job.correspondence, {"auto", "sphere", "two-way", "project", "index"});
     auto alignment = parseAlignment(job.align);
     if (!alignment) parseChoice("align", job.align, {"none", "center", "bounds"});
     auto easing = parseEasing(job.easing);

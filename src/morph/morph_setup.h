@@ -8,7 +8,7 @@ namespace vkmorph {
 // The options that shape the morph itself (not how it looks); names as on the command line.
 struct MorphSetup {
     std::string align = "bounds";          // none, center, bounds
-    std::string correspondence = "auto";   // auto, two-way, project, index
+    std::string correspondence = "auto";   // auto, sphere, two-way, project, index
     std::string normals = "auto";          // auto, recompute, lerp
     std::string sweep = "none";            // none, x, y, z, -x, -y, -z
     float sweepSoftness = 0.3f;
