@@ -513,8 +513,13 @@ std::optional<SphereEmbedding> embedFrom(GenusZeroMesh& g, int axis, std::string
     }
     // The cycle in order, counter-clockwise around side 0 seen from outside.
     std::vector<std::uint32_t> cycle;
+    if (rimNext.size() < 3) {
+        if (whyNot) *whyNot = "the cut into two discs failed";
+        return std::nullopt;
+    }
     {
-        const std::uint32_t start = rimNext.begin()->first;
+        std::uint32_t start = none; // the lowest-numbered, so that the result never depends on hashing
+        for (const auto& [v, next] : rimNext) start = std::min(start, v);
         std::uint32_t v = start;
         do {
             cycle.push_back(v);
