@@ -411,6 +411,10 @@ std::optional<SphereEmbedding> embedFrom(GenusZeroMesh& g, int axis, std::string
     std::vector<std::uint8_t> side(triangleCount, 1);
     {
         const std::vector<std::uint32_t> across = neighbours(m.triangles);
+        if (std::find(across.begin(), across.end(), none) != across.end()) {
+            if (whyNot) *whyNot = "not closed";
+            return std::nullopt;
+        }
         std::vector<glm::vec3> centroid(triangleCount);
         std::uint32_t seed = 0;
         for (std::uint32_t t = 0; t < triangleCount; ++t) {
@@ -578,8 +582,8 @@ std::optional<SphereEmbedding> embedFrom(GenusZeroMesh& g, int axis, std::string
                                                   vertexSide[v] == 0 || onRim[v] ? z : -z));
     }
 
-    // 5. Repair and relax: move each vertex towards the normalised average of its neighbours when that flips
-    // none of its triangles (a flipped one counts as repaired when it becomes positive).
+    // 5. Repair: move the vertices of flipped triangles, and their neighbours, towards the normalised average of
+    // their own neighbours where that flips nothing more.
     std::vector<std::uint32_t> triOffsets(n + 1, 0), vertexTris(m.triangles.size());
     for (const std::uint32_t v : m.triangles) ++triOffsets[v + 1];
     for (std::size_t v = 0; v < n; ++v) triOffsets[v + 1] += triOffsets[v];
