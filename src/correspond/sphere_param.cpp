@@ -29,6 +29,16 @@ struct DisjointSets {
     void join(std::uint32_t x, std::uint32_t y) { parent[find(x)] = find(y); }
 };
 
+// Pieces of surface: triangles are connected when they share a vertex (as `vkmorph info` counts components).
+std::size_t pieceCount(const Mesh& m) {
+    DisjointSets pieces(m.positions.size());
+    for (std::size_t c = 0; c < m.triangles.size(); ++c)
+        pieces.join(m.triangles[c], m.triangles[c - c % 3 + (c % 3 + 1) % 3]);
+    std::size_t count = 0;
+    for (std::uint32_t v = 0; v < m.positions.size(); ++v) count += pieces.find(v) == v;
+    return count;
+}
+
 // Appends a vertex to m with the attributes of `weights` of the given vertices (normals renormalised).
 std::uint32_t appendBlend(Mesh& m, const std::vector<std::uint32_t>& of, const std::vector<float>& weights) {
     glm::vec3 p(0.0f), n(0.0f), c(0.0f);
@@ -272,6 +282,7 @@ std::optional<GenusZeroMesh> makeGenusZero(const Mesh& mesh, std::string* whyNot
         }
     }
     if (m.triangles.empty()) return refuse("no triangles");
+    if (const std::size_t pieces = pieceCount(m); pieces != 1) return refuse(std::to_string(pieces) + " pieces");
 
     // 2. Every edge of at most two triangles, running opposite ways: no directed edge twice.
     std::vector<std::uint64_t> directed(m.triangles.size());
@@ -310,6 +321,9 @@ std::optional<GenusZeroMesh> makeGenusZero(const Mesh& mesh, std::string* whyNot
             }
         }
     }
+
+    // Still one piece (the fills below join none): not when the split vertices held pieces together.
+    if (pieceCount(m) != 1) return refuse("pieces that touch only at vertices");
 
     // 4. Close every hole by a fan around its centroid: boundary edge u -> v of a triangle, the hole runs v -> u.
     g.filled.assign(m.triangles.size() / 3, 0);
@@ -366,17 +380,10 @@ std::optional<GenusZeroMesh> makeGenusZero(const Mesh& mesh, std::string* whyNot
                           " % of its area to fill");
     }
 
-    // 5. One piece, and V - E + F = 2.
-    DisjointSets pieces(m.positions.size());
+    // 5. V - E + F = 2.
     std::vector<std::uint64_t> edges;
-    for (std::size_t c = 0; c < m.triangles.size(); ++c) {
-        const std::uint32_t u = m.triangles[c], v = m.triangles[c - c % 3 + (c % 3 + 1) % 3];
-        pieces.join(u, v);
-        edges.push_back(edgeKey(u, v));
-    }
-    std::size_t count = 0;
-    for (std::uint32_t v = 0; v < m.positions.size(); ++v) count += pieces.find(v) == v;
-    if (count != 1) return refuse(std::to_string(count) + " pieces");
+    for (std::size_t c = 0; c < m.triangles.size(); ++c)
+        edges.push_back(edgeKey(m.triangles[c], m.triangles[c - c % 3 + (c % 3 + 1) % 3]));
     std::sort(edges.begin(), edges.end());
     edges.erase(std::unique(edges.begin(), edges.end()), edges.end());
     const long euler = long(m.positions.size()) - long(edges.size()) + long(m.triangles.size() / 3);
