@@ -122,7 +122,7 @@ TEST_CASE("spot -> bunny through the sphere: closed between the ends but for the
     checkMorphable(m);
     CHECK_THAT(m.method, Catch::StartsWith("sphere map"));
     // The bunny has 223 boundary edges of its own (5 holes in its base): B's part keeps them at every t. Where the
-    // map falls into those holes, A's part opens a puncture in each (about 160 open edges in all when this was
+    // map falls into those holes, A's part opens a puncture in each (about 180 open edges in all when this was
     // written; the two-way projection has 7,787); no other crack may open, and nothing else is torn.
     const vkmorph::MeshStats bunnyStats = vkmorph::analyse(bunny);
     std::size_t open[3];
