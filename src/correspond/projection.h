@@ -15,15 +15,15 @@
 //   edge) and the teapot (four open pieces) do not. Resampling both onto one template would need a template fine
 //   enough for 0.5 %; instead the sphere map reuses the two-way construction below with the sphere's continuous
 //   map in place of closest points (buildSphereMorph): what `auto` uses for genus-0 pairs.
-// - Two-way projection (chosen for every other pair): draw both meshes' triangles in one shared list. A's
-//   vertices go from A to their closest points on B, B's vertices from their closest points on A to B. At t=0, A's triangles are A itself and
-//   B's lie on A, so every point of A is covered exactly and the shape is within the refinement bound of A; t=1
-//   likewise. It needs nothing of the topology, so every pair works, and both directions of the Hausdorff
-//   distance are bounded by construction rather than by luck. The price: about twice the triangles; at each end
-//   the other mesh's triangles lie within the tolerance of the surface, so the end frames can z-fight between two
-//   nearly coincident surfaces (shaded alike: same interpolated normals); and where closest points jump, edges
-//   are torn (refine.h), which opens cracks in the frames between the ends. In between, the parts of B that A
-//   lacks (ears) grow out of the nearest region of A.
+// - Two-way projection (chosen for every other pair): draw both meshes' triangles in one shared list. A's vertices
+//   go from A to their closest points on B, B's vertices from their closest points on A to B. At t=0, A's
+//   triangles are A itself and B's lie on A, so every point of A is covered exactly and the shape is within the
+//   refinement bound of A; t=1 likewise. It needs nothing of the topology, so every pair works, and both
+//   directions of the Hausdorff distance are bounded by construction rather than by luck. The price: about twice
+//   the triangles; at each end the other mesh's triangles lie within the tolerance of the surface, so the end
+//   frames can z-fight between two nearly coincident surfaces (shaded alike: same interpolated normals); and where
+//   closest points jump, edges are torn (refine.h), which opens cracks in the frames between the ends. In between,
+//   the parts of B that A lacks (ears) grow out of the nearest region of A.
 // The projected triangles' chords leave the surface where a triangle spans finer detail or a concavity, or where
 // the projection jumps across the other mesh's medial axis; refine.h subdivides the first two until they lie
 // within the bound and tears the third.
@@ -60,8 +60,9 @@ MorphTopology buildProjection(const Mesh& a, const Mesh& b, const ProjectionOpti
 // at the same place on the sphere instead of its closest point. The map is continuous (a bijection between the
 // two closed surfaces), so no edge is torn and every frame between the ends is as closed as the inputs: A's part
 // is A's own closed surface at every t, B's part B's. Refined as the projection is, and faithful by the same
-// bound. Where the map lands in a hole that the parameterisation closed (the bunny's base), the closest point of
-// the real surface is taken instead, and only there edges can tear: the hole opens as t goes to 1. None, with
+// bound. Where the map lands in a hole that the parameterisation closed (the bunny's base), the fill collapses
+// radially onto the hole's rim instead (the closest point of the real surface where a fill triangle was split),
+// and only there edges can tear: the hole opens as one puncture as t goes to 1. None, with
 // the reason in *whyNot, when a mesh cannot be made genus 0 (several pieces, handles, non-manifold edges).
 std::optional<MorphTopology> buildSphereMorph(const Mesh& a, const Mesh& b, const ProjectionOptions& options = {},
                                               std::string* whyNot = nullptr);

@@ -54,7 +54,7 @@ struct RefineReport {
 //
 // With `charts` (a morph through a common parameterisation, mesh.chart filled in), a new vertex's projected
 // point is instead the chart's map at the average of the edge's two parameters: the map is continuous, so splitting
-// always mends an edge and only edges with a corner that fell back to a closest point (viaClosest) are torn by
+// always mends an edge and only edges with a corner where the map fell back (viaClosest: a filled hole) are torn by
 // their stretch; the rest are split until they lie on the surface or a limit stops it.
 RefineReport refine(TwoEndedMesh& mesh, const ProjectionTarget (&targets)[2], const RefineLimits& limits,
                     const ChartTarget* const (&charts)[2] = noCharts);

@@ -674,7 +674,8 @@ glm::dmat3 alignEmbeddings(const GenusZeroMesh& a, const std::vector<glm::dvec3>
         }
         centre /= std::max(total, 1e-300);
         glm::dmat3 c(0.0);
-        for (std::size_t v = 0; v < area.size(); ++v) c += area[v] * glm::outerProduct(glm::dvec3(m.positions[v]) - centre, s[v]);
+        for (std::size_t v = 0; v < area.size(); ++v)
+            c += area[v] * glm::outerProduct(glm::dvec3(m.positions[v]) - centre, s[v]);
         return c; // c[col][row]: row = position axis, col = sphere axis
     };
     const glm::dmat3 ma = correlation(a, sa), mb = correlation(b, sb);

@@ -53,9 +53,10 @@ struct SphereEmbedding {
     std::size_t repairedFlips = 0;  // triangles that came out flipped and were repaired
 };
 
-// Embeds g (closed genus 0, as makeGenusZero makes it) on the unit sphere. May split edges of g (at their midpoints, on the same flat triangles, so the
-// surface is unchanged; the new vertices' attributes are interpolated). None, with the reason, when the result
-// still has flipped triangles (not seen on the test meshes).
+// Embeds g (closed genus 0, as makeGenusZero makes it) on the unit sphere. May split edges of g (at their
+// midpoints, on the same flat triangles, so the surface is unchanged; the new vertices' attributes are
+// interpolated). None, with the reason, when every cut still leaves flipped triangles (cow needs its second seed;
+// no test mesh needs more).
 std::optional<SphereEmbedding> embedOnSphere(GenusZeroMesh& g, std::string* whyNot = nullptr);
 
 // Triangles whose corners on the sphere are not counter-clockwise seen from outside (det(a, b, c) <= 0), and

@@ -22,8 +22,8 @@ struct TwoEndedMesh {
     std::vector<std::uint8_t> projectedEnd;  // per triangle: the end (0 or 1) at which its vertices are projected
     // Only for a morph through a common parameterisation (sphere_param.h), else empty. Per vertex: its point in
     // the common parameter space, linear over each triangle at the vertex's exact end (so an edge's midpoint there
-    // has the average of its ends'), and whether its projected point came from a closest point instead of the
-    // map (where the map lands in a hole that the target mesh has and its parameterisation filled).
+    // has the average of its ends'), and whether its projected point came from the fall-back instead of the map
+    // itself (where the map lands in a hole that the target mesh has and its parameterisation filled).
     std::vector<glm::dvec3> chart;
     std::vector<std::uint8_t> viaClosest;
 
@@ -34,7 +34,8 @@ struct TwoEndedMesh {
 class ChartTarget {
 public:
     virtual ~ChartTarget() = default;
-    // The surface point at parameter c, and in *viaClosest whether the map had to fall back to a closest point.
+    // The surface point at parameter c, and in *viaClosest whether the map had to fall back (a filled hole: a
+    // radial collapse onto its rim or a closest point), where it may jump.
     virtual SurfacePoint map(const glm::dvec3& c, bool* viaClosest) const = 0;
 };
 
