@@ -46,7 +46,9 @@ set(SHADER_SOURCES
   shaders/gouraud.vert
   shaders/gouraud.frag
   shaders/overlay.vert
-  shaders/overlay.frag)
+  shaders/overlay.frag
+  shaders/line.vert
+  shaders/line.frag)
 set(SHADER_HEADERS)
 file(MAKE_DIRECTORY ${CMAKE_BINARY_DIR}/generated/shaders)
 foreach(src IN LISTS SHADER_SOURCES)

@@ -2,6 +2,8 @@
 
 #include "shaders/gouraud.frag.spv.h"
 #include "shaders/gouraud.vert.spv.h"
+#include "shaders/line.frag.spv.h"
+#include "shaders/line.vert.spv.h"
 #include "shaders/morph.comp.spv.h"
 #include "shaders/normals.comp.spv.h"
 #include "shaders/overlay.frag.spv.h"
@@ -17,6 +19,8 @@ std::span<const std::uint32_t> surfaceVertex() { return spv_surface_vert; }
 std::span<const std::uint32_t> surfaceFragment() { return spv_surface_frag; }
 std::span<const std::uint32_t> gouraudVertex() { return spv_gouraud_vert; }
 std::span<const std::uint32_t> gouraudFragment() { return spv_gouraud_frag; }
+std::span<const std::uint32_t> lineVertex() { return spv_line_vert; }
+std::span<const std::uint32_t> lineFragment() { return spv_line_frag; }
 std::span<const std::uint32_t> overlayVertex() { return spv_overlay_vert; }
 std::span<const std::uint32_t> overlayFragment() { return spv_overlay_frag; }
 

@@ -14,5 +14,7 @@ std::span<const std::uint32_t> gouraudVertex();   // the surface pass with Goura
 std::span<const std::uint32_t> gouraudFragment();
 std::span<const std::uint32_t> overlayVertex();
 std::span<const std::uint32_t> overlayFragment();
+std::span<const std::uint32_t> lineVertex();   // edges and markers as Vulkan lines and points
+std::span<const std::uint32_t> lineFragment();
 
 } // namespace vkmorph::gpu::shaders

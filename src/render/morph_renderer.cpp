@@ -57,6 +57,18 @@ bool cullBackFaces(const Mesh& topology) {
     return isClosedSurface(topology);
 }
 
+// Where Vulkan lines draw what the quads would (see OverlayPass): 1-pixel solid edges. Markers stay quads:
+// lavapipe draws points larger than a pixel through a slower path than the quads (measured 6x slower at 100k
+// markers). VKMORPH_QUAD_OVERLAYS=1 always draws quads (for comparisons).
+bool quadsOnly() {
+    const char* quads = std::getenv("VKMORPH_QUAD_OVERLAYS");
+    return quads && *quads && std::string(quads) != "0";
+}
+
+bool nativeEdges(const RenderSettings& s) {
+    return !quadsOnly() && s.edgeWidth == 1.0f && s.edgeStyle == EdgeStyle::Solid;
+}
+
 const Transform& modelTransform(const RenderSettings& s, std::uint32_t key) {
     static const Transform identity;
     return key < s.models.size() ? s.models[key] : identity;
@@ -150,7 +162,7 @@ MorphRenderer::MorphRenderer(gpu::Context& context, std::vector<MorphSegment> se
                                                        .samples = samples});
         if (modes.wire || modes.hiddenLine)
             segment->edges.emplace(context, OverlayKind::Edges, edgeElements(s.start), segment->morph.output(), color,
-                                   depth, samples);
+                                   depth, samples, nativeEdges(settings));
         if (modes.points)
             segment->points.emplace(context, OverlayKind::Points, pointElements(s.start), segment->morph.output(),
                                     color, depth, samples);

@@ -7,14 +7,17 @@ namespace vkmorph {
 
 OverlayPass::OverlayPass(gpu::Context& context, OverlayKind kind, const std::vector<std::uint32_t>& elements,
                          const gpu::Buffer& morphed, VkFormat colorFormat, VkFormat depthFormat,
-                         VkSampleCountFlagBits samples) {
+                         VkSampleCountFlagBits samples, bool native) {
     std::uint32_t perElement = kind == OverlayKind::Edges ? 2 : 1;
+    native_ = native && kind == OverlayKind::Edges;
+    perElement_ = perElement;
+    morphedBuffer_ = morphed.handle();
     count_ = std::uint32_t(elements.size() / perElement);
     // An empty storage buffer is not allowed; a single unused index stands in.
     std::vector<std::uint32_t> data = elements.empty() ? std::vector<std::uint32_t>{0, 0} : elements;
     constexpr VkBufferUsageFlags kUsage = VK_BUFFER_USAGE_STORAGE_BUFFER_BIT |
                                           VK_BUFFER_USAGE_SHADER_DEVICE_ADDRESS_BIT |
-                                          VK_BUFFER_USAGE_UNIFORM_TEXEL_BUFFER_BIT;
+                                          VK_BUFFER_USAGE_UNIFORM_TEXEL_BUFFER_BIT | VK_BUFFER_USAGE_INDEX_BUFFER_BIT;
     elements_ = gpu::uploadBuffer(context, data.data(), data.size() * sizeof(std::uint32_t), kUsage);
     morphed_ = morphed.address();
     // Texel fetches where both fit in maxTexelBufferElements (the morphed vertices are two texels each).
@@ -26,14 +29,18 @@ OverlayPass::OverlayPass(gpu::Context& context, OverlayKind kind, const std::vec
                                     {{texels_ ? &morphed : &placeholder_, VK_FORMAT_R32G32B32A32_SFLOAT},
                                      {texels_ ? &elements_ : &placeholder_, VK_FORMAT_R32_UINT}},
                                     VK_SHADER_STAGE_VERTEX_BIT);
+    std::uint32_t kindConstant = kind == OverlayKind::Edges ? OVERLAY_EDGES : OVERLAY_POINTS;
     pipeline_ = gpu::createGraphicsPipeline(
         context, {
-                     .vertexShader = gpu::shaders::overlayVertex(),
-                     .fragmentShader = gpu::shaders::overlayFragment(),
-                     .constants = {{SPEC_OVERLAY_KIND,
-                                    std::uint32_t(kind == OverlayKind::Edges ? OVERLAY_EDGES : OVERLAY_POINTS)},
-                                   {SPEC_OVERLAY_TEXELS, texels_ ? 1u : 0u}},
-                     .setLayout = texelSet_.layout(),
+                     .vertexShader = native_ ? gpu::shaders::lineVertex() : gpu::shaders::overlayVertex(),
+                     .fragmentShader = native_ ? gpu::shaders::lineFragment() : gpu::shaders::overlayFragment(),
+                     .vertexStrides = native_ ? std::vector<std::uint32_t>{MORPHED_VERTEX_FLOATS * sizeof(float)}
+                                             : std::vector<std::uint32_t>{},
+                     .attributes = native_ ? std::vector<gpu::VertexAttribute>{{0, 0, VK_FORMAT_R32G32B32_SFLOAT, 0}}
+                                          : std::vector<gpu::VertexAttribute>{},
+                     .constants = {{SPEC_OVERLAY_KIND, kindConstant}, {SPEC_OVERLAY_TEXELS, texels_ ? 1u : 0u}},
+                     .setLayout = native_ ? VK_NULL_HANDLE : texelSet_.layout(),
+                     .topology = native_ ? VK_PRIMITIVE_TOPOLOGY_LINE_LIST : VK_PRIMITIVE_TOPOLOGY_TRIANGLE_LIST,
                      .colorFormat = colorFormat,
                      .depthFormat = depthFormat,
                      // Tested against the surface, but not written: edges and markers never hide each other.
@@ -51,14 +58,23 @@ void OverlayPass::record(VkCommandBuffer cmd, shader::OverlayParams params, std:
     VkRect2D scissor{{0, 0}, {width, height}};
     params.morphed = morphed_;
     params.elements = elements_.address();
-    VkDescriptorSet set = texelSet_.set();
     vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipeline_.handle());
-    vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipeline_.layout(), 0, 1, &set, 0, nullptr);
+    if (!native_) {
+        VkDescriptorSet set = texelSet_.set();
+        vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipeline_.layout(), 0, 1, &set, 0, nullptr);
+    }
     vkCmdSetViewport(cmd, 0, 1, &viewport);
     vkCmdSetScissor(cmd, 0, 1, &scissor);
     vkCmdPushConstants(cmd, pipeline_.layout(), VK_SHADER_STAGE_VERTEX_BIT | VK_SHADER_STAGE_FRAGMENT_BIT, 0,
                        sizeof(params), &params);
-    vkCmdDraw(cmd, 6 * count_, 1, 0, 0);
+    if (native_) {
+        VkDeviceSize offset = 0;
+        vkCmdBindVertexBuffers(cmd, 0, 1, &morphedBuffer_, &offset);
+        vkCmdBindIndexBuffer(cmd, elements_.handle(), 0, VK_INDEX_TYPE_UINT32);
+        vkCmdDrawIndexed(cmd, perElement_ * count_, 1, 0, 0, 0);
+    } else {
+        vkCmdDraw(cmd, 6 * count_, 1, 0, 0);
+    }
 }
 
 } // namespace vkmorph

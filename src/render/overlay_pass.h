@@ -21,8 +21,12 @@ enum class OverlayKind { Edges, Points };
 class OverlayPass {
 public:
     // `elements`: two vertex indices per edge, or one per marker. `morphed` is read by address.
+    // `native` (edges only): draw Vulkan lines, 1 pixel wide, from the morphed vertices as vertex attributes:
+    // the pixels of 1-pixel solid quads but for their half-pixel caps, at a fraction of the vertex-shader work
+    // (one invocation per vertex instead of six per edge; README: Performance).
     OverlayPass(gpu::Context& context, OverlayKind kind, const std::vector<std::uint32_t>& elements,
-                const gpu::Buffer& morphed, VkFormat colorFormat, VkFormat depthFormat, VkSampleCountFlagBits samples);
+                const gpu::Buffer& morphed, VkFormat colorFormat, VkFormat depthFormat, VkSampleCountFlagBits samples,
+                bool native = false);
 
     // Draws inside an active dynamic rendering scope of a width x height target (fills in the addresses of
     // `params`).
@@ -34,6 +38,9 @@ private:
     gpu::Buffer elements_;
     VkDeviceAddress morphed_ = 0;
     bool texels_ = false; // read as texels (see SPEC_OVERLAY_TEXELS)
+    bool native_ = false;
+    std::uint32_t perElement_ = 1;
+    VkBuffer morphedBuffer_ = VK_NULL_HANDLE;
     gpu::Buffer placeholder_;
     gpu::TexelBufferSet texelSet_;
     gpu::Pipeline pipeline_;
