@@ -64,6 +64,7 @@ BenchRow measureRow(gpu::Context& context, const std::string& model, std::vector
     settings.width = options.width;
     settings.height = options.height;
     settings.modes = modes;
+    settings.vertexSize = options.vertexSize;
     MorphRenderer renderer(context, std::move(segments), settings);
     RgbaImage frame;
     for (float t : {0.25f, 0.75f}) renderer.renderFrame(t, frame); // warm-up: first-use compilation, caches

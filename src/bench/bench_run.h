@@ -22,6 +22,7 @@ struct BenchOptions {
     std::uint32_t minFrames = 5;     // measured frames per row at least ...
     std::uint32_t maxFrames = 200;   // ... and at most, taking frames until `seconds` have passed
     double seconds = 1.0;
+    float vertexSize = 5.0f;          // marker size in pixels (RenderSettings::vertexSize)
     std::uint32_t encoderThreads = 1; // PNG encoder threads of the pipelined path
     std::filesystem::path scratch;    // where the pipelined path writes its PNG files (emptied after each row)
 };

@@ -35,6 +35,7 @@ struct BenchCommand {
     std::string modes = "surface,wire,wire+points";
     std::string size = "512x512";
     std::uint32_t frames = 5;
+    float vertexSize = 5.0f;
     double seconds = 1.0;
     int encoderThreads = -1;
     std::string csv, json;
@@ -102,6 +103,9 @@ int runBench(const BenchCommand& c) {
     if (!(c.seconds >= 0 && c.seconds <= 3600)) throw Error(ErrorKind::Usage, "--seconds must be in [0, 3600]");
     options.minFrames = c.frames;
     options.seconds = c.seconds;
+    if (!(c.vertexSize > 0.0f && c.vertexSize <= 256.0f))
+        throw Error(ErrorKind::Usage, "--vertex-size must be in (0, 256] pixels");
+    options.vertexSize = c.vertexSize;
     options.encoderThreads = c.encoderThreads >= 0 ? std::uint32_t(c.encoderThreads) : defaultEncoderThreads();
     std::vector<RenderModes> modes;
     for (const std::string& m : split(c.modes)) modes.push_back(parseModes(m));
@@ -177,6 +181,7 @@ void addBenchCommand(CLI::App& app, Action& run) {
     cmd->add_option("--model-end", c->modelEnd, "The model --model morphs into");
     cmd->add_option("--modes", c->modes, "Comma-separated render modes (default surface,wire,wire+points)");
     cmd->add_option("-s,--size", c->size, "Frame size WxH (default 512x512)");
+    cmd->add_option("--vertex-size", c->vertexSize, "Marker size in pixels in point modes (default 5, as render)");
     cmd->add_option("--frames", c->frames, "Measured frames per row, at least (default 5)");
     cmd->add_option("--seconds", c->seconds, "Keep measuring a row for this long (default 1)");
     cmd->add_option("--encoder-threads", c->encoderThreads,
