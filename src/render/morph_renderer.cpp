@@ -69,6 +69,13 @@ bool nativeEdges(const RenderSettings& s) {
     return !quadsOnly() && s.edgeWidth == 1.0f && s.edgeStyle == EdgeStyle::Solid;
 }
 
+// Frees a mesh's per-vertex arrays (not its triangles and edges, which the raster passes still upload).
+void releaseVertices(Mesh& mesh) {
+    std::vector<glm::vec3>().swap(mesh.positions);
+    std::vector<glm::vec3>().swap(mesh.normals);
+    std::vector<glm::vec2>().swap(mesh.texcoords);
+}
+
 const Transform& modelTransform(const RenderSettings& s, std::uint32_t key) {
     static const Transform identity;
     return key < s.models.size() ? s.models[key] : identity;
@@ -143,13 +150,18 @@ MorphRenderer::MorphRenderer(gpu::Context& context, std::vector<MorphSegment> se
     const RenderModes& modes = settings.modes;
     VkFormat color = OffscreenTarget::kColorFormat, depth = passes_->target.depthFormat();
     VkSampleCountFlagBits samples = passes_->target.samples();
-    for (const MorphSegment& s : segments) {
+    for (MorphSegment& s : segments) {
+        std::vector<std::uint32_t> points = modes.points ? pointElements(s.start) : std::vector<std::uint32_t>{};
         std::vector<const Mesh*> shapes = {&s.start, &s.end};
         for (const Mesh& extra : s.moreShapes) shapes.push_back(&extra);
         auto segment = std::unique_ptr<Segment>(new Segment{.morph = MorphPass(context, shapes, s.options),
                                                             .surface = std::nullopt,
                                                             .edges = std::nullopt,
                                                             .points = std::nullopt});
+        // The device holds its own copies from here on. Where device memory is host memory (lavapipe), keeping
+        // the meshes' arrays as well would add their whole size to the peak (README: Performance, scale).
+        for (Mesh* shape : {&s.start, &s.end}) releaseVertices(*shape);
+        for (Mesh& extra : s.moreShapes) releaseVertices(extra);
         if (modes.surface || modes.hiddenLine)
             segment->surface.emplace(context, s.start,
                                      SurfacePassConfig{.shading = settings.shading,
@@ -160,12 +172,16 @@ MorphRenderer::MorphRenderer(gpu::Context& context, std::vector<MorphSegment> se
                                                        .colorFormat = color,
                                                        .depthFormat = depth,
                                                        .samples = samples});
-        if (modes.wire || modes.hiddenLine)
-            segment->edges.emplace(context, OverlayKind::Edges, edgeElements(s.start), segment->morph.output(), color,
-                                   depth, samples, nativeEdges(settings));
+        std::vector<std::uint32_t>().swap(s.start.triangles);
+        if (modes.wire || modes.hiddenLine) {
+            std::vector<std::uint32_t> edges = edgeElements(s.start);
+            std::vector<Edge>().swap(s.start.edges);
+            segment->edges.emplace(context, OverlayKind::Edges, edges, segment->morph.output(), color, depth, samples,
+                                   nativeEdges(settings));
+        }
         if (modes.points)
-            segment->points.emplace(context, OverlayKind::Points, pointElements(s.start), segment->morph.output(),
-                                    color, depth, samples);
+            segment->points.emplace(context, OverlayKind::Points, points, segment->morph.output(), color, depth,
+                                    samples);
         passes_->segments.push_back(std::move(segment));
     }
 }
