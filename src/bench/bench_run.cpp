@@ -8,6 +8,7 @@
 #include "io/file_pattern.h"
 #include "io/png.h"
 #include "io/png_sequence_sink.h"
+#include "shared.h"
 
 namespace vkmorph::bench {
 namespace {
@@ -23,7 +24,7 @@ double morphBytesPerVertex(const MorphSegment& segment) {
     const Mesh& b = segment.end;
     // Two shapes read (the other blend-shape weights are zero and skipped), the blended vertex written: each
     // MORPHED_VERTEX_FLOATS floats, as they move through memory (8 of them, for 6 that carry data).
-    double bytes = 3 * 32.0;
+    double bytes = 3.0 * MORPHED_VERTEX_FLOATS * sizeof(float);
     if (!a.colors.empty() && !b.colors.empty()) bytes += 3 * 12.0;
     if (!a.texcoords.empty() && !b.texcoords.empty()) bytes += 3 * 8.0;
     if (!segment.options.phase.empty()) bytes += 4.0;
@@ -96,18 +97,13 @@ BenchRow measureRow(gpu::Context& context, const std::string& model, std::vector
     {
         PngSequenceSink sink(FilePattern((options.scratch / "frame_%06d.png").string()), frames,
                              options.encoderThreads);
-        std::uint32_t written = 0;
         Clock::time_point firstReceived;
-        auto writeOldest = [&] {
-            renderer.receive(frame);
-            if (written == 0) firstReceived = Clock::now();
-            sink.write(written++, frame);
-        };
-        for (std::uint32_t n = 0; n < frames; ++n) {
-            if (renderer.pending() == renderer.framesInFlight()) writeOldest();
-            renderer.submit(0, at(n), 0.0f);
-        }
-        while (renderer.pending() > 0) writeOldest();
+        renderer.renderSequence(
+            frames, [&](std::uint32_t n) { return FramePosition{.segment = 0, .t = at(n), .sequenceFraction = 0.0f}; },
+            [&](std::uint32_t n, const RgbaImage& received) {
+                if (n == 0) firstReceived = Clock::now();
+                sink.write(n, received);
+            });
         sink.finish();
         row.pipelinedMs = millisecondsSince(firstReceived) / double(frames - 1);
     }

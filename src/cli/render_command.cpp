@@ -109,28 +109,19 @@ int renderJob(const RenderJob& job, gpu::Context* shared) {
 
     installInterruptHandlers();
     ProgressReporter progress(std::uint32_t(selected.size()), {.quiet = job.quiet});
-    // Pipelined: up to framesInFlight() frames are submitted ahead, so the device draws the next frames while
-    // this thread reads and writes out the oldest one.
-    RgbaImage frame;
-    std::size_t written = 0;
-    auto writeOldest = [&] {
-        renderer.receive(frame);
-        sink->write(selected[written], frame);
-        ++written;
-        progress.update(std::uint32_t(written));
-        if (int signal = interruptSignal()) {
-            while (renderer.pending() > 0) renderer.receive(frame); // nothing is left in flight
-            throw Error(ErrorKind::Runtime, "interrupted by signal " + std::to_string(signal) + " after " +
-                                                std::to_string(written) + " of " + std::to_string(selected.size()) +
-                                                " frames; the frames written are complete");
-        }
-    };
-    for (std::uint32_t i : selected) {
-        if (renderer.pending() == renderer.framesInFlight()) writeOldest();
-        FramePosition at = job.t ? singleFrame(*job.t, segments) : timeline.at(i);
-        renderer.submit(at.segment, at.t, at.sequenceFraction);
-    }
-    while (renderer.pending() > 0) writeOldest();
+    // Pipelined: frames are submitted ahead, so the device draws the next frames while this thread writes out
+    // the oldest one.
+    renderer.renderSequence(
+        std::uint32_t(selected.size()),
+        [&](std::uint32_t n) { return job.t ? singleFrame(*job.t, segments) : timeline.at(selected[n]); },
+        [&](std::uint32_t n, const RgbaImage& frame) {
+            sink->write(selected[n], frame);
+            progress.update(n + 1);
+            if (int signal = interruptSignal())
+                throw Error(ErrorKind::Runtime, "interrupted by signal " + std::to_string(signal) + " after " +
+                                                    std::to_string(n + 1) + " of " + std::to_string(selected.size()) +
+                                                    " frames; the frames written are complete");
+        });
     if (std::uint32_t messages = context.validationMessageCount() - messagesBefore) {
         std::fprintf(stderr, "vkmorph: error: %u validation messages\n", messages);
         return 1;

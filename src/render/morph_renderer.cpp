@@ -228,6 +228,27 @@ void MorphRenderer::receive(RgbaImage& into) {
     p.target.read(into, slot);
 }
 
+void MorphRenderer::renderSequence(std::uint32_t count, const std::function<FramePosition(std::uint32_t)>& at,
+                                   const std::function<void(std::uint32_t, const RgbaImage&)>& take) {
+    RgbaImage frame;
+    std::uint32_t received = 0;
+    auto takeOldest = [&] {
+        receive(frame);
+        take(received++, frame);
+    };
+    try {
+        for (std::uint32_t n = 0; n < count; ++n) {
+            if (pending() == framesInFlight()) takeOldest();
+            FramePosition p = at(n);
+            submit(p.segment, p.t, p.sequenceFraction);
+        }
+        while (pending() > 0) takeOldest();
+    } catch (...) {
+        while (pending() > 0) receive(frame); // nothing is left in flight
+        throw;
+    }
+}
+
 std::uint32_t MorphRenderer::pending() const { return std::uint32_t(passes_->pending.size()); }
 
 std::uint32_t MorphRenderer::framesInFlight() const { return std::uint32_t(passes_->slots.size()); }

@@ -5,12 +5,14 @@
 #pragma once
 
 #include <cstdint>
+#include <functional>
 #include <memory>
 #include <vector>
 
 #include "core/image.h"
 #include "mesh/mesh.h"
 #include "morph/morph_pass.h"
+#include "morph/timeline.h"
 #include "render/camera.h"
 #include "render/offscreen_target.h"
 #include "render/render_settings.h"
@@ -55,6 +57,10 @@ public:
     // Usage Error beyond that, so a caller receives one first. Frames come back in the order they were submitted.
     void submit(std::uint32_t segment, float t, float sequenceFraction = 0.0f);
     void receive(RgbaImage& into);
+    // Frames 0 .. count - 1 through the pipeline: `at(n)` places frame n, `take(n, frame)` gets it, in order,
+    // while the next frames are drawn. When `take` throws, the frames still in flight are waited for and dropped.
+    void renderSequence(std::uint32_t count, const std::function<FramePosition(std::uint32_t)>& at,
+                        const std::function<void(std::uint32_t, const RgbaImage&)>& take);
     std::uint32_t pending() const;
     std::uint32_t framesInFlight() const;
 

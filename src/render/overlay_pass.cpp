@@ -20,15 +20,17 @@ OverlayPass::OverlayPass(gpu::Context& context, OverlayKind kind, const std::vec
                                           VK_BUFFER_USAGE_UNIFORM_TEXEL_BUFFER_BIT | VK_BUFFER_USAGE_INDEX_BUFFER_BIT;
     elements_ = gpu::uploadBuffer(context, data.data(), data.size() * sizeof(std::uint32_t), kUsage);
     morphed_ = morphed.address();
-    // Texel fetches where both fit in maxTexelBufferElements (the morphed vertices are two texels each).
-    std::uint64_t limit = context.limits().maxTexelBufferElements;
-    texels_ = morphed.size() / 16 <= limit && data.size() <= limit;
-    std::uint32_t zero[4] = {};
-    placeholder_ = gpu::uploadBuffer(context, zero, sizeof zero, kUsage);
-    texelSet_ = gpu::TexelBufferSet(context,
-                                    {{texels_ ? &morphed : &placeholder_, VK_FORMAT_R32G32B32A32_SFLOAT},
-                                     {texels_ ? &elements_ : &placeholder_, VK_FORMAT_R32_UINT}},
-                                    VK_SHADER_STAGE_VERTEX_BIT);
+    if (!native_) {
+        // Texel fetches where both fit in maxTexelBufferElements (the morphed vertices are two texels each).
+        std::uint64_t limit = context.limits().maxTexelBufferElements;
+        texels_ = morphed.size() / 16 <= limit && data.size() <= limit;
+        std::uint32_t zero[4] = {};
+        placeholder_ = gpu::uploadBuffer(context, zero, sizeof zero, kUsage);
+        texelSet_ = gpu::TexelBufferSet(context,
+                                        {{texels_ ? &morphed : &placeholder_, VK_FORMAT_R32G32B32A32_SFLOAT},
+                                         {texels_ ? &elements_ : &placeholder_, VK_FORMAT_R32_UINT}},
+                                        VK_SHADER_STAGE_VERTEX_BIT);
+    }
     std::uint32_t kindConstant = kind == OverlayKind::Edges ? OVERLAY_EDGES : OVERLAY_POINTS;
     pipeline_ = gpu::createGraphicsPipeline(
         context, {
