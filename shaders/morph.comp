@@ -22,6 +22,13 @@ layout(buffer_reference, std430, buffer_reference_align = 8) readonly buffer Mor
 
 layout(push_constant) uniform Push { MorphParams params; };
 
+// What this morph has (see SPEC_MORPH_SHAPES): compiled in, since lavapipe would run an unused branch anyway.
+layout(constant_id = SPEC_MORPH_SHAPES) const uint shapeCount = 2;
+layout(constant_id = SPEC_MORPH_FLAGS) const uint flags = 0;
+const bool hasPhase = (flags & MORPH_FLAG_PHASE) != 0u;
+const bool hasColors = (flags & MORPH_FLAG_COLORS) != 0u;
+const bool hasTexcoords = (flags & MORPH_FLAG_TEXCOORDS) != 0u;
+
 // The same shapes as texels: lavapipe gathers texel fetches, while it loads through addresses lane by lane.
 layout(constant_id = SPEC_TEXEL_SHAPES) const uint texelShapes = 1;
 layout(set = 0, binding = 0) uniform samplerBuffer shapeTexels;
@@ -31,59 +38,68 @@ vec3 load3(Floats data, uint k, uint i) {
     return vec3(data.v[o], data.v[o + 1], data.v[o + 2]);
 }
 
+float weight(uint k, float r, float s) {
+    precise float w = params.from[k / 4][k % 4] * r + params.to[k / 4][k % 4] * s;
+    return w;
+}
+
+// No early return and no loop around the work: lavapipe makes both costly (it runs masked SIMD vectors).
 void main() {
     uint i = LINEAR_INVOCATION_INDEX;
-    if (i >= params.vertexCount) return;
-    MorphBuffers buffers = MorphBuffers(params.buffers);
-    Vec4s shapes = Vec4s(buffers.shapes);
-    Floats colors = Floats(buffers.colors), texcoords = Floats(buffers.texcoords);
+    if (i < params.vertexCount) {
+        MorphBuffers buffers = MorphBuffers(params.buffers);
 
-    precise float s = params.progress;
-    // The ends are taken as they are: rounding in the ramp must not keep a vertex a hair short of its shape.
-    if ((params.flags & MORPH_FLAG_PHASE) != 0u && s > 0.0 && s < 1.0)
-        s = clamp((params.progress * (1.0 + params.softness) - Floats(buffers.phase).v[i]) / params.softness, 0.0, 1.0);
-    precise float r = 1.0 - s;
+        precise float s = params.progress;
+        // The ends are taken as they are: rounding in the ramp must not keep a vertex a hair short of its shape.
+        if (hasPhase && s > 0.0 && s < 1.0)
+            s = clamp((params.progress * (1.0 + params.softness) - Floats(buffers.phase).v[i]) / params.softness,
+                      0.0, 1.0);
+        precise float r = 1.0 - s;
 
-    precise vec3 p = vec3(0.0);
-    vec3 n = vec3(0.0);
-    precise vec3 c = vec3(0.0);
-    precise vec2 uv = vec2(0.0);
-    for (uint k = 0; k < params.shapeCount; ++k) {
-        precise float w = params.from[k / 4][k % 4] * r + params.to[k / 4][k % 4] * s;
-        if (w == 0.0) continue;
-        uint o = 2 * (k * params.vertexCount + i);
-        vec4 a, b;
-        if (texelShapes != 0u) {
-            a = texelFetch(shapeTexels, int(o));
-            b = texelFetch(shapeTexels, int(o + 1));
-        } else {
-            a = shapes.v[o];
-            b = shapes.v[o + 1];
-        }
-        p += w * a.xyz;
-        n += w * vec3(a.w, b.xy);
-        if ((params.flags & MORPH_FLAG_COLORS) != 0u) c += w * load3(colors, k, i);
-        if ((params.flags & MORPH_FLAG_TEXCOORDS) != 0u) {
+        precise vec3 p = vec3(0.0);
+        vec3 n = vec3(0.0);
+        precise vec3 c = vec3(0.0);
+        precise vec2 uv = vec2(0.0);
+        // shapeCount is a constant: the loop unrolls. With more than two shapes most have weight 0 at any one time
+        // (keyframes), and a device that branches saves their reads; 0 * x adds nothing either way.
+        for (uint k = 0; k < shapeCount; ++k) {
+            precise float w = weight(k, r, s);
+            if (shapeCount > 2 && w == 0.0) continue;
             uint o = 2 * (k * params.vertexCount + i);
-            uv += w * vec2(texcoords.v[o], texcoords.v[o + 1]);
+            vec4 a, b;
+            if (texelShapes != 0u) {
+                a = texelFetch(shapeTexels, int(o));
+                b = texelFetch(shapeTexels, int(o + 1));
+            } else {
+                Vec4s shapes = Vec4s(buffers.shapes);
+                a = shapes.v[o];
+                b = shapes.v[o + 1];
+            }
+            p += w * a.xyz;
+            n += w * vec3(a.w, b.xy);
+            if (hasColors) c += w * load3(Floats(buffers.colors), k, i);
+            if (hasTexcoords) {
+                Floats texcoords = Floats(buffers.texcoords);
+                uv += w * vec2(texcoords.v[o], texcoords.v[o + 1]);
+            }
         }
-    }
-    // Opposite normals cancel at some weights; keep a defined direction rather than NaN.
-    float len = length(n);
-    n = len > 1e-20 ? n / len : vec3(0.0, 0.0, 1.0);
+        // Opposite normals cancel at some weights; keep a defined direction rather than NaN.
+        float len = length(n);
+        n = len > 1e-20 ? n / len : vec3(0.0, 0.0, 1.0);
 
-    OutVec4s morphed = OutVec4s(buffers.morphed);
-    morphed.v[2 * i] = vec4(p, n.x);
-    morphed.v[2 * i + 1] = vec4(n.yz, 0.0, 0.0);
-    if ((params.flags & MORPH_FLAG_COLORS) != 0u) {
-        OutFloats morphedColors = OutFloats(buffers.morphedColors);
-        morphedColors.v[3 * i] = c.r;
-        morphedColors.v[3 * i + 1] = c.g;
-        morphedColors.v[3 * i + 2] = c.b;
-    }
-    if ((params.flags & MORPH_FLAG_TEXCOORDS) != 0u) {
-        OutFloats morphedTexcoords = OutFloats(buffers.morphedTexcoords);
-        morphedTexcoords.v[2 * i] = uv.x;
-        morphedTexcoords.v[2 * i + 1] = uv.y;
+        OutVec4s morphed = OutVec4s(buffers.morphed);
+        morphed.v[2 * i] = vec4(p, n.x);
+        morphed.v[2 * i + 1] = vec4(n.yz, 0.0, 0.0);
+        if (hasColors) {
+            OutFloats morphedColors = OutFloats(buffers.morphedColors);
+            morphedColors.v[3 * i] = c.r;
+            morphedColors.v[3 * i + 1] = c.g;
+            morphedColors.v[3 * i + 2] = c.b;
+        }
+        if (hasTexcoords) {
+            OutFloats morphedTexcoords = OutFloats(buffers.morphedTexcoords);
+            morphedTexcoords.v[2 * i] = uv.x;
+            morphedTexcoords.v[2 * i + 1] = uv.y;
+        }
     }
 }

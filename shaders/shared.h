@@ -43,9 +43,14 @@ struct NormalsParams {
     uint vertexCount;
 };
 
-// Morph pass specialization constant: 1 = read the shapes through the uniform texel buffer at set 0, binding 0
-// (RGBA32F, two texels per vertex), 0 = by address (when they are more texels than the device allows).
+// Morph pass specialization constants. lavapipe runs both sides of every branch (masked, one SIMD vector of
+// invocations at a time), so what a morph does not use must be compiled out rather than skipped at run time:
+// SPEC_TEXEL_SHAPES: 1 = read the shapes through the uniform texel buffer at set 0, binding 0 (RGBA32F, two texels
+// per vertex), 0 = by address (when they are more texels than the device allows);
+// SPEC_MORPH_SHAPES: the number of shapes (2 .. MORPH_MAX_SHAPES); SPEC_MORPH_FLAGS: MORPH_FLAG_* bits.
 #define SPEC_TEXEL_SHAPES 0
+#define SPEC_MORPH_SHAPES 1
+#define SPEC_MORPH_FLAGS 2
 
 // At most this many shapes (keyframes or blend-shape targets, the base included) in one morph pass.
 #define MORPH_MAX_SHAPES 8
@@ -56,18 +61,16 @@ struct NormalsParams {
 
 // Morph pass push constants. Vertex v gets p = sum_k w_k * shape_k with w = from * (1 - s) + to * s, where
 // s = progress, or with MORPH_FLAG_PHASE s = clamp((progress * (1 + softness) - phase_v) / softness, 0, 1).
-// Weights are exact at s = 0 and s = 1, and shapes of weight 0 are skipped, so the ends are the shapes themselves.
+// Weights are exact at s = 0 and s = 1, and a weight of 0 adds nothing, so the ends are the shapes themselves.
 // `buffers` is the address of the table of buffer addresses declared in morph.comp (MorphBuffers): the
 // addresses of all eight do not fit in the 128 bytes of push constants every device offers.
 struct MorphParams {
     address buffers;
     uint vertexCount;
-    uint shapeCount;
+    float progress;
     vec4 from[MORPH_MAX_SHAPES / 4]; // shape weights at progress 0, four per vec4
     vec4 to[MORPH_MAX_SHAPES / 4];   // shape weights at progress 1
-    float progress;
     float softness;
-    uint flags;
 };
 
 // Surface pass push constants (std430, 128 bytes: the most every device offers).

@@ -28,6 +28,7 @@ struct MorphBuffers {
 };
 static_assert(sizeof(MorphBuffers) == 56);
 static_assert(offsetof(shader::MorphParams, from) == 16, "std430: the vec4 array starts 16-byte aligned");
+static_assert(offsetof(shader::MorphParams, softness) == 80, "std430: the float after the vec4 arrays");
 static_assert(sizeof(shader::MorphParams) <= 128, "push constants: 128 bytes on every device");
 // The surface pass fetches the morphed vertices as vertex attributes, the overlay passes read them in the vertex
 // shader as a storage buffer.
@@ -169,7 +170,11 @@ MorphPass::MorphPass(gpu::Context& context, const std::vector<const Mesh*>& shap
     table_ = gpu::uploadBuffer(context, &table, sizeof table, kInputUsage);
     pipeline_ = gpu::createComputePipeline(context, gpu::shaders::morphCompute(), shapeTexels_.layout(),
                                            sizeof(shader::MorphParams),
-                                           {{SPEC_TEXEL_SHAPES, texelShapes_ ? 1u : 0u}});
+                                           {{SPEC_TEXEL_SHAPES, texelShapes_ ? 1u : 0u},
+                                            {SPEC_MORPH_SHAPES, shapeCount_},
+                                            {SPEC_MORPH_FLAGS, (hasPhase_ ? MORPH_FLAG_PHASE : 0u) |
+                                                                   (hasColors_ ? MORPH_FLAG_COLORS : 0u) |
+                                                                   (hasTexcoords_ ? MORPH_FLAG_TEXCOORDS : 0u)}});
 
     if (options.recomputeNormals && !base.triangles.empty()) {
         VertexTriangles adjacency = vertexTriangles(base.vertexCount(), base.triangles);
@@ -193,11 +198,8 @@ void MorphPass::record(VkCommandBuffer cmd, const MorphWeights& weights) const {
     shader::MorphParams params{
         .buffers = table_.address(),
         .vertexCount = vertexCount_,
-        .shapeCount = shapeCount_,
         .progress = weights.progress,
         .softness = softness_,
-        .flags = (hasPhase_ ? MORPH_FLAG_PHASE : 0u) | (hasColors_ ? MORPH_FLAG_COLORS : 0u) |
-                 (hasTexcoords_ ? MORPH_FLAG_TEXCOORDS : 0u),
     };
     for (std::uint32_t k = 0; k < shapeCount_; ++k) {
         params.from[k / 4][k % 4] = weights.from[k];
