@@ -41,6 +41,7 @@ endif()
 set(SHADER_SOURCES
   shaders/morph.comp
   shaders/normals.comp
+  shaders/cull.comp
   shaders/surface.vert
   shaders/surface.frag
   shaders/gouraud.vert

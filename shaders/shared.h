@@ -73,6 +73,26 @@ struct MorphParams {
     float softness;
 };
 
+// The cull pass (shaders/cull.comp, src/render/cull_pass.h): three dispatches of one shader, picked by
+// SPEC_CULL_STAGE, compact the triangles that can cover a pixel centre into an index buffer in their original
+// order and write the indirect draw that renders them.
+#define SPEC_CULL_STAGE 0
+#define CULL_STAGE_CLASSIFY 0u // a bit per triangle: can it produce a fragment? (32 triangles a mask word)
+#define CULL_STAGE_SCAN 1u     // one workgroup: each mask word's first output slot, and the draw commands
+#define CULL_STAGE_COMPACT 2u  // each kept triangle's indices into its slot
+#define CULL_WORKGROUP_SIZE 256 // a multiple of 32 (mask words); the scan stage is one such workgroup
+#define CULL_FLAG_BACK_FACES 1u // also drop triangles that face away (closed surfaces)
+
+// Cull pass push constants. `buffers` is the address of the table declared in cull.comp (CullBuffers).
+struct CullParams {
+    mat4 viewProjection;
+    vec4 viewport;      // width, height in pixels; z = how far outside its box a triangle may still reach a sample
+    address buffers;
+    uint triangleCount;
+    uint capacity;      // triangles the compacted index buffer holds; past it the full draw is used
+    uint flags;         // CULL_FLAG_*
+};
+
 // Surface pass push constants (std430, 128 bytes: the most every device offers).
 struct RasterParams {
     mat4 viewProjection;

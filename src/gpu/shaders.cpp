@@ -1,5 +1,6 @@
 #include "gpu/shaders.h"
 
+#include "shaders/cull.comp.spv.h"
 #include "shaders/gouraud.frag.spv.h"
 #include "shaders/gouraud.vert.spv.h"
 #include "shaders/line.frag.spv.h"
@@ -15,6 +16,7 @@ namespace vkmorph::gpu::shaders {
 
 std::span<const std::uint32_t> morphCompute() { return spv_morph_comp; }
 std::span<const std::uint32_t> normalsCompute() { return spv_normals_comp; }
+std::span<const std::uint32_t> cullCompute() { return spv_cull_comp; }
 std::span<const std::uint32_t> surfaceVertex() { return spv_surface_vert; }
 std::span<const std::uint32_t> surfaceFragment() { return spv_surface_frag; }
 std::span<const std::uint32_t> gouraudVertex() { return spv_gouraud_vert; }

@@ -11,6 +11,7 @@
 #include "gpu/frame_commands.h"
 #include "gpu/timestamps.h"
 #include "mesh/transform.h"
+#include "render/cull_pass.h"
 #include "render/offscreen_target.h"
 #include "render/overlay_pass.h"
 #include "render/surface_pass.h"
@@ -86,6 +87,7 @@ const Transform& modelTransform(const RenderSettings& s, std::uint32_t key) {
 struct MorphRenderer::Segment {
     MorphPass morph;
     std::optional<SurfacePass> surface;
+    std::optional<CullPass> cull; // for dense surfaces (see CullPass::wanted)
     std::optional<OverlayPass> edges;
     std::optional<OverlayPass> points;
 };
@@ -156,22 +158,28 @@ MorphRenderer::MorphRenderer(gpu::Context& context, std::vector<MorphSegment> se
         for (const Mesh& extra : s.moreShapes) shapes.push_back(&extra);
         auto segment = std::unique_ptr<Segment>(new Segment{.morph = MorphPass(context, shapes, s.options),
                                                             .surface = std::nullopt,
+                                                            .cull = std::nullopt,
                                                             .edges = std::nullopt,
                                                             .points = std::nullopt});
         // The device holds its own copies from here on. Where device memory is host memory (lavapipe), keeping
         // the meshes' arrays as well would add their whole size to the peak (README: Performance, scale).
         for (Mesh* shape : {&s.start, &s.end}) releaseVertices(*shape);
         for (Mesh& extra : s.moreShapes) releaseVertices(extra);
+        bool closed = (modes.surface || modes.hiddenLine) && cullBackFaces(s.start);
         if (modes.surface || modes.hiddenLine)
             segment->surface.emplace(context, s.start,
                                      SurfacePassConfig{.shading = settings.shading,
                                                        .depthOnly = !modes.surface,
                                                        .vertexColors = settings.vertexColors,
-                                                       .cullBackFaces = cullBackFaces(s.start),
+                                                       .cullBackFaces = closed,
                                                        .baseColor = settings.baseColor,
                                                        .colorFormat = color,
                                                        .depthFormat = depth,
                                                        .samples = samples});
+        if (segment->surface && CullPass::wanted(context, segment->morph.vertexCount(),
+                                                 segment->surface->triangleCount(), settings.width, settings.height))
+            segment->cull.emplace(context, segment->surface->indices(), segment->surface->triangleCount(),
+                                  segment->morph.output(), closed, samples);
         std::vector<std::uint32_t>().swap(s.start.triangles);
         if (modes.wire || modes.hiddenLine) {
             std::vector<std::uint32_t> edges = edgeElements(s.start);
@@ -283,6 +291,15 @@ MorphRenderer::StageTimes MorphRenderer::renderFrameMeasured(std::uint32_t segme
     return {.morph = clock.milliseconds(0), .raster = clock.milliseconds(1), .readback = clock.milliseconds(2)};
 }
 
+MorphRenderer::TriangleCounts MorphRenderer::surfaceTriangles(std::uint32_t segmentIndex) const {
+    const Segment& segment = segmentAt(segmentIndex);
+    if (!segment.surface) return {};
+    for (const auto& slot : passes_->slots) slot->wait();
+    std::uint32_t all = segment.surface->triangleCount();
+    if (!segment.cull) return {.triangles = all, .kept = all, .culled = false};
+    return {.triangles = all, .kept = segment.cull->keptTriangles(), .culled = true};
+}
+
 void MorphRenderer::recordFrame(VkCommandBuffer cmd, std::uint32_t segment, float t, const ExternalColorTarget& target,
                                 float sequenceFraction) {
     record(cmd, segment, nullptr, t, sequenceFraction, &target);
@@ -329,6 +346,7 @@ void MorphRenderer::recordRaster(VkCommandBuffer cmd, Segment& segment, float se
     std::uint32_t width = p.target.width(), height = p.target.height();
     CameraSetup camera = setupCamera(bounds_, float(width) / float(height), s.camera, s.light, sequenceFraction);
 
+    if (segment.cull) segment.cull->record(cmd, camera.viewProjection, width, height);
     p.target.beginRendering(cmd, s.background, external);
     if (segment.surface) {
         shader::RasterParams params{
@@ -339,7 +357,7 @@ void MorphRenderer::recordRaster(VkCommandBuffer cmd, Segment& segment, float se
             .lighting = glm::vec4(s.light.ambient, s.light.intensity, 0.0f, 0.0f),
         };
         segment.surface->record(cmd, segment.morph.output(), s.vertexColors ? segment.morph.colors() : nullptr,
-                                params, width, height);
+                                params, width, height, segment.cull ? &*segment.cull : nullptr);
     }
     // Enough depth bias for an edge to win over the surface it lies on across its own width, in a frame whose
     // depth range is about 1.4 times its height in world units (see setupCamera).

@@ -71,6 +71,14 @@ public:
     };
     StageTimes renderFrameMeasured(std::uint32_t segment, float t, RgbaImage& into, float sequenceFraction = 0.0f);
 
+    // The surface triangles of a segment and how many of them its cull pass (see CullPass) kept in the last frame
+    // rendered; `kept` equals `triangles` when the segment has no cull pass. Waits for the frames in flight.
+    struct TriangleCounts {
+        std::uint32_t triangles = 0, kept = 0;
+        bool culled = false; // the segment has a cull pass
+    };
+    TriangleCounts surfaceTriangles(std::uint32_t segment) const;
+
     // Records the frame into the application's command buffer, drawing into its image instead of reading back:
     // see ExternalColorTarget for the layouts and the barrier it needs afterwards. The image must be
     // R8G8B8A8_UNORM and of the settings' size. The command buffer must be submitted to the context's queue (family)

@@ -5,6 +5,7 @@
 #include "core/error.h"
 #include "gpu/context.h"
 #include "gpu/shaders.h"
+#include "render/cull_pass.h"
 
 namespace vkmorph {
 namespace {
@@ -27,7 +28,7 @@ SurfacePass::SurfacePass(gpu::Context& context, const Mesh& topology, const Surf
                                           "--mode points or --mode wire");
     indexCount_ = std::uint32_t(topology.triangles.size());
     indices_ = gpu::uploadBuffer(context, topology.triangles.data(), topology.triangles.size() * sizeof(std::uint32_t),
-                                 VK_BUFFER_USAGE_INDEX_BUFFER_BIT);
+                                 VK_BUFFER_USAGE_INDEX_BUFFER_BIT | VK_BUFFER_USAGE_UNIFORM_TEXEL_BUFFER_BIT);
 
     // One colour per vertex, or a single colour that every vertex reads (binding stride 0).
     bool perVertex = config.vertexColors && !topology.colors.empty();
@@ -58,7 +59,8 @@ SurfacePass::SurfacePass(gpu::Context& context, const Mesh& topology, const Surf
 }
 
 void SurfacePass::record(VkCommandBuffer cmd, const gpu::Buffer& vertices, const gpu::Buffer* morphedColors,
-                         const shader::RasterParams& params, std::uint32_t width, std::uint32_t height) const {
+                         const shader::RasterParams& params, std::uint32_t width, std::uint32_t height,
+                         const CullPass* cull) const {
     VkViewport viewport{0.0f, 0.0f, float(width), float(height), 0.0f, 1.0f};
     VkRect2D scissor{{0, 0}, {width, height}};
     bool morphed = morphedColors && perVertexColors_;
@@ -70,6 +72,10 @@ void SurfacePass::record(VkCommandBuffer cmd, const gpu::Buffer& vertices, const
     vkCmdPushConstants(cmd, pipeline_.layout(), VK_SHADER_STAGE_VERTEX_BIT | VK_SHADER_STAGE_FRAGMENT_BIT, 0,
                        sizeof(params), &params);
     vkCmdBindVertexBuffers(cmd, 0, 2, buffers, offsets);
+    if (cull) {
+        cull->draw(cmd);
+        return;
+    }
     vkCmdBindIndexBuffer(cmd, indices_.handle(), 0, VK_INDEX_TYPE_UINT32);
     vkCmdDrawIndexed(cmd, indexCount_, 1, 0, 0, 0);
 }

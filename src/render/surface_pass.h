@@ -15,6 +15,7 @@
 namespace vkmorph {
 
 namespace gpu { class Context; }
+class CullPass;
 
 struct SurfacePassConfig {
     Shading shading = Shading::Gouraud;
@@ -36,8 +37,14 @@ public:
 
     // Draws inside an active dynamic rendering scope of a width x height target. `morphedColors` (3 floats per
     // vertex, from the morph pass) replaces the mesh's own colours when given and the pass uses vertex colours.
+    // With `cull` (made on this pass's indices and recorded earlier in the frame), draws only what it kept.
     void record(VkCommandBuffer cmd, const gpu::Buffer& vertices, const gpu::Buffer* morphedColors,
-                const shader::RasterParams& params, std::uint32_t width, std::uint32_t height) const;
+                const shader::RasterParams& params, std::uint32_t width, std::uint32_t height,
+                const CullPass* cull = nullptr) const;
+
+    // The triangles (3 uint each), for a CullPass.
+    const gpu::Buffer& indices() const { return indices_; }
+    std::uint32_t triangleCount() const { return indexCount_ / 3; }
 
 private:
     gpu::Buffer indices_;

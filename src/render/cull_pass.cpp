@@ -1,0 +1,140 @@
+#include "render/cull_pass.h"
+
+#include <algorithm>
+#include <cstdlib>
+#include <cstring>
+#include <vector>
+#include <string>
+
+#include "gpu/barriers.h"
+#include "gpu/context.h"
+#include "gpu/shaders.h"
+#include "shared.h"
+
+namespace vkmorph {
+namespace {
+
+// The table of addresses cull.comp reads (its CullBuffers block: four uvec2).
+struct CullBuffers {
+    shader::address masks, wordStarts, compacted, commands;
+};
+static_assert(sizeof(shader::CullParams) <= 128, "push constants: 128 bytes on every device");
+
+constexpr VkBufferUsageFlags kStorage = VK_BUFFER_USAGE_STORAGE_BUFFER_BIT | VK_BUFFER_USAGE_SHADER_DEVICE_ADDRESS_BIT;
+
+// Below about one triangle per 4 pixels most triangles cover a pixel centre and the pass costs more than it saves
+// (measured: README, Performance).
+constexpr double kPixelsPerTriangle = 4.0;
+
+// How far the rasterizer may see a triangle outside the box of its float screen positions: snapping to sub-pixel
+// positions (lavapipe: 1/256 pixel) and rounding, with room to spare. With several samples a pixel, its samples
+// lie anywhere inside it.
+float marginFor(VkSampleCountFlagBits samples) { return samples == VK_SAMPLE_COUNT_1_BIT ? 1.0f / 64.0f : 0.5f + 1.0f / 64.0f; }
+
+gpu::Pipeline stagePipeline(gpu::Context& context, VkDescriptorSetLayout layout, std::uint32_t stage) {
+    return gpu::createComputePipeline(context, gpu::shaders::cullCompute(), layout, sizeof(shader::CullParams),
+                                      {{SPEC_CULL_STAGE, stage}});
+}
+
+void computeBarrier(VkCommandBuffer cmd, VkPipelineStageFlags2 srcStage, VkPipelineStageFlags2 dstStage,
+                    VkAccessFlags2 dstAccess) {
+    gpu::memoryBarrier(cmd, srcStage, VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT, dstStage, dstAccess);
+}
+
+} // namespace
+
+bool CullPass::wanted(const gpu::Context& context, std::uint64_t vertexCount, std::uint64_t triangleCount,
+                      std::uint32_t width, std::uint32_t height) {
+    const char* setting = std::getenv("VKMORPH_COMPUTE_CULL");
+    std::string choice = setting ? setting : "";
+    if (choice == "0") return false;
+    std::uint64_t texels = context.limits().maxTexelBufferElements;
+    bool possible = triangleCount > 0 && 3 * triangleCount <= texels && 2 * vertexCount <= texels &&
+                    3 * triangleCount <= 0x7fffffffu;
+    if (!possible) return false;
+    if (choice == "1") return true;
+    return double(triangleCount) * kPixelsPerTriangle > double(width) * double(height);
+}
+
+CullPass::CullPass(gpu::Context& context, const gpu::Buffer& indices, std::uint32_t triangleCount,
+                   const gpu::Buffer& morphed, bool backFaces, VkSampleCountFlagBits samples)
+    : context_(&context), indices_(indices.handle()), triangleCount_(triangleCount), backFaces_(backFaces),
+      margin_(marginFor(samples)) {
+    // Room for every triangle up to a million; past that an eighth of them (at 512 x 512 a dense mesh keeps a few
+    // percent), so that the copy does not add the whole index buffer again to the memory peak. More than that
+    // kept in a frame, and the frame draws the full index buffer instead.
+    capacity_ = std::min<std::uint32_t>(triangleCount, std::max<std::uint32_t>(1u << 20, triangleCount / 8));
+    // For tests of that fallback: VKMORPH_CULL_CAPACITY=N triangles.
+    if (const char* n = std::getenv("VKMORPH_CULL_CAPACITY"); n && *n)
+        capacity_ = std::min<std::uint32_t>(capacity_, std::uint32_t(std::max(1l, std::atol(n))));
+    VkDeviceSize words = (VkDeviceSize(triangleCount) + 31) / 32;
+    masks_ = gpu::Buffer(context, words * 4, kStorage, gpu::MemoryUse::DeviceLocal);
+    wordStarts_ = gpu::Buffer(context, words * 4, kStorage, gpu::MemoryUse::DeviceLocal);
+    compacted_ = gpu::Buffer(context, VkDeviceSize(capacity_) * 12, kStorage | VK_BUFFER_USAGE_INDEX_BUFFER_BIT,
+                             gpu::MemoryUse::DeviceLocal);
+    commands_ = gpu::Buffer(context, 2 * sizeof(VkDrawIndexedIndirectCommand),
+                            kStorage | VK_BUFFER_USAGE_INDIRECT_BUFFER_BIT | VK_BUFFER_USAGE_TRANSFER_SRC_BIT,
+                            gpu::MemoryUse::DeviceLocal);
+    CullBuffers table{masks_.address(), wordStarts_.address(), compacted_.address(), commands_.address()};
+    table_ = gpu::uploadBuffer(context, &table, sizeof table, kStorage);
+    texels_ = gpu::TexelBufferSet(context,
+                                  {{&morphed, VK_FORMAT_R32G32B32A32_SFLOAT}, {&indices, VK_FORMAT_R32_UINT}},
+                                  VK_SHADER_STAGE_COMPUTE_BIT);
+    classify_ = stagePipeline(context, texels_.layout(), CULL_STAGE_CLASSIFY);
+    scan_ = stagePipeline(context, texels_.layout(), CULL_STAGE_SCAN);
+    compact_ = stagePipeline(context, texels_.layout(), CULL_STAGE_COMPACT);
+}
+
+void CullPass::record(VkCommandBuffer cmd, const glm::mat4& viewProjection, std::uint32_t width,
+                      std::uint32_t height) const {
+    // The morphed vertices (written by the morph pass) are read here; this frame's writes must also wait for the
+    // previous frame's draw to have read the compacted indices and the commands, and its passes to be done.
+    computeBarrier(cmd,
+                   VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT | VK_PIPELINE_STAGE_2_INDEX_INPUT_BIT |
+                       VK_PIPELINE_STAGE_2_DRAW_INDIRECT_BIT,
+                   VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT,
+                   VK_ACCESS_2_SHADER_READ_BIT | VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT);
+    shader::CullParams params{
+        .viewProjection = viewProjection,
+        .viewport = glm::vec4(float(width), float(height), margin_, 0.0f),
+        .buffers = table_.address(),
+        .triangleCount = triangleCount_,
+        .capacity = capacity_,
+        .flags = backFaces_ ? CULL_FLAG_BACK_FACES : 0u,
+    };
+    VkDescriptorSet set = texels_.set();
+    const VkPhysicalDeviceLimits& limits = context_->limits();
+    auto stage = [&](const gpu::Pipeline& pipeline, std::uint64_t invocations) {
+        vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, pipeline.handle());
+        vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, pipeline.layout(), 0, 1, &set, 0, nullptr);
+        vkCmdPushConstants(cmd, pipeline.layout(), VK_SHADER_STAGE_COMPUTE_BIT, 0, sizeof params, &params);
+        gpu::dispatchLinear(cmd, limits, invocations, CULL_WORKGROUP_SIZE);
+    };
+    constexpr VkPipelineStageFlags2 kCompute = VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT;
+    constexpr VkAccessFlags2 kReadWrite = VK_ACCESS_2_SHADER_STORAGE_READ_BIT | VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT;
+    stage(classify_, triangleCount_);
+    computeBarrier(cmd, kCompute, kCompute, kReadWrite);
+    stage(scan_, CULL_WORKGROUP_SIZE);
+    computeBarrier(cmd, kCompute, kCompute, kReadWrite);
+    stage(compact_, triangleCount_);
+    computeBarrier(cmd, kCompute, VK_PIPELINE_STAGE_2_INDEX_INPUT_BIT | VK_PIPELINE_STAGE_2_DRAW_INDIRECT_BIT,
+                   VK_ACCESS_2_INDEX_READ_BIT | VK_ACCESS_2_INDIRECT_COMMAND_READ_BIT);
+}
+
+std::uint32_t CullPass::keptTriangles() const {
+    std::vector<std::byte> bytes = gpu::downloadBuffer(*context_, commands_);
+    VkDrawIndexedIndirectCommand draws[2];
+    std::memcpy(draws, bytes.data(), sizeof draws);
+    return draws[0].instanceCount ? draws[0].indexCount / 3 : draws[1].indexCount / 3;
+}
+
+void CullPass::draw(VkCommandBuffer cmd) const {
+    // One of the two has an instance count of 0 (see the scan stage of cull.comp).
+    constexpr std::uint32_t kStride = sizeof(VkDrawIndexedIndirectCommand);
+    vkCmdBindIndexBuffer(cmd, compacted_.handle(), 0, VK_INDEX_TYPE_UINT32);
+    vkCmdDrawIndexedIndirect(cmd, commands_.handle(), 0, 1, kStride);
+    vkCmdBindIndexBuffer(cmd, indices_, 0, VK_INDEX_TYPE_UINT32);
+    vkCmdDrawIndexedIndirect(cmd, commands_.handle(), kStride, 1, kStride);
+}
+
+} // namespace vkmorph

@@ -1,0 +1,58 @@
+// A compute pass between the morph and the surface draw that drops the triangles which cannot produce a fragment
+// (no pixel centre in their screen box, or, for closed surfaces, clearly facing away) and draws the others, in
+// their original order, with an indirect draw: the image is the same, but lavapipe's single-threaded front end
+// (vertex shading, setup, binning) sees only the triangles that matter. At 512 x 512 most triangles of a mesh of a
+// million vertices cover no pixel centre (README: Performance).
+#pragma once
+
+#include <cstdint>
+
+#include <glm/mat4x4.hpp>
+#include <vulkan/vulkan.h>
+
+#include "gpu/buffer.h"
+#include "gpu/pipeline.h"
+#include "gpu/texel_buffers.h"
+
+namespace vkmorph {
+
+namespace gpu { class Context; }
+
+class CullPass {
+public:
+    // Whether to cull a mesh of this size into a width x height target on this device: a dense mesh (more triangles
+    // than pixels / kTrianglesPerPixel... see the .cpp), within the device's texel-buffer limits.
+    // VKMORPH_COMPUTE_CULL=0 turns the pass off, =1 on wherever the device allows it.
+    static bool wanted(const gpu::Context& context, std::uint64_t vertexCount, std::uint64_t triangleCount,
+                       std::uint32_t width, std::uint32_t height);
+
+    // `indices`: the surface's triangles (3 uint each, made with VK_BUFFER_USAGE_UNIFORM_TEXEL_BUFFER_BIT);
+    // `morphed`: the morph pass's output. Both must outlive the pass.
+    CullPass(gpu::Context& context, const gpu::Buffer& indices, std::uint32_t triangleCount,
+             const gpu::Buffer& morphed, bool backFaces, VkSampleCountFlagBits samples);
+
+    // Outside a rendering scope, after the morph pass: the three dispatches and the barriers around them.
+    void record(VkCommandBuffer cmd, const glm::mat4& viewProjection, std::uint32_t width,
+                std::uint32_t height) const;
+    // Inside the rendering scope, with the surface's pipeline and vertex buffers bound: the kept triangles, or
+    // all of `indices` when more were kept than the compacted buffer holds.
+    void draw(VkCommandBuffer cmd) const;
+
+    std::uint32_t capacity() const { return capacity_; }
+    // The triangles drawn by the last frame recorded and finished (reads the draw commands back; for tests and the
+    // benchmark).
+    std::uint32_t keptTriangles() const;
+
+private:
+    gpu::Context* context_ = nullptr;
+    VkBuffer indices_ = VK_NULL_HANDLE;
+    std::uint32_t triangleCount_ = 0;
+    std::uint32_t capacity_ = 0;
+    bool backFaces_ = false;
+    float margin_ = 0.0f;
+    gpu::Buffer masks_, wordStarts_, compacted_, commands_, table_;
+    gpu::TexelBufferSet texels_;
+    gpu::Pipeline classify_, scan_, compact_;
+};
+
+} // namespace vkmorph

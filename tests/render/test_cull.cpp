@@ -1,0 +1,119 @@
+// The compute cull pass (CullPass) draws fewer triangles and the same image, byte for byte.
+#include <catch2/catch.hpp>
+
+#include <cstdlib>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "mesh/sphere_pair.h"
+#include "render/morph_renderer.h"
+#include "support/validated_context.h"
+
+using namespace vkmorph;
+
+namespace {
+
+// Sets an environment variable for the life of the object (the renderer reads them when it is made).
+struct Setting {
+    std::string name;
+    std::optional<std::string> before;
+    Setting(const char* variable, const char* value) : name(variable) {
+        if (const char* v = std::getenv(variable)) before = v;
+        ::setenv(variable, value, 1);
+    }
+    ~Setting() {
+        if (before) ::setenv(name.c_str(), before->c_str(), 1);
+        else ::unsetenv(name.c_str());
+    }
+};
+
+struct Frames {
+    std::vector<RgbaImage> images;
+    std::vector<MorphRenderer::TriangleCounts> counts;
+};
+
+Frames render(gpu::Context& context, const Mesh& a, const Mesh& b, const RenderSettings& settings, const char* cull,
+              const std::vector<float>& ts) {
+    Setting setting("VKMORPH_COMPUTE_CULL", cull);
+    MorphRenderer renderer(context, a, b, settings);
+    Frames frames;
+    for (float t : ts) {
+        frames.images.push_back(renderer.renderFrame(t));
+        frames.counts.push_back(renderer.surfaceTriangles(0));
+    }
+    return frames;
+}
+
+// `keptAtMost`: the largest fraction of the triangles the pass may keep.
+void checkSame(gpu::Context& context, const RenderSettings& settings, double keptAtMost) {
+    SpherePair pair = makeSpherePair(20'000, true);
+    const std::vector<float> ts = {0.0f, 0.4f, 1.0f};
+    Frames plain = render(context, pair.sphere, pair.cube, settings, "0", ts);
+    Frames culled = render(context, pair.sphere, pair.cube, settings, "1", ts);
+    for (std::size_t i = 0; i < ts.size(); ++i) {
+        INFO("t = " << ts[i]);
+        REQUIRE(culled.counts[i].culled);
+        CHECK_FALSE(plain.counts[i].culled);
+        std::uint32_t all = culled.counts[i].triangles, kept = culled.counts[i].kept;
+        CHECK(all == pair.sphere.triangleCount());
+        CHECK(kept > 0);
+        CHECK(kept < keptAtMost * all);
+        CHECK(culled.images[i].pixels == plain.images[i].pixels);
+    }
+    CHECK(plain.images[0].pixels != plain.images[1].pixels); // the frames are not blank
+}
+
+} // namespace
+
+TEST_CASE("the cull pass keeps the image and drops what covers no pixel centre", "[gpu][render][cull]") {
+    gpu::Context& context = test::validatedContext();
+    test::ValidationScope validation(context);
+    RenderSettings settings;
+    settings.width = 96;
+    settings.height = 80;
+    SECTION("surface, orthographic") {
+        settings.modes = parseModes("surface");
+        // 40k triangles on about 64 x 64 pixels: half face away, and most of the others cover no pixel centre.
+        checkSame(context, settings, 0.25);
+    }
+    SECTION("hidden lines with 4 samples a pixel, perspective") {
+        settings.modes = parseModes("hidden-line");
+        settings.samples = 4;
+        settings.camera.projection = Projection::Perspective;
+        // Samples lie anywhere in a pixel, so only the triangles facing away go.
+        checkSame(context, settings, 0.6);
+    }
+    REQUIRE(validation.messages() == 0);
+}
+
+TEST_CASE("the cull pass leaves triangles crossing the eye plane to the rasterizer", "[gpu][render][cull]") {
+    gpu::Context& context = test::validatedContext();
+    test::ValidationScope validation(context);
+    SpherePair pair = makeSpherePair(20'000, false);
+    RenderSettings settings;
+    settings.width = 96;
+    settings.height = 80;
+    settings.camera.projection = Projection::Perspective;
+    settings.camera.eye = glm::vec3(0.0f, 0.0f, 9.5f); // inside the cube's corners, just outside the sphere
+    Frames plain = render(context, pair.sphere, pair.cube, settings, "0", {0.0f, 1.0f});
+    Frames culled = render(context, pair.sphere, pair.cube, settings, "1", {0.0f, 1.0f});
+    for (std::size_t i = 0; i < 2; ++i) CHECK(culled.images[i].pixels == plain.images[i].pixels);
+    CHECK(culled.counts[0].kept < culled.counts[0].triangles);
+    REQUIRE(validation.messages() == 0);
+}
+
+TEST_CASE("more kept triangles than the compacted buffer holds: the frame draws them all", "[gpu][render][cull]") {
+    gpu::Context& context = test::validatedContext();
+    test::ValidationScope validation(context);
+    SpherePair pair = makeSpherePair(20'000, false);
+    RenderSettings settings;
+    settings.width = 96;
+    settings.height = 80;
+    Frames plain = render(context, pair.sphere, pair.cube, settings, "0", {0.5f});
+    Setting capacity("VKMORPH_CULL_CAPACITY", "100");
+    Frames culled = render(context, pair.sphere, pair.cube, settings, "1", {0.5f});
+    CHECK(culled.counts[0].kept == culled.counts[0].triangles);
+    CHECK(culled.images[0].pixels == plain.images[0].pixels);
+    REQUIRE(validation.messages() == 0);
+}
