@@ -24,9 +24,8 @@ layout(buffer_reference, std430, buffer_reference_align = 8) readonly buffer Cul
 layout(push_constant) uniform Push { CullParams params; };
 
 layout(set = 0, binding = 0) uniform samplerBuffer vertices; // the morphed vertices, two texels each
-layout(set = 0, binding = 1) uniform usamplerBuffer indices; // three per triangle
+layout(set = 0, binding = 1) uniform usamplerBuffer triangles; // RGB32UI: a triangle's three indices a texel
 
-shared uint words[CULL_WORKGROUP_SIZE / 32];
 shared uint partial[CULL_WORKGROUP_SIZE];
 
 // Whether no sample of [lo, hi] (pixels, centres at k + 0.5) lies inside the target's `size` pixels.
@@ -37,11 +36,9 @@ bool noCentre(float lo, float hi, float size, float margin) {
 }
 
 bool mayCover(uint t) {
+    uvec3 v = texelFetch(triangles, int(t)).xyz;
     vec4 c[3];
-    for (int k = 0; k < 3; ++k) {
-        uint v = texelFetch(indices, int(3 * t + k)).x;
-        c[k] = params.viewProjection * vec4(texelFetch(vertices, int(2 * v)).xyz, 1.0);
-    }
+    for (int k = 0; k < 3; ++k) c[k] = params.viewProjection * vec4(texelFetch(vertices, int(2 * v[k])).xyz, 1.0);
     // Near the eye plane or behind it the rasterizer clips: leave those to it.
     if (!(c[0].w > 1e-6 && c[1].w > 1e-6 && c[2].w > 1e-6)) return true;
     vec2 s[3];
@@ -64,17 +61,17 @@ bool mayCover(uint t) {
 
 uint wordCount() { return (params.triangleCount + 31u) / 32u; }
 
+// One invocation per mask word (32 triangles): on lavapipe a loop costs less than as many invocations, and the
+// word needs no shared memory or barrier.
 void classify() {
-    uint local = gl_LocalInvocationID.x;
-    if (local < CULL_WORKGROUP_SIZE / 32) words[local] = 0u;
-    barrier();
-    uint t = LINEAR_INVOCATION_INDEX;
-    if (t < params.triangleCount && mayCover(t)) atomicOr(words[local / 32u], 1u << (local % 32u));
-    barrier();
-    if (local < CULL_WORKGROUP_SIZE / 32) {
-        uint group = gl_WorkGroupID.y * gl_NumWorkGroups.x + gl_WorkGroupID.x;
-        uint w = group * (CULL_WORKGROUP_SIZE / 32) + local;
-        if (w < wordCount()) Uints(CullBuffers(params.buffers).masks).v[w] = words[local];
+    uint w = LINEAR_INVOCATION_INDEX;
+    if (w < wordCount()) {
+        uint mask = 0u;
+        for (uint j = 0; j < 32u; ++j) {
+            uint t = 32u * w + j;
+            if (t < params.triangleCount && mayCover(t)) mask |= 1u << j;
+        }
+        Uints(CullBuffers(params.buffers).masks).v[w] = mask;
     }
 }
 
@@ -117,18 +114,22 @@ void scan() {
     }
 }
 
+// One invocation per mask word, a loop over its kept triangles only: most words of a dense mesh have few.
 void compact() {
-    uint t = LINEAR_INVOCATION_INDEX;
-    if (t < params.triangleCount) {
+    uint w = LINEAR_INVOCATION_INDEX;
+    if (w < wordCount()) {
         CullBuffers buffers = CullBuffers(params.buffers);
-        uint mask = Uints(buffers.masks).v[t / 32u];
-        uint bit = 1u << (t % 32u);
-        if ((mask & bit) != 0u) {
-            uint slot = Uints(buffers.wordStarts).v[t / 32u] + bitCount(mask & (bit - 1u));
-            if (slot < params.capacity) {
-                Uints kept = Uints(buffers.compacted);
-                for (int k = 0; k < 3; ++k) kept.v[3 * slot + k] = texelFetch(indices, int(3 * t + k)).x;
-            }
+        uint mask = Uints(buffers.masks).v[w];
+        uint slot = Uints(buffers.wordStarts).v[w];
+        Uints kept = Uints(buffers.compacted);
+        while (mask != 0u && slot < params.capacity) {
+            uint t = 32u * w + uint(findLSB(mask));
+            mask &= mask - 1u;
+            uvec3 v = texelFetch(triangles, int(t)).xyz;
+            kept.v[3 * slot] = v.x;
+            kept.v[3 * slot + 1] = v.y;
+            kept.v[3 * slot + 2] = v.z;
+            ++slot;
         }
     }
 }

@@ -77,10 +77,10 @@ struct MorphParams {
 // SPEC_CULL_STAGE, compact the triangles that can cover a pixel centre into an index buffer in their original
 // order and write the indirect draw that renders them.
 #define SPEC_CULL_STAGE 0
-#define CULL_STAGE_CLASSIFY 0u // a bit per triangle: can it produce a fragment? (32 triangles a mask word)
+#define CULL_STAGE_CLASSIFY 0u // a bit per triangle, can it produce a fragment? An invocation per 32-bit word
 #define CULL_STAGE_SCAN 1u     // one workgroup: each mask word's first output slot, and the draw commands
-#define CULL_STAGE_COMPACT 2u  // each kept triangle's indices into its slot
-#define CULL_WORKGROUP_SIZE 256 // a multiple of 32 (mask words); the scan stage is one such workgroup
+#define CULL_STAGE_COMPACT 2u  // an invocation per mask word: its kept triangles' indices into their slots
+#define CULL_WORKGROUP_SIZE 256 // the scan stage is one such workgroup
 #define CULL_FLAG_BACK_FACES 1u // also drop triangles that face away (closed surfaces)
 
 // Cull pass push constants. `buffers` is the address of the table declared in cull.comp (CullBuffers).

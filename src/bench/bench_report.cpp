@@ -39,7 +39,8 @@ std::string csvHeader() {
     return "device,model,vertices,triangles,edges,mode,width,height,frames,"
            "morph_ms,morph_p10,morph_p90,raster_ms,raster_p10,raster_p90,readback_ms,readback_p10,readback_p90,"
            "encode_ms,encode_p10,encode_p90,frame_ms,serial_ms,pipelined_ms,slowest_stage_ms,pipeline_efficiency,"
-           "morph_vertices_per_s,raster_triangles_per_s,morph_gb_per_s,stream_gb_per_s,morph_pct_of_stream\n";
+           "morph_vertices_per_s,raster_triangles_per_s,morph_gb_per_s,stream_gb_per_s,morph_pct_of_stream,"
+           "cull_ms,cull_p10,cull_p90,triangles_kept\n";
 }
 
 std::string csvLine(const BenchReport& report, const BenchRow& row) {
@@ -72,6 +73,10 @@ std::string csvLine(const BenchReport& report, const BenchRow& row) {
     add(number(row.morphGigabytesPerSecond(), 3));
     add(report.stream ? number(report.stream->gigabytesPerSecond, 3) : "");
     add(report.stream ? number(percentOfStream(report, row), 2) : "");
+    add(number(row.cull.median));
+    add(number(row.cull.p10));
+    add(number(row.cull.p90));
+    add(std::to_string(row.trianglesKept));
     return line + "\n";
 }
 
@@ -88,6 +93,8 @@ std::string toJson(const BenchReport& report) {
             {"height", row.height},
             {"frames", row.frames},
             {"morph", spread(row.morph)},
+            {"cull", spread(row.cull)},
+            {"triangles_kept", row.trianglesKept},
             {"raster", spread(row.raster)},
             {"readback", spread(row.readback)},
             {"encode", spread(row.encode)},
@@ -122,13 +129,15 @@ std::string toJson(const BenchReport& report) {
 
 void printRow(std::FILE* out, const BenchReport& report, const BenchRow& row, bool header) {
     if (header)
-        std::fprintf(out, "%-12s %8s %-12s %9s %9s %9s %8s %9s %9s %9s %6s %9s %9s %6s\n", "model", "vertices",
-                     "mode", "morph ms", "raster ms", "copy ms", "png ms", "frame ms", "serial ms", "piped ms",
-                     "eff", "Mvert/s", "Mtri/s", report.stream ? "%STREAM" : "");
+        std::fprintf(out, "%-12s %8s %-12s %9s %8s %6s %9s %8s %8s %9s %9s %9s %6s %9s %9s %6s\n", "model",
+                     "vertices", "mode", "morph ms", "cull ms", "kept", "raster ms", "copy ms", "png ms", "frame ms",
+                     "serial ms", "piped ms", "eff", "Mvert/s", "Mtri/s", report.stream ? "%STREAM" : "");
     std::string model = row.model.size() > 12 ? row.model.substr(0, 11) + "~" : row.model;
-    std::fprintf(out, "%-12s %8s %-12s %9.3f %9.3f %9.3f %8.3f %9.3f %9.3f %9.3f %6.2f %9.1f %9.1f %6s\n",
+    std::string kept = row.triangles ? number(100.0 * double(row.trianglesKept) / double(row.triangles), 0) + "%" : "";
+    if (!row.trianglesKept) kept = "";
+    std::fprintf(out, "%-12s %8s %-12s %9.3f %8.3f %6s %9.3f %8.3f %8.3f %9.3f %9.3f %9.3f %6.2f %9.1f %9.1f %6s\n",
                  model.c_str(), shortCount(row.vertices).c_str(), row.mode.c_str(), row.morph.median,
-                 row.raster.median, row.readback.median, row.encode.median, row.frameMs(), row.serial.median,
+                 row.cull.median, kept.c_str(), row.raster.median, row.readback.median, row.encode.median, row.frameMs(), row.serial.median,
                  row.pipelinedMs, efficiency(report, row), row.morphVerticesPerSecond() / 1e6,
                  row.rasterTrianglesPerSecond() / 1e6,
                  report.stream ? number(percentOfStream(report, row), 1).c_str() : "");
@@ -144,7 +153,8 @@ void printSummary(std::FILE* out, const BenchReport& report) {
     if (report.startup)
         std::fprintf(out, "process start to first PNG: cold %.0f ms, warm %.0f ms (medians of %zu)\n",
                      report.startup->coldMs.median, report.startup->warmMs.median, report.startup->coldMs.samples);
-    std::fprintf(out, "times are medians; frame = morph + raster + copy (GPU timestamps); serial = one frame, one "
+    std::fprintf(out, "times are medians; frame = morph + cull + raster + copy (GPU timestamps); kept = surface triangles "
+                      "the cull pass keeps; serial = one frame, one "
                       "submission, host clock; piped = steady-state frame time into PNG files; eff = slowest stage "
                       "/ piped\n");
 }

@@ -70,11 +70,12 @@ BenchRow measureRow(gpu::Context& context, const std::string& model, std::vector
     RgbaImage frame;
     for (float t : {0.25f, 0.75f}) renderer.renderFrame(t, frame); // warm-up: first-use compilation, caches
 
-    std::vector<double> morph, raster, readback, encode, serial;
+    std::vector<double> morph, cull, raster, readback, encode, serial;
     auto at = [&](std::uint32_t n) { return float((n % 16) + 0.5f) / 16.0f; }; // t across the morph
     row.frames = repeat(options, [&](std::uint32_t n) {
         MorphRenderer::StageTimes times = renderer.renderFrameMeasured(0, at(n), frame);
         morph.push_back(times.morph);
+        cull.push_back(times.cull);
         raster.push_back(times.raster);
         readback.push_back(times.readback);
         Clock::time_point start = Clock::now();
@@ -85,6 +86,8 @@ BenchRow measureRow(gpu::Context& context, const std::string& model, std::vector
         serial.push_back(millisecondsSince(start));
     });
     row.morph = summarize(morph);
+    row.cull = summarize(cull);
+    row.trianglesKept = modes.surface || modes.hiddenLine ? renderer.surfaceTriangles(0).kept : 0;
     row.raster = summarize(raster);
     row.readback = summarize(readback);
     row.encode = summarize(encode);

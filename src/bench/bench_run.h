@@ -32,13 +32,14 @@ struct BenchRow {
     std::size_t vertices = 0, triangles = 0, edges = 0;
     std::string mode;                // "surface", "wire", "wire+points", ...
     std::uint32_t width = 0, height = 0, frames = 0;
-    Spread morph, raster, readback;  // ms, GPU timestamps
+    Spread morph, cull, raster, readback; // ms, GPU timestamps (cull: 0 without a cull pass)
+    std::size_t trianglesKept = 0;   // surface triangles the cull pass kept in the last frame (all without one)
     Spread encode;                   // ms, host: one frame to PNG in memory
     Spread serial;                   // ms, host: one whole frame, one submission, waited for and read
     double pipelinedMs = 0;          // ms per frame, host: frames in flight into PNG files, in steady state
     double bytesPerVertex = 0;       // what the morph pass reads and writes per vertex
 
-    double frameMs() const { return morph.median + raster.median + readback.median; }
+    double frameMs() const { return morph.median + cull.median + raster.median + readback.median; }
     // The stage that bounds the pipelined rate: the device's work (its stages run one after another on one
     // queue) or the encoders' (encode time shared by the encoder threads).
     double slowestStageMs(std::uint32_t encoderThreads) const;

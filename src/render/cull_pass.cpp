@@ -20,11 +20,14 @@ struct CullBuffers {
 };
 static_assert(sizeof(shader::CullParams) <= 128, "push constants: 128 bytes on every device");
 
+// A triangle's three indices as one texel.
+constexpr VkFormat kTriangleFormat = VK_FORMAT_R32G32B32_UINT;
+
 constexpr VkBufferUsageFlags kStorage = VK_BUFFER_USAGE_STORAGE_BUFFER_BIT | VK_BUFFER_USAGE_SHADER_DEVICE_ADDRESS_BIT;
 
-// Below about one triangle per 4 pixels most triangles cover a pixel centre and the pass costs more than it saves
-// (measured: README, Performance).
-constexpr double kPixelsPerTriangle = 4.0;
+// The pass costs about 10 ns a triangle on lavapipe (2 cores) and saves more than that only where most triangles
+// cover no pixel centre: measured break-even near 2 triangles a pixel (README: Performance).
+constexpr double kTrianglesPerPixel = 2.0;
 
 // How far the rasterizer may see a triangle outside the box of its float screen positions: snapping to sub-pixel
 // positions (lavapipe: 1/256 pixel) and rounding, with room to spare. With several samples a pixel, its samples
@@ -49,11 +52,14 @@ bool CullPass::wanted(const gpu::Context& context, std::uint64_t vertexCount, st
     std::string choice = setting ? setting : "";
     if (choice == "0") return false;
     std::uint64_t texels = context.limits().maxTexelBufferElements;
-    bool possible = triangleCount > 0 && 3 * triangleCount <= texels && 2 * vertexCount <= texels &&
-                    3 * triangleCount <= 0x7fffffffu;
+    VkFormatProperties triangleTexels{};
+    vkGetPhysicalDeviceFormatProperties(context.physicalDevice(), kTriangleFormat, &triangleTexels);
+    bool possible = triangleCount > 0 && triangleCount <= texels && 2 * vertexCount <= texels &&
+                    2 * vertexCount <= 0x7fffffffu &&
+                    (triangleTexels.bufferFeatures & VK_FORMAT_FEATURE_UNIFORM_TEXEL_BUFFER_BIT) != 0;
     if (!possible) return false;
     if (choice == "1") return true;
-    return double(triangleCount) * kPixelsPerTriangle > double(width) * double(height);
+    return double(triangleCount) > kTrianglesPerPixel * double(width) * double(height);
 }
 
 CullPass::CullPass(gpu::Context& context, const gpu::Buffer& indices, std::uint32_t triangleCount,
@@ -78,7 +84,7 @@ CullPass::CullPass(gpu::Context& context, const gpu::Buffer& indices, std::uint3
     CullBuffers table{masks_.address(), wordStarts_.address(), compacted_.address(), commands_.address()};
     table_ = gpu::uploadBuffer(context, &table, sizeof table, kStorage);
     texels_ = gpu::TexelBufferSet(context,
-                                  {{&morphed, VK_FORMAT_R32G32B32A32_SFLOAT}, {&indices, VK_FORMAT_R32_UINT}},
+                                  {{&morphed, VK_FORMAT_R32G32B32A32_SFLOAT}, {&indices, kTriangleFormat}},
                                   VK_SHADER_STAGE_COMPUTE_BIT);
     classify_ = stagePipeline(context, texels_.layout(), CULL_STAGE_CLASSIFY);
     scan_ = stagePipeline(context, texels_.layout(), CULL_STAGE_SCAN);
@@ -112,11 +118,11 @@ void CullPass::record(VkCommandBuffer cmd, const glm::mat4& viewProjection, std:
     };
     constexpr VkPipelineStageFlags2 kCompute = VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT;
     constexpr VkAccessFlags2 kReadWrite = VK_ACCESS_2_SHADER_STORAGE_READ_BIT | VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT;
-    stage(classify_, triangleCount_);
+    stage(classify_, (std::uint64_t(triangleCount_) + 31) / 32);
     computeBarrier(cmd, kCompute, kCompute, kReadWrite);
     stage(scan_, CULL_WORKGROUP_SIZE);
     computeBarrier(cmd, kCompute, kCompute, kReadWrite);
-    stage(compact_, triangleCount_);
+    stage(compact_, (std::uint64_t(triangleCount_) + 31) / 32);
     computeBarrier(cmd, kCompute, VK_PIPELINE_STAGE_2_INDEX_INPUT_BIT | VK_PIPELINE_STAGE_2_DRAW_INDIRECT_BIT,
                    VK_ACCESS_2_INDEX_READ_BIT | VK_ACCESS_2_INDIRECT_COMMAND_READ_BIT);
 }

@@ -20,9 +20,9 @@ namespace gpu { class Context; }
 
 class CullPass {
 public:
-    // Whether to cull a mesh of this size into a width x height target on this device: a dense mesh (more triangles
-    // than pixels / kTrianglesPerPixel... see the .cpp), within the device's texel-buffer limits.
-    // VKMORPH_COMPUTE_CULL=0 turns the pass off, =1 on wherever the device allows it.
+    // Whether to cull a mesh of this size into a width x height target on this device: a dense mesh (more than two
+    // triangles a pixel), within the device's texel-buffer limits. VKMORPH_COMPUTE_CULL=0 turns the pass off, =1
+    // on wherever the device allows it.
     static bool wanted(const gpu::Context& context, std::uint64_t vertexCount, std::uint64_t triangleCount,
                        std::uint32_t width, std::uint32_t height);
 

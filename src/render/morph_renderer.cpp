@@ -266,7 +266,7 @@ MorphRenderer::StageTimes MorphRenderer::renderFrameMeasured(std::uint32_t segme
     Passes& p = *passes_;
     if (!p.pending.empty())
         throw Error(ErrorKind::Usage, "renderFrameMeasured with pipelined frames pending: receive them first");
-    if (!p.timestamps) p.timestamps = std::make_unique<gpu::Timestamps>(*p.context, 3);
+    if (!p.timestamps) p.timestamps = std::make_unique<gpu::Timestamps>(*p.context, 4);
     Segment& segment = segmentAt(segmentIndex);
     gpu::FrameCommands& commands = *p.slots[0];
     const gpu::Timestamps& clock = *p.timestamps;
@@ -278,17 +278,25 @@ MorphRenderer::StageTimes MorphRenderer::renderFrameMeasured(std::uint32_t segme
     commands.submitAndWait();
     cmd = commands.begin();
     clock.begin(cmd, 1);
-    recordRaster(cmd, segment, sequenceFraction, nullptr);
-    p.target.endRendering(cmd);
+    recordCull(cmd, segment, sequenceFraction);
     clock.end(cmd, 1);
     commands.submitAndWait();
     cmd = commands.begin();
     clock.begin(cmd, 2);
-    p.target.copyToReadback(cmd, 0);
+    recordRaster(cmd, segment, sequenceFraction, nullptr, false);
+    p.target.endRendering(cmd);
     clock.end(cmd, 2);
     commands.submitAndWait();
+    cmd = commands.begin();
+    clock.begin(cmd, 3);
+    p.target.copyToReadback(cmd, 0);
+    clock.end(cmd, 3);
+    commands.submitAndWait();
     p.target.read(into, 0);
-    return {.morph = clock.milliseconds(0), .raster = clock.milliseconds(1), .readback = clock.milliseconds(2)};
+    return {.morph = clock.milliseconds(0),
+            .cull = segment.cull ? clock.milliseconds(1) : 0.0,
+            .raster = clock.milliseconds(2),
+            .readback = clock.milliseconds(3)};
 }
 
 MorphRenderer::TriangleCounts MorphRenderer::surfaceTriangles(std::uint32_t segmentIndex) const {
@@ -339,14 +347,26 @@ void MorphRenderer::recordMorph(VkCommandBuffer cmd, Segment& segment, const Mor
         segment.morph.record(cmd, MorphWeights::between(segment.morph.shapeCount(), 0, 1, t));
 }
 
+CameraSetup MorphRenderer::camera(float sequenceFraction) const {
+    const OffscreenTarget& target = passes_->target;
+    return setupCamera(bounds_, float(target.width()) / float(target.height()), settings_.camera, settings_.light,
+                       sequenceFraction);
+}
+
+void MorphRenderer::recordCull(VkCommandBuffer cmd, Segment& segment, float sequenceFraction) const {
+    if (segment.cull)
+        segment.cull->record(cmd, camera(sequenceFraction).viewProjection, passes_->target.width(),
+                             passes_->target.height());
+}
+
 void MorphRenderer::recordRaster(VkCommandBuffer cmd, Segment& segment, float sequenceFraction,
-                                 const ExternalColorTarget* external) const {
+                                 const ExternalColorTarget* external, bool withCull) const {
     const RenderSettings& s = settings_;
     Passes& p = *passes_;
     std::uint32_t width = p.target.width(), height = p.target.height();
-    CameraSetup camera = setupCamera(bounds_, float(width) / float(height), s.camera, s.light, sequenceFraction);
+    CameraSetup camera = this->camera(sequenceFraction);
 
-    if (segment.cull) segment.cull->record(cmd, camera.viewProjection, width, height);
+    if (withCull) recordCull(cmd, segment, sequenceFraction);
     p.target.beginRendering(cmd, s.background, external);
     if (segment.surface) {
         shader::RasterParams params{

@@ -64,10 +64,10 @@ public:
     std::uint32_t pending() const;
     std::uint32_t framesInFlight() const;
 
-    // For the benchmark: the frame in three submissions (morph, raster, readback copy), each waited for and timed
-    // by GPU timestamps; the times in milliseconds.
+    // For the benchmark: the frame in four submissions (morph, cull, raster, readback copy), each waited for and
+    // timed by GPU timestamps; the times in milliseconds (cull 0 where the segment has no cull pass).
     struct StageTimes {
-        double morph = 0, raster = 0, readback = 0;
+        double morph = 0, cull = 0, raster = 0, readback = 0;
     };
     StageTimes renderFrameMeasured(std::uint32_t segment, float t, RgbaImage& into, float sequenceFraction = 0.0f);
 
@@ -96,8 +96,12 @@ private:
     struct Segment;
     Segment& segmentAt(std::uint32_t index) const;
     void recordMorph(VkCommandBuffer cmd, Segment& segment, const MorphWeights* weights, float t) const;
+    CameraSetup camera(float sequenceFraction) const;
+    // The cull pass, where the segment has one (before the rendering scope).
+    void recordCull(VkCommandBuffer cmd, Segment& segment, float sequenceFraction) const;
+    // The rendering scope and its draws; first the cull pass unless `withCull` is false (recorded separately).
     void recordRaster(VkCommandBuffer cmd, Segment& segment, float sequenceFraction,
-                      const ExternalColorTarget* external) const;
+                      const ExternalColorTarget* external, bool withCull = true) const;
 
     struct Passes;
     RenderSettings settings_;

@@ -27,8 +27,10 @@ TEST_CASE("a benchmark row's CSV line has every column of the header", "[bench]"
     row.triangles = 2000000;
     row.mode = "surface";
     row.morph.median = 10;   // 1M vertices in 10 ms: 100 M/s, 72 bytes each: 7.2 GB/s, 72 % of 10 GB/s
-    row.raster.median = 20;
+    row.cull.median = 4;
+    row.raster.median = 16;
     row.readback.median = 1;
+    row.trianglesKept = 250000;
     row.encode.median = 8;
     row.pipelinedMs = 40;
     row.bytesPerVertex = 72;
@@ -39,7 +41,9 @@ TEST_CASE("a benchmark row's CSV line has every column of the header", "[bench]"
     CHECK(row.frameMs() == 31);
     CHECK(row.morphVerticesPerSecond() == Approx(1e8));
     CHECK(row.morphGigabytesPerSecond() == Approx(7.2));
-    CHECK(line.find(",72.00\n") != std::string::npos);
+    CHECK(line.find(",72.00,4.0000,") != std::string::npos); // % of STREAM, then the cull pass's columns
+    CHECK(line.size() > 8);
+    CHECK(line.substr(line.size() - 8) == ",250000\n");
     CHECK(row.slowestStageMs(1) == 31);
     CHECK(row.slowestStageMs(0) == 31);
 }
