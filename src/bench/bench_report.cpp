@@ -95,6 +95,7 @@ std::string toJson(const BenchReport& report) {
             {"morph", spread(row.morph)},
             {"cull", spread(row.cull)},
             {"triangles_kept", row.trianglesKept},
+            {"culled", row.culled},
             {"raster", spread(row.raster)},
             {"readback", spread(row.readback)},
             {"encode", spread(row.encode)},
@@ -133,8 +134,8 @@ void printRow(std::FILE* out, const BenchReport& report, const BenchRow& row, bo
                      "vertices", "mode", "morph ms", "cull ms", "kept", "raster ms", "copy ms", "png ms", "frame ms",
                      "serial ms", "piped ms", "eff", "Mvert/s", "Mtri/s", report.stream ? "%STREAM" : "");
     std::string model = row.model.size() > 12 ? row.model.substr(0, 11) + "~" : row.model;
-    std::string kept = row.triangles ? number(100.0 * double(row.trianglesKept) / double(row.triangles), 0) + "%" : "";
-    if (!row.trianglesKept) kept = "";
+    std::string kept =
+        row.culled && row.triangles ? number(100.0 * double(row.trianglesKept) / double(row.triangles), 0) + "%" : "";
     std::fprintf(out, "%-12s %8s %-12s %9.3f %8.3f %6s %9.3f %8.3f %8.3f %9.3f %9.3f %9.3f %6.2f %9.1f %9.1f %6s\n",
                  model.c_str(), shortCount(row.vertices).c_str(), row.mode.c_str(), row.morph.median,
                  row.cull.median, kept.c_str(), row.raster.median, row.readback.median, row.encode.median, row.frameMs(), row.serial.median,

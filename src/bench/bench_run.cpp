@@ -87,7 +87,11 @@ BenchRow measureRow(gpu::Context& context, const std::string& model, std::vector
     });
     row.morph = summarize(morph);
     row.cull = summarize(cull);
-    row.trianglesKept = modes.surface || modes.hiddenLine ? renderer.surfaceTriangles(0).kept : 0;
+    if (modes.surface || modes.hiddenLine) {
+        MorphRenderer::TriangleCounts counts = renderer.surfaceTriangles(0);
+        row.trianglesKept = counts.kept;
+        row.culled = counts.culled;
+    }
     row.raster = summarize(raster);
     row.readback = summarize(readback);
     row.encode = summarize(encode);

@@ -33,7 +33,8 @@ struct BenchRow {
     std::string mode;                // "surface", "wire", "wire+points", ...
     std::uint32_t width = 0, height = 0, frames = 0;
     Spread morph, cull, raster, readback; // ms, GPU timestamps (cull: 0 without a cull pass)
-    std::size_t trianglesKept = 0;   // surface triangles the cull pass kept in the last frame (all without one)
+    std::size_t trianglesKept = 0;   // surface triangles drawn in the last frame: what the cull pass kept, or all
+    bool culled = false;             // the row's surface went through the cull pass
     Spread encode;                   // ms, host: one frame to PNG in memory
     Spread serial;                   // ms, host: one whole frame, one submission, waited for and read
     double pipelinedMs = 0;          // ms per frame, host: frames in flight into PNG files, in steady state
@@ -44,8 +45,10 @@ struct BenchRow {
     // queue) or the encoders' (encode time shared by the encoder threads).
     double slowestStageMs(std::uint32_t encoderThreads) const;
     double morphVerticesPerSecond() const { return morph.median > 0 ? double(vertices) / morph.median * 1e3 : 0; }
+    // The mesh's triangles through the cull pass and the raster pass together.
     double rasterTrianglesPerSecond() const {
-        return raster.median > 0 ? double(triangles) / raster.median * 1e3 : 0;
+        double ms = cull.median + raster.median;
+        return ms > 0 ? double(triangles) / ms * 1e3 : 0;
     }
     double morphGigabytesPerSecond() const { return morphVerticesPerSecond() * bytesPerVertex / 1e9; }
 };
