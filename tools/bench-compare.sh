@@ -17,7 +17,7 @@
 #    (S = 100, or 10 for >= 1,000,000 vertices, as run.sh does), then `vkmorph bench` on the same two
 #    files (run_vkmorph_bench below: the one place that knows vkmorph's bench command line).
 # 3. Takes the median over the REPS runs of the baseline's median_ms and of vkmorph's frame_ms
-#    (GPU morph + raster + readback) and serial_ms (host wall time of one frame done serially), and
+#    (GPU morph + cull + raster + readback) and serial_ms (host wall time of one frame done serially), and
 #    compares them as ratios baseline / vkmorph:
 #      baseline surface (GL_TRIANGLES, per-face normals, no points)  vs  vkmorph surface      goal >= 3x
 #      baseline wire    (GL_LINES edges + GL_POINTS size 3)           vs  vkmorph wire+points  goal >= 5x
@@ -275,7 +275,7 @@ done
   done
   echo
   echo "baseline = seedgl median_ms (glClear + immediate-mode draw + glFinish + glReadPixels, host wall time; its CPU morph"
-  echo "step, not included, in parentheses); frame_ms = vkmorph GPU morph+raster+readback; serial_ms = vkmorph host wall"
+  echo "step, not included, in parentheses); frame_ms = vkmorph GPU morph+cull+raster+readback; serial_ms = vkmorph host wall"
   echo "time of one serial frame; ratio = baseline / vkmorph; goals: surface >= 3x, wire (edges+points) >= 5x against"
   echo "wire+points; the vkmorph wire row (no points) is for information, in parentheses."
 } | tee "$work/table.txt"
@@ -297,7 +297,7 @@ md=$out/compare.md
   echo
   stepmax=$(printf '%s\n' "${rows[@]}" | cut -d'|' -f5 | grep -E "$isnum" | sort -g | tail -n 1 || true)
   echo "baseline ms: host wall time of glClear + draw + glFinish + glReadPixels (its CPU morph step, excluded, takes"
-  echo "at most ${stepmax:-?} ms here). frame_ms: vkmorph morph + raster + readback on the GPU; serial_ms: vkmorph host"
+  echo "at most ${stepmax:-?} ms here). frame_ms: vkmorph morph + cull + raster + readback on the GPU; serial_ms: vkmorph host"
   echo "wall time of one frame done serially. met: the frame_ms / serial_ms speed-up against the goal; in parentheses:"
   echo "vkmorph wire draws no points, so that row is for information."
 } >"$md"

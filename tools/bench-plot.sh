@@ -3,7 +3,7 @@
 #   tools/bench-plot.sh BENCH.csv [OUT_PREFIX]        -> OUT_PREFIX.png (default ./bench.png)
 #
 #   (a) frame time (ms, median) against vertex count, log-log, one colour per mode (surface, wire,
-#       wire+points, any other mode the CSV has): solid = frame_ms (morph+raster+readback on the GPU),
+#       wire+points, any other mode the CSV has): solid = frame_ms (morph+cull+raster+readback on the GPU),
 #       dashed = pipelined_ms (steady-state per-frame time of the pipelined PNG path);
 #   (b) throughput against vertex count, log-log, same colours: solid = raster_triangles_per_s,
 #       dashed = morph_vertices_per_s.
@@ -165,12 +165,12 @@ join_plot() { local IFS=$'\x1f'; local s="$*"; echo "plot ${s//$'\x1f'/, \\$'\n'
   echo "set format x '%.0s%c'"
   echo "set xlabel 'vertices'"
   echo "set key top left font ',9' spacing 0.9 box opaque"
-  echo "set title 'Frame time (median): solid = frame_ms (morph + raster + readback, GPU), dashed = pipelined_ms (pipelined PNG path)'"
+  echo "set title 'Frame time (median): solid = frame_ms (morph + cull + raster + readback, GPU), dashed = pipelined_ms (pipelined PNG path)'"
   echo "set ylabel 'ms per frame'"
   echo "set format y '%g'"
   join_plot "${pa[@]}"
   if [ ${#pb[@]} -gt 0 ]; then
-    echo "set title 'Throughput: solid = raster_triangles_per_s, dashed = morph_vertices_per_s'"
+    echo "set title 'Throughput: solid = raster_triangles_per_s (over cull + raster), dashed = morph_vertices_per_s'"
     echo "set ylabel 'per second'"
     echo "set format y '%.0s%c'"
     join_plot "${pb[@]}"
