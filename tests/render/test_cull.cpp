@@ -45,12 +45,29 @@ Frames render(gpu::Context& context, const Mesh& a, const Mesh& b, const RenderS
     return frames;
 }
 
+// 96 x 80 pixels: a 20k-vertex sphere is dense there (about 10 triangles a pixel).
+RenderSettings smallFrame() {
+    RenderSettings settings;
+    settings.width = 96;
+    settings.height = 80;
+    return settings;
+}
+
+// The same frames without and with the cull pass.
+struct Both {
+    Frames plain, culled;
+};
+Both renderBoth(gpu::Context& context, const SpherePair& pair, const RenderSettings& settings,
+                const std::vector<float>& ts) {
+    return {render(context, pair.sphere, pair.cube, settings, "0", ts),
+            render(context, pair.sphere, pair.cube, settings, "1", ts)};
+}
+
 // `keptAtMost`: the largest fraction of the triangles the pass may keep.
 void checkSame(gpu::Context& context, const RenderSettings& settings, double keptAtMost) {
     SpherePair pair = makeSpherePair(20'000, true);
     const std::vector<float> ts = {0.0f, 0.4f, 1.0f};
-    Frames plain = render(context, pair.sphere, pair.cube, settings, "0", ts);
-    Frames culled = render(context, pair.sphere, pair.cube, settings, "1", ts);
+    auto [plain, culled] = renderBoth(context, pair, settings, ts);
     for (std::size_t i = 0; i < ts.size(); ++i) {
         INFO("t = " << ts[i]);
         REQUIRE(culled.counts[i].culled);
@@ -69,9 +86,7 @@ void checkSame(gpu::Context& context, const RenderSettings& settings, double kep
 TEST_CASE("the cull pass keeps the image and drops what covers no pixel centre", "[gpu][render][cull]") {
     gpu::Context& context = test::validatedContext();
     test::ValidationScope validation(context);
-    RenderSettings settings;
-    settings.width = 96;
-    settings.height = 80;
+    RenderSettings settings = smallFrame();
     SECTION("surface, orthographic") {
         settings.modes = parseModes("surface");
         // 40k triangles on about 64 x 64 pixels: half face away, and most of the others cover no pixel centre.
@@ -91,13 +106,10 @@ TEST_CASE("the cull pass leaves triangles crossing the eye plane to the rasteriz
     gpu::Context& context = test::validatedContext();
     test::ValidationScope validation(context);
     SpherePair pair = makeSpherePair(20'000, false);
-    RenderSettings settings;
-    settings.width = 96;
-    settings.height = 80;
+    RenderSettings settings = smallFrame();
     settings.camera.projection = Projection::Perspective;
-    settings.camera.eye = glm::vec3(0.0f, 0.0f, 9.5f); // inside the cube's corners, just outside the sphere
-    Frames plain = render(context, pair.sphere, pair.cube, settings, "0", {0.0f, 1.0f});
-    Frames culled = render(context, pair.sphere, pair.cube, settings, "1", {0.0f, 1.0f});
+    settings.camera.eye = glm::vec3(0.0f, 0.0f, 9.5f); // inside the sphere (radius 10), outside a cube face (9)
+    auto [plain, culled] = renderBoth(context, pair, settings, {0.0f, 1.0f});
     for (std::size_t i = 0; i < 2; ++i) CHECK(culled.images[i].pixels == plain.images[i].pixels);
     CHECK(culled.counts[0].kept < culled.counts[0].triangles);
     REQUIRE(validation.messages() == 0);
@@ -107,9 +119,7 @@ TEST_CASE("more kept triangles than the compacted buffer holds: the frame draws 
     gpu::Context& context = test::validatedContext();
     test::ValidationScope validation(context);
     SpherePair pair = makeSpherePair(20'000, false);
-    RenderSettings settings;
-    settings.width = 96;
-    settings.height = 80;
+    RenderSettings settings = smallFrame();
     Frames plain = render(context, pair.sphere, pair.cube, settings, "0", {0.5f});
     Setting capacity("VKMORPH_CULL_CAPACITY", "100");
     Frames culled = render(context, pair.sphere, pair.cube, settings, "1", {0.5f});
