@@ -20,6 +20,7 @@ endif()
 find_package(Vulkan REQUIRED)
 find_package(glm REQUIRED)
 find_package(tinyobjloader REQUIRED)
+find_package(meshoptimizer REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(SPNG REQUIRED IMPORTED_TARGET spng)
@@ -72,7 +73,7 @@ add_custom_target(vkmorph_shaders DEPENDS ${SHADER_HEADERS})
 file(GLOB VKMORPH_MESH_SOURCES CONFIGURE_DEPENDS src/core/*.cpp src/mesh/*.cpp src/correspond/*.cpp)
 add_library(vkmorph_mesh OBJECT ${VKMORPH_MESH_SOURCES})
 target_include_directories(vkmorph_mesh PUBLIC ${CMAKE_SOURCE_DIR}/src)
-target_link_libraries(vkmorph_mesh PUBLIC glm::glm PRIVATE tinyobjloader::tinyobjloader)
+target_link_libraries(vkmorph_mesh PUBLIC glm::glm PRIVATE tinyobjloader::tinyobjloader meshoptimizer::meshoptimizer)
 set_target_properties(vkmorph_mesh PROPERTIES POSITION_INDEPENDENT_CODE ON)
 
 file(GLOB VKMORPH_LIB_SOURCES CONFIGURE_DEPENDS
@@ -89,7 +90,7 @@ target_compile_definitions(vkmorph PRIVATE VKMORPH_VERSION_STRING="${PROJECT_VER
 # vkmorph_mesh's objects are inside libvkmorph.a; only the build tree links it for its usage requirements.
 target_link_libraries(vkmorph
   PUBLIC $<BUILD_INTERFACE:vkmorph_mesh> Vulkan::Vulkan glm::glm
-  PRIVATE tinyobjloader::tinyobjloader PkgConfig::SPNG)
+  PRIVATE tinyobjloader::tinyobjloader meshoptimizer::meshoptimizer PkgConfig::SPNG)
 target_compile_definitions(vkmorph PUBLIC GLM_FORCE_DEPTH_ZERO_TO_ONE)
 
 # --- The command-line tool ----------------------------------------------------------------------------------

@@ -6,7 +6,7 @@ set -euo pipefail
 packages=(
   cmake g++ make pkg-config ccache
   libvulkan-dev mesa-vulkan-drivers vulkan-validationlayers glslang-tools
-  libglm-dev libtinyobjloader-dev libcli11-dev nlohmann-json3-dev libspng-dev catch2
+  libglm-dev libtinyobjloader-dev libcli11-dev nlohmann-json3-dev libspng-dev libmeshoptimizer-dev catch2
   ffmpeg
 )
 [ "${1:-}" != "--fuzz" ] || packages+=(clang libclang-rt-14-dev)

@@ -11,6 +11,7 @@
 #include "gpu/frame_commands.h"
 #include "gpu/timestamps.h"
 #include "mesh/transform.h"
+#include "mesh/vertex_cache.h"
 #include "render/cull_pass.h"
 #include "render/offscreen_target.h"
 #include "render/overlay_pass.h"
@@ -153,6 +154,8 @@ MorphRenderer::MorphRenderer(gpu::Context& context, std::vector<MorphSegment> se
     VkFormat color = OffscreenTarget::kColorFormat, depth = passes_->target.depthFormat();
     VkSampleCountFlagBits samples = passes_->target.samples();
     for (MorphSegment& s : segments) {
+        // Before the morph pass too: its normal pass gathers over each vertex's triangles in this order.
+        if (modes.surface || modes.hiddenLine) optimizeTriangleOrder(s.start);
         std::vector<std::uint32_t> points = modes.points ? pointElements(s.start) : std::vector<std::uint32_t>{};
         std::vector<const Mesh*> shapes = {&s.start, &s.end};
         for (const Mesh& extra : s.moreShapes) shapes.push_back(&extra);
