@@ -1,4 +1,4 @@
-// One row of `vkmorph bench`: a morph rendered in one mode, measured per stage. The device stages (morph compute,
+// One row of `vkmorph bench`: a morph rendered in one mode, measured per stage. The device stages (morph, cull,
 // raster, readback copy) come from GPU timestamps, each in its own submission; PNG encoding and whole frames
 // from host clocks; then the same frames through the pipelined path into PNG files, for the steady-state rate.
 #pragma once
