@@ -12,6 +12,7 @@
 
 layout(local_size_x = CULL_WORKGROUP_SIZE) in;
 layout(constant_id = SPEC_CULL_STAGE) const uint stage = CULL_STAGE_CLASSIFY;
+layout(constant_id = SPEC_CULL_BACK_FACES) const uint backFaces = 0;
 
 layout(buffer_reference, std430, buffer_reference_align = 4) buffer Uints { uint v[]; };
 layout(buffer_reference, std430, buffer_reference_align = 8) readonly buffer CullBuffers {
@@ -47,7 +48,7 @@ bool mayCover(uint t) {
     float margin = params.viewport.z;
     if (noCentre(lo.x, hi.x, params.viewport.x, margin) || noCentre(lo.y, hi.y, params.viewport.y, margin))
         return false;
-    if ((params.flags & CULL_FLAG_BACK_FACES) != 0u) {
+    if (backFaces != 0u) {
         // Vulkan's signed area with y down: front faces (counter-clockwise) have a negative cross product here.
         // Snapping moves each vertex by under 1/256 pixel, which changes the cross product by less than the
         // perimeter / 128: only a triangle beyond that is certainly back-facing.

@@ -81,7 +81,7 @@ struct MorphParams {
 #define CULL_STAGE_SCAN 1u     // one workgroup: each mask word's first output slot, and the draw commands
 #define CULL_STAGE_COMPACT 2u  // an invocation per mask word: its kept triangles' indices into their slots
 #define CULL_WORKGROUP_SIZE 256 // the scan stage is one such workgroup
-#define CULL_FLAG_BACK_FACES 1u // also drop triangles that face away (closed surfaces)
+#define SPEC_CULL_BACK_FACES 1 // 1: also drop triangles that face away (closed surfaces)
 
 // Cull pass push constants. `buffers` is the address of the table declared in cull.comp (CullBuffers).
 struct CullParams {
@@ -90,7 +90,6 @@ struct CullParams {
     address buffers;
     uint triangleCount;
     uint capacity;      // triangles the compacted index buffer holds; past it the full draw is used
-    uint flags;         // CULL_FLAG_*
 };
 
 // Surface pass push constants (std430, 128 bytes: the most every device offers).

@@ -138,8 +138,8 @@ void printRow(std::FILE* out, const BenchReport& report, const BenchRow& row, bo
         row.culled && row.triangles ? number(100.0 * double(row.trianglesKept) / double(row.triangles), 0) + "%" : "";
     std::fprintf(out, "%-12s %8s %-12s %9.3f %8.3f %6s %9.3f %8.3f %8.3f %9.3f %9.3f %9.3f %6.2f %9.1f %9.1f %6s\n",
                  model.c_str(), shortCount(row.vertices).c_str(), row.mode.c_str(), row.morph.median,
-                 row.cull.median, kept.c_str(), row.raster.median, row.readback.median, row.encode.median, row.frameMs(), row.serial.median,
-                 row.pipelinedMs, efficiency(report, row), row.morphVerticesPerSecond() / 1e6,
+                 row.cull.median, kept.c_str(), row.raster.median, row.readback.median, row.encode.median,
+                 row.frameMs(), row.serial.median, row.pipelinedMs, efficiency(report, row), row.morphVerticesPerSecond() / 1e6,
                  row.rasterTrianglesPerSecond() / 1e6,
                  report.stream ? number(percentOfStream(report, row), 1).c_str() : "");
     std::fflush(out);
@@ -154,10 +154,9 @@ void printSummary(std::FILE* out, const BenchReport& report) {
     if (report.startup)
         std::fprintf(out, "process start to first PNG: cold %.0f ms, warm %.0f ms (medians of %zu)\n",
                      report.startup->coldMs.median, report.startup->warmMs.median, report.startup->coldMs.samples);
-    std::fprintf(out, "times are medians; frame = morph + cull + raster + copy (GPU timestamps); kept = surface triangles "
-                      "the cull pass keeps; serial = one frame, one "
-                      "submission, host clock; piped = steady-state frame time into PNG files; eff = slowest stage "
-                      "/ piped\n");
+    std::fprintf(out, "times are medians; frame = morph + cull + raster + copy (GPU timestamps); kept = surface "
+                      "triangles the cull pass keeps; serial = one frame, one submission, host clock; piped = "
+                      "steady-state frame time into PNG files; eff = slowest stage / piped\n");
 }
 
 } // namespace vkmorph::bench

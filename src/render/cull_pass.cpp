@@ -34,9 +34,10 @@ constexpr double kTrianglesPerPixel = 2.0;
 // lie anywhere inside it.
 float marginFor(VkSampleCountFlagBits samples) { return samples == VK_SAMPLE_COUNT_1_BIT ? 1.0f / 64.0f : 0.5f + 1.0f / 64.0f; }
 
-gpu::Pipeline stagePipeline(gpu::Context& context, VkDescriptorSetLayout layout, std::uint32_t stage) {
+gpu::Pipeline stagePipeline(gpu::Context& context, VkDescriptorSetLayout layout, std::uint32_t stage,
+                            bool backFaces) {
     return gpu::createComputePipeline(context, gpu::shaders::cullCompute(), layout, sizeof(shader::CullParams),
-                                      {{SPEC_CULL_STAGE, stage}});
+                                      {{SPEC_CULL_STAGE, stage}, {SPEC_CULL_BACK_FACES, backFaces ? 1u : 0u}});
 }
 
 void computeBarrier(VkCommandBuffer cmd, VkPipelineStageFlags2 srcStage, VkPipelineStageFlags2 dstStage,
@@ -64,7 +65,7 @@ bool CullPass::wanted(const gpu::Context& context, std::uint64_t vertexCount, st
 
 CullPass::CullPass(gpu::Context& context, const gpu::Buffer& indices, std::uint32_t triangleCount,
                    const gpu::Buffer& morphed, bool backFaces, VkSampleCountFlagBits samples)
-    : context_(&context), indices_(indices.handle()), triangleCount_(triangleCount), backFaces_(backFaces),
+    : context_(&context), indices_(indices.handle()), triangleCount_(triangleCount),
       margin_(marginFor(samples)) {
     // Room for every triangle up to a million; past that an eighth of them (at 512 x 512 a dense mesh keeps a few
     // percent), so that the copy does not add the whole index buffer again to the memory peak. More than that
@@ -86,9 +87,9 @@ CullPass::CullPass(gpu::Context& context, const gpu::Buffer& indices, std::uint3
     texels_ = gpu::TexelBufferSet(context,
                                   {{&morphed, VK_FORMAT_R32G32B32A32_SFLOAT}, {&indices, kTriangleFormat}},
                                   VK_SHADER_STAGE_COMPUTE_BIT);
-    classify_ = stagePipeline(context, texels_.layout(), CULL_STAGE_CLASSIFY);
-    scan_ = stagePipeline(context, texels_.layout(), CULL_STAGE_SCAN);
-    compact_ = stagePipeline(context, texels_.layout(), CULL_STAGE_COMPACT);
+    classify_ = stagePipeline(context, texels_.layout(), CULL_STAGE_CLASSIFY, backFaces);
+    scan_ = stagePipeline(context, texels_.layout(), CULL_STAGE_SCAN, backFaces);
+    compact_ = stagePipeline(context, texels_.layout(), CULL_STAGE_COMPACT, backFaces);
 }
 
 void CullPass::record(VkCommandBuffer cmd, const glm::mat4& viewProjection, std::uint32_t width,
@@ -106,7 +107,6 @@ void CullPass::record(VkCommandBuffer cmd, const glm::mat4& viewProjection, std:
         .buffers = table_.address(),
         .triangleCount = triangleCount_,
         .capacity = capacity_,
-        .flags = backFaces_ ? CULL_FLAG_BACK_FACES : 0u,
     };
     VkDescriptorSet set = texels_.set();
     const VkPhysicalDeviceLimits& limits = context_->limits();

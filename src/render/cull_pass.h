@@ -48,7 +48,6 @@ private:
     VkBuffer indices_ = VK_NULL_HANDLE;
     std::uint32_t triangleCount_ = 0;
     std::uint32_t capacity_ = 0;
-    bool backFaces_ = false;
     float margin_ = 0.0f;
     gpu::Buffer masks_, wordStarts_, compacted_, commands_, table_;
     gpu::TexelBufferSet texels_;

@@ -281,7 +281,7 @@ MorphRenderer::StageTimes MorphRenderer::renderFrameMeasured(std::uint32_t segme
     commands.submitAndWait();
     cmd = commands.begin();
     clock.begin(cmd, 1);
-    recordCull(cmd, segment, sequenceFraction);
+    recordCull(cmd, segment, camera(sequenceFraction).viewProjection);
     clock.end(cmd, 1);
     commands.submitAndWait();
     cmd = commands.begin();
@@ -356,10 +356,8 @@ CameraSetup MorphRenderer::camera(float sequenceFraction) const {
                        sequenceFraction);
 }
 
-void MorphRenderer::recordCull(VkCommandBuffer cmd, Segment& segment, float sequenceFraction) const {
-    if (segment.cull)
-        segment.cull->record(cmd, camera(sequenceFraction).viewProjection, passes_->target.width(),
-                             passes_->target.height());
+void MorphRenderer::recordCull(VkCommandBuffer cmd, Segment& segment, const glm::mat4& viewProjection) const {
+    if (segment.cull) segment.cull->record(cmd, viewProjection, passes_->target.width(), passes_->target.height());
 }
 
 void MorphRenderer::recordRaster(VkCommandBuffer cmd, Segment& segment, float sequenceFraction,
@@ -369,7 +367,7 @@ void MorphRenderer::recordRaster(VkCommandBuffer cmd, Segment& segment, float se
     std::uint32_t width = p.target.width(), height = p.target.height();
     CameraSetup camera = this->camera(sequenceFraction);
 
-    if (withCull) recordCull(cmd, segment, sequenceFraction);
+    if (withCull) recordCull(cmd, segment, camera.viewProjection);
     p.target.beginRendering(cmd, s.background, external);
     if (segment.surface) {
         shader::RasterParams params{
