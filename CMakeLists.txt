@@ -14,7 +14,7 @@ option(VKMORPH_WERROR "Treat compiler warnings as errors" OFF)
 option(VKMORPH_SANITIZE "Build everything with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 
 find_program(CCACHE_PROGRAM ccache)
-if(CCACHE_PROGRAM)
+if(CCACHE_PROGRAM AND NOT CMAKE_CXX_COMPILER_LAUNCHER)
   set(CMAKE_CXX_COMPILER_LAUNCHER ${CCACHE_PROGRAM})
 endif()
 
@@ -133,7 +133,10 @@ target_include_directories(vkmorph_internal INTERFACE ${CMAKE_SOURCE_DIR}/src ${
 # --- The command-line tool: a client of the public API ----------------------------------------------------------
 file(GLOB VKMORPH_CLI_SOURCES CONFIGURE_DEPENDS src/cli/*.cpp)
 add_executable(vkmorph_cli ${VKMORPH_CLI_SOURCES})
-set_target_properties(vkmorph_cli PROPERTIES OUTPUT_NAME vkmorph)
+# Compiled in batches of six files (a unity build): each of them instantiates much of CLI11 and nlohmann-json, and
+# one batch does that once, which takes a first build's compile time of the executable from about 125 to 40 CPU
+# seconds. A file's own helpers stay in its anonymous namespace with names no other file of src/cli uses.
+set_target_properties(vkmorph_cli PROPERTIES OUTPUT_NAME vkmorph UNITY_BUILD ON UNITY_BUILD_BATCH_SIZE 6)
 # Its own headers as "cli/..."; of the library, only <vkmorph/vkmorph.hpp> (tools/check-layers.sh).
 target_include_directories(vkmorph_cli PRIVATE ${CMAKE_SOURCE_DIR}/src)
 target_link_libraries(vkmorph_cli PRIVATE vkmorph CLI11::CLI11 nlohmann_json::nlohmann_json)
