@@ -12,6 +12,15 @@ endif()
 option(VKMORPH_BUILD_TESTS "Build the test suite" ${PROJECT_IS_TOP_LEVEL})
 option(VKMORPH_WERROR "Treat compiler warnings as errors" OFF)
 option(VKMORPH_SANITIZE "Build everything with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+# Unity build: each target compiles its files in batches of eight, so the headers every file includes (the C++
+# library, GLM, Vulkan, Catch2) are compiled once a batch (docs/design.md, "Build time", has the figures). Off, each
+# file compiles alone (an edit recompiles one file, and a file that misses an include fails on its own).
+# Files of one target keep their own helpers in anonymous namespaces under names no other file of it uses.
+option(VKMORPH_UNITY_BUILD "Compile each target's files in batches (a unity build)" ON)
+set(CMAKE_UNITY_BUILD ${VKMORPH_UNITY_BUILD})
+if(NOT DEFINED CMAKE_UNITY_BUILD_BATCH_SIZE)
+  set(CMAKE_UNITY_BUILD_BATCH_SIZE 8)
+endif()
 
 find_program(CCACHE_PROGRAM ccache)
 if(CCACHE_PROGRAM AND NOT CMAKE_CXX_COMPILER_LAUNCHER)
@@ -133,10 +142,9 @@ target_include_directories(vkmorph_internal INTERFACE ${CMAKE_SOURCE_DIR}/src ${
 # --- The command-line tool: a client of the public API ----------------------------------------------------------
 file(GLOB VKMORPH_CLI_SOURCES CONFIGURE_DEPENDS src/cli/*.cpp)
 add_executable(vkmorph_cli ${VKMORPH_CLI_SOURCES})
-# Compiled in batches of six files (a unity build): each of them instantiates much of CLI11 and nlohmann-json, and
-# one batch does that once, which takes a first build's compile time of the executable from about 125 to 40 CPU
-# seconds. A file's own helpers stay in its anonymous namespace with names no other file of src/cli uses.
-set_target_properties(vkmorph_cli PROPERTIES OUTPUT_NAME vkmorph UNITY_BUILD ON UNITY_BUILD_BATCH_SIZE 6)
+# Batches of six: each file instantiates much of CLI11 and nlohmann-json, and a batch does that once (a first
+# build's compile time of the executable goes from about 125 to 40 CPU seconds).
+set_target_properties(vkmorph_cli PROPERTIES OUTPUT_NAME vkmorph UNITY_BUILD_BATCH_SIZE 6)
 # Its own headers as "cli/..."; of the library, only <vkmorph/vkmorph.hpp> (tools/check-layers.sh).
 target_include_directories(vkmorph_cli PRIVATE ${CMAKE_SOURCE_DIR}/src)
 target_link_libraries(vkmorph_cli PRIVATE vkmorph CLI11::CLI11 nlohmann_json::nlohmann_json)

@@ -10,6 +10,7 @@
 #include <glm/geometric.hpp>
 #include <glm/mat3x3.hpp>
 #include <glm/vec2.hpp>
+#include "mesh/edge_key.h"
 
 namespace vkmorph {
 
@@ -24,7 +25,6 @@ constexpr std::uint32_t onRim = none - 1, atPole = none - 2; // in place of an u
 constexpr int solveCount = 8;
 constexpr double pi = 3.14159265358979323846;
 
-std::uint64_t directedKey(std::uint32_t u, std::uint32_t v) { return (std::uint64_t(u) << 32) | v; }
 
 double det(const glm::dvec3& a, const glm::dvec3& b, const glm::dvec3& c) { return glm::dot(a, glm::cross(b, c)); }
 
@@ -83,7 +83,7 @@ bool prepare(const std::vector<glm::vec3>& positions, const std::vector<std::uin
     s.cornerEdge.resize(tris.size());
     for (std::size_t c = 0; c < tris.size(); ++c) {
         const std::uint32_t u = tris[c], v = tris[c - c % 3 + (c % 3 + 1) % 3];
-        const std::uint64_t key = u < v ? directedKey(u, v) : directedKey(v, u);
+        const std::uint64_t key = edgeKey(u, v);
         s.cornerEdge[c] = static_cast<std::uint32_t>(std::lower_bound(s.edges.begin(), s.edges.end(), key) -
                                                      s.edges.begin());
     }

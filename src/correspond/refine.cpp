@@ -8,17 +8,13 @@
 #include <unordered_set>
 
 #include <glm/geometric.hpp>
+#include "mesh/edge_key.h"
 
 namespace vkmorph {
 
 namespace {
 
 constexpr std::uint32_t noVertex = 0xffffffffu;
-
-std::uint64_t edgeKey(std::uint32_t u, std::uint32_t v) {
-    if (u > v) std::swap(u, v);
-    return (std::uint64_t(u) << 32) | v;
-}
 
 float distance(const glm::vec3& x, const glm::vec3& y) { return glm::length(x - y); }
 

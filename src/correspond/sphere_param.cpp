@@ -10,6 +10,7 @@
 
 #include <glm/geometric.hpp>
 #include <glm/mat3x3.hpp>
+#include "mesh/edge_key.h"
 
 namespace vkmorph {
 
@@ -18,8 +19,6 @@ namespace {
 constexpr std::uint32_t none = 0xffffffffu;
 constexpr double maxFilledArea = 0.05; // of the surface's own area
 
-std::uint64_t directedKey(std::uint32_t u, std::uint32_t v) { return (std::uint64_t(u) << 32) | v; }
-std::uint64_t edgeKey(std::uint32_t u, std::uint32_t v) { return u < v ? directedKey(u, v) : directedKey(v, u); }
 
 struct DisjointSets {
     std::vector<std::uint32_t> parent;

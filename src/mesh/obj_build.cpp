@@ -9,6 +9,7 @@
 
 #include "core/error.h"
 #include "mesh/triangulate.h"
+#include "mesh/edge_key.h"
 
 namespace vkmorph {
 namespace {
@@ -32,10 +33,6 @@ std::vector<tinyobj::index_t> faceCorners(const tinyobj::attrib_t& attrib, const
             throw mismatch(source, "a face index");
     }
     return corners;
-}
-
-std::uint64_t edgeKey(std::uint32_t a, std::uint32_t b) {
-    return a < b ? (std::uint64_t{a} << 32 | b) : (std::uint64_t{b} << 32 | a);
 }
 
 std::vector<Edge> uniqueEdges(std::vector<std::uint64_t>& keys) {

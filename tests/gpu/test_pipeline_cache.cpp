@@ -25,7 +25,7 @@ VkPhysicalDeviceProperties someDevice() {
     return p;
 }
 
-void writeBytes(const fs::path& path, const std::vector<std::uint8_t>& bytes) {
+void writeCacheBytes(const fs::path& path, const std::vector<std::uint8_t>& bytes) {
     fs::create_directories(path.parent_path());
     std::ofstream(path, std::ios::binary).write(reinterpret_cast<const char*>(bytes.data()), std::streamsize(bytes.size()));
 }
@@ -57,9 +57,9 @@ TEST_CASE("only a cache file written for this device is read back", "[gpu][cache
     VkPhysicalDeviceProperties device = someDevice();
     fs::path file = dir / "cache.bin";
     CHECK(gpu::readPipelineCache(file, device).empty()); // missing
-    writeBytes(file, {1, 2, 3});
+    writeCacheBytes(file, {1, 2, 3});
     CHECK(gpu::readPipelineCache(file, device).empty()); // short
-    writeBytes(file, headerFor(device, 100));
+    writeCacheBytes(file, headerFor(device, 100));
     CHECK(gpu::readPipelineCache(file, device).size() == 32 + 100);
     VkPhysicalDeviceProperties other = device;
     other.pipelineCacheUUID[3] ^= 1; // another driver build
@@ -81,7 +81,7 @@ TEST_CASE("a render saves the pipeline cache and survives a damaged one", "[gpu]
     REQUIRE(files.size() == 1);
     CHECK(fs::file_size(files[0]) >= sizeof(VkPipelineCacheHeaderVersionOne));
 
-    writeBytes(files[0], std::vector<std::uint8_t>(64, 0xab)); // garbage where the cache was
+    writeCacheBytes(files[0], std::vector<std::uint8_t>(64, 0xab)); // garbage where the cache was
     r = test::runCli("render --t 0.5 -s 32x32 -q -o b.png", dir, env);
     INFO(r.output);
     CHECK(r.exitCode == 0);
