@@ -12,6 +12,7 @@ endif()
 option(VKMORPH_BUILD_TESTS "Build the test suite" ${PROJECT_IS_TOP_LEVEL})
 option(VKMORPH_WERROR "Treat compiler warnings as errors" OFF)
 option(VKMORPH_SANITIZE "Build everything with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(VKMORPH_PYTHON "Build the Python module (pybind11; src/python)" OFF)
 
 find_program(CCACHE_PROGRAM ccache)
 if(CCACHE_PROGRAM)
@@ -138,6 +139,11 @@ set_target_properties(vkmorph_cli PROPERTIES OUTPUT_NAME vkmorph)
 target_include_directories(vkmorph_cli PRIVATE ${CMAKE_SOURCE_DIR}/src)
 target_link_libraries(vkmorph_cli PRIVATE vkmorph CLI11::CLI11 nlohmann_json::nlohmann_json)
 target_compile_definitions(vkmorph_cli PRIVATE VKMORPH_VERSION_STRING="${PROJECT_VERSION}")
+
+# --- The Python module: a client of the public API -----------------------------------------------------------
+if(VKMORPH_PYTHON)
+  add_subdirectory(src/python)
+endif()
 
 # --- Tests --------------------------------------------------------------------------------------------------
 if(VKMORPH_BUILD_TESTS)

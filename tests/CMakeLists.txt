@@ -59,7 +59,12 @@ catch_discover_tests(vkmorph_gpu_tests TEST_PREFIX "gpu: " ${TEST_SPEC}
 if(NOT VKMORPH_SANITIZE)
   add_test(NAME "package: install, find_package(vkmorph) and pkg-config from a separate project"
            COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/package/check.sh ${CMAKE_SOURCE_DIR} ${CMAKE_BINARY_DIR}
-                   ${CMAKE_BINARY_DIR}/package-check)
+                   ${CMAKE_BINARY_DIR}/package-check ${VKMORPH_PYTHON_EXECUTABLE})
+endif()
+
+# The Python module (-DVKMORPH_PYTHON=ON), through pytest.
+if(VKMORPH_PYTHON AND NOT VKMORPH_SANITIZE)
+  add_subdirectory(python)
 endif()
 
 # The README's library example, compiled as it stands there (it is the body of a function given the handles it uses).

@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # Checks that the layers of src/ point one way and that the library knows no command line:
 #   - each layer includes only the layers below it (the table below), and <vulkan/...> only where the device is;
-#   - the command line (src/cli) includes its own headers and the public header <vkmorph/vkmorph.hpp>, nothing else;
+#   - the command line (src/cli) and the Python module (src/python) include their own headers and the public header
+#     <vkmorph/vkmorph.hpp>, nothing else;
 #   - the public header includes only the core value types (written into it when installed) and system headers;
 #   - no getenv and no command-line flag ("--name") in a string outside src/cli.
 # Prints each breach and exits 1 if there is any.      check-layers.sh [SOURCE_DIR]
@@ -21,6 +22,7 @@ declare -A allowed=(
   [io]="core io"
   [vkmorph]="core mesh correspond gpu morph render io vkmorph"
   [cli]="cli"
+  [python]="python"
 )
 for layer in "${!allowed[@]}"; do
   [ -d "$layer" ] || { fail "src/$layer is missing"; continue; }
@@ -28,7 +30,7 @@ for layer in "${!allowed[@]}"; do
     included=$(sed -E 's/.*#include "([^"]*)".*/\1/' <<<"$text")
     dir=${included%%/*}
     [ "$included" = "shared.h" ] && dir=shaders # the shaders' structs: for the device layers only
-    if [ "$layer" = cli ] && [ "$included" = "vkmorph/vkmorph.hpp" ]; then continue; fi
+    if [[ " cli python " == *" $layer "* ]] && [ "$included" = "vkmorph/vkmorph.hpp" ]; then continue; fi
     case " ${allowed[$layer]} " in
       *" $dir "*) ;;
       *) [ "$dir" = shaders ] && [[ " gpu render vkmorph " == *" $layer "* ]] ||
@@ -36,7 +38,7 @@ for layer in "${!allowed[@]}"; do
     esac
   done < <(grep -rn '#include "' "$layer" --include='*.h' --include='*.hpp' --include='*.cpp')
 done
-for layer in core mesh correspond morph io cli; do
+for layer in core mesh correspond morph io cli python; do
   grep -rn '#include <vulkan/' "$layer" --include='*.h' --include='*.cpp' | while IFS= read -r hit; do
     echo "check-layers: src/$hit: $layer knows no Vulkan" >&2
     echo x

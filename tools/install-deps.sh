@@ -2,7 +2,8 @@
 # Installs the Debian 12 packages vkmorph needs (as root, or through sudo); does nothing when they are there.
 #
 #   install-deps.sh           to build and run the vkmorph tool and the library (what tools/demo.sh needs)
-#   install-deps.sh --test    also what the test suite needs: the validation layers, Catch2, ffmpeg
+#   install-deps.sh --test    also what the test suite needs: the validation layers, Catch2, ffmpeg, and the Python
+#                             module's build and tests (-DVKMORPH_PYTHON=ON): pybind11, numpy, pytest
 #   install-deps.sh --fuzz    also clang and its libFuzzer (tools/fuzz.sh)
 set -euo pipefail
 
@@ -13,7 +14,7 @@ packages=(
 )
 case "${1:-}" in
   "") ;;
-  --test) packages+=(vulkan-validationlayers catch2 ffmpeg) ;;
+  --test) packages+=(vulkan-validationlayers catch2 ffmpeg python3-dev pybind11-dev python3-numpy python3-pytest) ;;
   --fuzz) packages+=(clang libclang-rt-14-dev) ;;
   *) echo "usage: install-deps.sh [--test|--fuzz]" >&2; exit 2 ;;
 esac

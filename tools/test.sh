@@ -2,7 +2,9 @@
 # From a fresh clone: install the packages, build with warnings as errors, run the whole test suite; then build
 # again with AddressSanitizer + UndefinedBehaviorSanitizer (build-asan/) and run the whole suite under them, leak
 # checking on; then fuzz each libFuzzer target for a short while (tools/fuzz.sh). Every GPU test runs on the default
-# Vulkan device (lavapipe without a GPU) under the validation layer.
+# Vulkan device (lavapipe without a GPU) under the validation layer. The normal build has the Python module
+# (-DVKMORPH_PYTHON=ON) and runs its pytest tests; the sanitizer build leaves it out (an uninstrumented interpreter
+# cannot load an ASan-built extension without libasan preloaded).
 #
 # SANITIZE=0 skips the sanitizer pass, FUZZ_SECONDS=0 the fuzzing (default 30 seconds per target).
 set -euo pipefail
@@ -13,7 +15,7 @@ stage() { echo "test.sh: $1 ($(date +%T))" >&2; }
 
 "$root/tools/install-deps.sh" --test
 stage "build and test"
-"$root/tools/build.sh" -DVKMORPH_WERROR=ON -DVKMORPH_BUILD_TESTS=ON
+"$root/tools/build.sh" -DVKMORPH_WERROR=ON -DVKMORPH_BUILD_TESTS=ON -DVKMORPH_PYTHON=ON
 (cd "$build" && ctest --output-on-failure -j "$(nproc)")
 
 if [ "${SANITIZE:-1}" != 0 ]; then

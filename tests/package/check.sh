@@ -2,11 +2,13 @@
 # The installed package, used by a project that is not vkmorph, three ways: find_package(vkmorph) against the
 # static library, find_package(vkmorph) against a shared build (libvkmorph.so with a versioned SONAME, only the
 # public API exported), and pkg-config. Each consumer renders the demo morph's middle frame; its bytes must equal
-# `vkmorph render`'s for the same job.      check.sh SOURCE_DIR BUILD_DIR WORK_DIR
+# `vkmorph render`'s for the same job. Where the build has the Python module, the installed one does the same.
+#     check.sh SOURCE_DIR BUILD_DIR WORK_DIR [PYTHON]
 set -euo pipefail
 source=$1
 build=$2
 work=$3
+python=${4:-python3}
 here=$(cd "$(dirname "$0")" && pwd)
 rm -rf "$work" && mkdir -p "$work"
 export VKMORPH_VALIDATE=1
@@ -24,6 +26,22 @@ cmake --install "$build" --prefix "$work/static" >/dev/null
 test -x "$work/static/bin/vkmorph"
 check_headers "$work/static"
 "$work/static/bin/vkmorph" render --t 0.5 --size 64x64 -o "$work/cli.png" -q
+
+# Python: the installed package imports from the prefix alone (the extension carries the static library).
+module=$(find "$work/static" -name '_vkmorph*.so' | head -1)
+if [ -n "$module" ]; then
+  package_dir=$(dirname "$(dirname "$module")")
+  test -f "$package_dir/vkmorph/__init__.pyi"
+  PYTHONPATH="$package_dir" "$python" -c "
+import sys, vkmorph
+engine = vkmorph.Engine(validation=True)
+morph = vkmorph.Morph([vkmorph.Mesh.demoSphere(), vkmorph.Mesh.demoCube()])
+frame = vkmorph.Renderer(engine, morph, vkmorph.RenderSettings(width=64, height=64)).render(0.5)
+vkmorph.savePng(sys.argv[1], frame)
+sys.exit(engine.validationMessages() != 0)" "$work/python.png"
+  cmp "$work/cli.png" "$work/python.png"
+  echo "package check: the installed Python module ($package_dir) rendered the CLI's bytes"
+fi
 
 # CMake, static.
 cmake -S "$here/consumer" -B "$work/cmake-static" -DCMAKE_PREFIX_PATH="$work/static" >/dev/null
