@@ -149,6 +149,13 @@ struct RendererHandle {
     std::optional<Renderer> renderer;
 };
 
+// Runs `work` on the engine's device: the GIL released first, then the engine's lock taken (see EngineHandle).
+template <class Work> auto onDevice(EngineHandle& engine, Work&& work) {
+    py::gil_scoped_release release;
+    std::lock_guard lock(engine.device);
+    return work();
+}
+
 // Frames at the given times, drawn through the library's pipeline a few at a time.
 struct FrameIterator {
     static constexpr std::size_t kBatch = 8; // frames in flight at once, and kept until taken
@@ -167,10 +174,10 @@ struct FrameIterator {
             std::size_t count = std::min(kBatch, times.size() - next);
             busy = true;
             try {
-                py::gil_scoped_release release;
-                std::lock_guard lock(handle->engine->device);
-                handle->renderer->renderFrames(std::span(times).subspan(next, count),
-                                               [this](std::size_t, const RgbaImage& frame) { ready.push_back(frame); });
+                onDevice(*handle->engine, [&] {
+                    handle->renderer->renderFrames(std::span(times).subspan(next, count),
+                                                   [this](std::size_t, const RgbaImage& f) { ready.push_back(f); });
+                });
             } catch (...) {
                 busy = false;
                 ready.clear();
@@ -196,6 +203,22 @@ Geometry geometryFromNumpy(const py::object& positions, const py::object& triang
                     .edges = indexVector(edges, "edges", 2)};
 }
 
+// A read-only rows x columns view of one of an object's arrays, given by a getter (a Mesh's, a span) or a member
+// (a Geometry's, a vector): the view keeps the Python object, and so the array, alive.
+template <class T, class Element>
+auto arrayView(std::span<const Element> (T::*getter)() const, std::size_t columns) {
+    return [getter, columns](const py::object& self) {
+        std::span<const Element> v = (self.cast<const T&>().*getter)();
+        return viewOf(v.data(), v.size() / columns, columns, self);
+    };
+}
+template <class T, class Element> auto arrayView(std::vector<Element> T::*member, std::size_t columns) {
+    return [member, columns](const py::object& self) {
+        const std::vector<Element>& v = self.cast<const T&>().*member;
+        return viewOf(v.data(), v.size() / columns, columns, self);
+    };
+}
+
 void bindMesh(py::module_& m) {
     py::class_<Mesh>(m, "Mesh",
                      "A triangle mesh: vertices (positions, unit normals, optional colours and texture coordinates) "
@@ -216,31 +239,13 @@ void bindMesh(py::module_& m) {
                     py::call_guard<py::gil_scoped_release>(),
                     "The benchmark's sphere and rounded cube of about `vertices` vertices each, corresponding "
                     "vertex by vertex (the cube carries positions and normals only: a blend-shape target).")
-        .def("source", &Mesh::source)
+        .def("source", &Mesh::source, "Where it came from: the file, or the name it was given.")
         .def("vertexCount", &Mesh::vertexCount)
         .def("triangleCount", &Mesh::triangleCount)
         .def("edgeCount", &Mesh::edgeCount, "Drawn in the wire modes.")
-        .def(
-            "positions",
-            [](const py::object& self) {
-                std::span<const float> p = self.cast<const Mesh&>().positions();
-                return viewOf(p.data(), p.size() / 3, 3, self);
-            },
-            "N x 3 float32, read-only.")
-        .def(
-            "normals",
-            [](const py::object& self) {
-                std::span<const float> n = self.cast<const Mesh&>().normals();
-                return viewOf(n.data(), n.size() / 3, 3, self);
-            },
-            "N x 3 float32 unit normals, read-only.")
-        .def(
-            "triangles",
-            [](const py::object& self) {
-                std::span<const std::uint32_t> t = self.cast<const Mesh&>().triangles();
-                return viewOf(t.data(), t.size() / 3, 3, self);
-            },
-            "M x 3 uint32, read-only.")
+        .def("positions", arrayView(&Mesh::positions, 3), "N x 3 float32, read-only.")
+        .def("normals", arrayView(&Mesh::normals, 3), "N x 3 float32 unit normals, read-only.")
+        .def("triangles", arrayView(&Mesh::triangles, 3), "M x 3 uint32, read-only.")
         .def(
             "info",
             [](const Mesh& mesh) {
@@ -262,18 +267,6 @@ void bindMesh(py::module_& m) {
     m.def("meshFromArrays", &meshFromNumpy, py::arg("positions"), py::arg("triangles"),
           py::arg("normals") = py::none(), py::arg("name") = "mesh from memory", "Mesh.fromArrays.");
 
-    auto view = [](std::vector<float> Geometry::*member, std::size_t columns) {
-        return [member, columns](const py::object& self) {
-            const std::vector<float>& v = self.cast<const Geometry&>().*member;
-            return viewOf(v.data(), v.size() / columns, columns, self);
-        };
-    };
-    auto indexView = [](std::vector<std::uint32_t> Geometry::*member, std::size_t columns) {
-        return [member, columns](const py::object& self) {
-            const std::vector<std::uint32_t>& v = self.cast<const Geometry&>().*member;
-            return viewOf(v.data(), v.size() / columns, columns, self);
-        };
-    };
     py::class_<Geometry>(m, "Geometry",
                          "Geometry as arrays: the morph at some t, or one end of a correspondence. Immutable; its "
                          "arrays are read-only views of it.")
@@ -282,12 +275,12 @@ void bindMesh(py::module_& m) {
              py::arg("edges") = py::none(),
              "From arrays (copied), for saveObj: positions N x 3, triangles M x 3, normals and colors N x 3, "
              "texcoords N x 2, edges E x 2 (None: none).")
-        .def_property_readonly("positions", view(&Geometry::positions, 3), "N x 3 float32.")
-        .def_property_readonly("normals", view(&Geometry::normals, 3), "N x 3 float32, unit length.")
-        .def_property_readonly("colors", view(&Geometry::colors, 3), "N x 3 float32, or 0 x 3.")
-        .def_property_readonly("texcoords", view(&Geometry::texcoords, 2), "N x 2 float32, or 0 x 2.")
-        .def_property_readonly("triangles", indexView(&Geometry::triangles, 3), "M x 3 uint32.")
-        .def_property_readonly("edges", indexView(&Geometry::edges, 2), "E x 2 uint32.")
+        .def_property_readonly("positions", arrayView(&Geometry::positions, 3), "N x 3 float32.")
+        .def_property_readonly("normals", arrayView(&Geometry::normals, 3), "N x 3 float32, unit length.")
+        .def_property_readonly("colors", arrayView(&Geometry::colors, 3), "N x 3 float32, or 0 x 3.")
+        .def_property_readonly("texcoords", arrayView(&Geometry::texcoords, 2), "N x 2 float32, or 0 x 2.")
+        .def_property_readonly("triangles", arrayView(&Geometry::triangles, 3), "M x 3 uint32.")
+        .def_property_readonly("edges", arrayView(&Geometry::edges, 2), "E x 2 uint32.")
         .def("__repr__", [](const Geometry& g) {
             return "<vkmorph.Geometry: " + std::to_string(g.positions.size() / 3) + " vertices, " +
                    std::to_string(g.triangles.size() / 3) + " triangles>";
@@ -346,7 +339,7 @@ void bindDevice(py::module_& m) {
              py::kw_only(), py::arg("validation") = false, py::arg("device") = "",
              py::arg("pipelineCacheDirectory") = py::none())
         .def("device", [](const EngineHandle& e) { return e.engine.device(); }, "The device, described.")
-        .def("deviceName", [](const EngineHandle& e) { return e.engine.deviceName(); })
+        .def("deviceName", [](const EngineHandle& e) { return e.engine.deviceName(); }, "The device's name.")
         .def("validationMessages", [](const EngineHandle& e) { return e.engine.validationMessages(); },
              "Validation messages (warnings and errors) so far; 0 without validation.")
         .def("__repr__", [](const EngineHandle& e) { return "<vkmorph.Engine on " + e.engine.deviceName() + ">"; });
@@ -364,9 +357,9 @@ void bindMorph(py::module_& m) {
                     "Blend shapes (the glTF model): a base and 1 to 7 targets of the same vertex count, rendered "
                     "with Renderer.render(weights) as p = base + sum_k weights[k] * (target_k - base); render(t) "
                     "morphs from the base to the first target.")
-        .def("segmentCount", &Morph::segmentCount)
+        .def("segmentCount", &Morph::segmentCount, "Segments: keyframes - 1, or as many as keyframes with loop.")
         .def("keyframeCount", &Morph::keyframeCount)
-        .def("keyframeSource", &Morph::keyframeSource, py::arg("keyframe"))
+        .def("keyframeSource", &Morph::keyframeSource, py::arg("keyframe"), "Keyframe k's file or name.")
         .def("report", &Morph::report, py::arg("segment"), "How segment i's correspondence was made.")
         .def("fidelity", &Morph::fidelity, py::arg("segment"), py::call_guard<py::gil_scoped_release>(),
              "How close segment i's ends are to its keyframes (samples both surfaces densely: seconds on large "
@@ -377,9 +370,7 @@ void bindMorph(py::module_& m) {
         .def(
             "geometry",
             [](const Morph& morph, EngineHandle& engine, double t) {
-                py::gil_scoped_release release;
-                std::lock_guard lock(engine.device);
-                return morph.geometry(engine.engine, t);
+                return onDevice(engine, [&] { return morph.geometry(engine.engine, t); });
             },
             py::arg("engine"), py::arg("t"),
             "The morphed geometry at t as the device's morph pass computes it (in the aligned keyframes' space, "
@@ -403,21 +394,17 @@ void bindRenderer(py::module_& m) {
                                "Errors name the setting (e.g. 'edgeWidth') for values the meshes or the device "
                                "cannot honour.")
         .def(py::init([](std::shared_ptr<EngineHandle> engine, const Morph& morph, const RenderSettings& settings) {
-                 py::gil_scoped_release release;
-                 std::lock_guard lock(engine->device);
-                 return std::make_unique<RendererHandle>(engine, morph, settings);
+                 return onDevice(*engine, [&] { return std::make_unique<RendererHandle>(engine, morph, settings); });
              }),
              py::arg("engine"), py::arg("morph"), py::arg("settings") = RenderSettings{})
         .def(
             "render",
             [](RendererHandle& self, double t) {
-                RgbaImage frame;
-                {
-                    py::gil_scoped_release release;
-                    std::lock_guard lock(self.engine->device);
+                return frameArray(onDevice(*self.engine, [&] {
+                    RgbaImage frame;
                     self.renderer->render(t, frame);
-                }
-                return frameArray(std::move(frame));
+                    return frame;
+                }));
             },
             py::arg("t"),
             "The frame at t in 0..1 over the whole morph, as an H x W x 4 uint8 array (RGBA, rows top to bottom) "
@@ -425,13 +412,7 @@ void bindRenderer(py::module_& m) {
         .def(
             "render",
             [](RendererHandle& self, const std::vector<float>& weights) {
-                RgbaImage frame;
-                {
-                    py::gil_scoped_release release;
-                    std::lock_guard lock(self.engine->device);
-                    frame = self.renderer->render(std::span<const float>(weights));
-                }
-                return frameArray(std::move(frame));
+                return frameArray(onDevice(*self.engine, [&] { return self.renderer->render(std::span(weights)); }));
             },
             py::arg("weights"), "Blend shapes: one weight per target (see Morph.blendShapes), any values.")
         .def(
@@ -449,11 +430,11 @@ void bindRenderer(py::module_& m) {
         .def(
             "renderFrames",
             [](RendererHandle& self, const std::vector<double>& times, const py::function& take) {
-                py::gil_scoped_release release;
-                std::lock_guard lock(self.engine->device);
-                self.renderer->renderFrames(times, [&take](std::size_t i, const RgbaImage& frame) {
-                    py::gil_scoped_acquire acquire;
-                    take(i, frameArray(RgbaImage(frame)));
+                onDevice(*self.engine, [&] {
+                    self.renderer->renderFrames(times, [&take](std::size_t i, const RgbaImage& frame) {
+                        py::gil_scoped_acquire acquire;
+                        take(i, frameArray(RgbaImage(frame)));
+                    });
                 });
             },
             py::arg("times"), py::arg("take"),
@@ -464,12 +445,7 @@ void bindRenderer(py::module_& m) {
             "renderMeasured",
             [](RendererHandle& self, double t) {
                 RgbaImage frame;
-                FrameTimings timings;
-                {
-                    py::gil_scoped_release release;
-                    std::lock_guard lock(self.engine->device);
-                    timings = self.renderer->renderMeasured(t, frame);
-                }
+                FrameTimings timings = onDevice(*self.engine, [&] { return self.renderer->renderMeasured(t, frame); });
                 return py::make_tuple(frameArray(std::move(frame)), timings);
             },
             py::arg("t"), "The frame at t and its FrameTimings, measured per stage (for benchmarks).");
@@ -488,7 +464,7 @@ void bindWriter(py::module_& m) {
                 py::gil_scoped_release release;
                 writer.write(index, image);
             },
-            py::arg("index"), py::arg("frame"))
+            py::arg("index"), py::arg("frame"), "Frame `index` (H x W x 4 uint8, copied).")
         .def("finish", &FrameWriter::finish, py::call_guard<py::gil_scoped_release>(),
              "After the last frame: flushes a stream, writes the sheet.")
         .def("describe", &FrameWriter::describe, "What was written, e.g. 'out/frame_0000.png .. frame_0029.png'.");

@@ -31,4 +31,5 @@ def test_a_thousand_renders_do_not_grow_the_process(engine):
     renders(1000)
     gc.collect()
     grown = resident_bytes() - before
+    print(f"resident set after 1,000 renders: {grown / 2**10:+.0f} KiB")  # shown with pytest -s
     assert grown < MARGIN, f"the process grew by {grown / 2**20:.1f} MiB over 1,000 renders"
