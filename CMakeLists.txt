@@ -21,6 +21,7 @@ set(CMAKE_UNITY_BUILD ${VKMORPH_UNITY_BUILD})
 if(NOT DEFINED CMAKE_UNITY_BUILD_BATCH_SIZE)
   set(CMAKE_UNITY_BUILD_BATCH_SIZE 8)
 endif()
+option(VKMORPH_PYTHON "Build the Python module (pybind11; src/python)" OFF)
 
 find_program(CCACHE_PROGRAM ccache)
 if(CCACHE_PROGRAM AND NOT CMAKE_CXX_COMPILER_LAUNCHER)
@@ -149,6 +150,11 @@ set_target_properties(vkmorph_cli PROPERTIES OUTPUT_NAME vkmorph UNITY_BUILD_BAT
 target_include_directories(vkmorph_cli PRIVATE ${CMAKE_SOURCE_DIR}/src)
 target_link_libraries(vkmorph_cli PRIVATE vkmorph CLI11::CLI11 nlohmann_json::nlohmann_json)
 target_compile_definitions(vkmorph_cli PRIVATE VKMORPH_VERSION_STRING="${PROJECT_VERSION}")
+
+# --- The Python module: a client of the public API -----------------------------------------------------------
+if(VKMORPH_PYTHON)
+  add_subdirectory(src/python)
+endif()
 
 # --- Tests --------------------------------------------------------------------------------------------------
 if(VKMORPH_BUILD_TESTS)
