@@ -55,7 +55,7 @@ inline Error settingError(const std::string& setting, const std::string& problem
 
 // "file:line: problem" (line 0 means the line is not known, and is left out).
 inline Error inputError(const std::string& file, std::size_t line, const std::string& problem) {
-    std::string where = file;
+    std::string where = file.empty() ? "a mesh without a name" : file;
     if (line > 0) where += ":" + std::to_string(line);
     return Error(ErrorKind::Input, where + ": " + problem);
 }

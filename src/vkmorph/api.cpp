@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <cstring>
 #include <sstream>
 
@@ -25,6 +26,20 @@
 namespace vkmorph {
 
 const char* version() { return VKMORPH_VERSION_STRING; }
+
+namespace {
+
+// Where t (0..1 over the whole morph) falls; anything else, NaN included, is the caller's mistake.
+FramePosition locateChecked(double t, std::uint32_t segments, Easing easing) {
+    if (!(t >= 0.0 && t <= 1.0)) {
+        char value[32];
+        std::snprintf(value, sizeof value, "%g", t);
+        throw settingError("t", std::string("must be in 0..1, not ") + value);
+    }
+    return locate(t, segments, easing);
+}
+
+} // namespace
 
 // --- Meshes --------------------------------------------------------------------------------------------------------
 
@@ -328,7 +343,7 @@ Geometry Morph::segmentEnd(std::size_t segment) const {
 }
 
 Geometry Morph::geometry(Engine& engine, double t) const {
-    FramePosition at = locate(t, std::uint32_t(segmentCount()), impl_->prepared.easing);
+    FramePosition at = locateChecked(t, std::uint32_t(segmentCount()), impl_->prepared.easing);
     const MorphSegment& segment = segmentOf(*impl_, at.segment);
     gpu::Context& context = engine.impl().context;
     MorphPass pass(context, segment.start, segment.end, segment.options);
@@ -356,7 +371,7 @@ Geometry Morph::geometry(Engine& engine, double t) const {
 }
 
 MorphPosition locate(const Morph& morph, double t) {
-    FramePosition at = locate(t, std::uint32_t(morph.segmentCount()), morph.impl().prepared.easing);
+    FramePosition at = locateChecked(t, std::uint32_t(morph.segmentCount()), morph.impl().prepared.easing);
     return {.segment = at.segment, .local = at.t};
 }
 
@@ -392,7 +407,7 @@ struct Renderer::Impl {
     double bytesPerVertex;
     MorphRenderer renderer;
 
-    FramePosition at(double t) const { return locate(t, segments, easing); }
+    FramePosition at(double t) const { return locateChecked(t, segments, easing); }
 };
 
 Renderer::Renderer(Engine& engine, const Morph& morph, const RenderSettings& settings)
@@ -430,6 +445,7 @@ RgbaImage Renderer::render(std::span<const float> weights) {
 
 void Renderer::renderFrames(std::span<const double> times,
                             const std::function<void(std::size_t, const RgbaImage&)>& take) {
+    for (double t : times) (void)impl_->at(t); // every t checked before any frame is recorded
     impl_->renderer.renderSequence(
         std::uint32_t(times.size()), [&](std::uint32_t n) { return impl_->at(times[n]); },
         [&](std::uint32_t n, const RgbaImage& frame) { take(n, frame); });

@@ -251,7 +251,8 @@ public:
     Renderer(Renderer&&) noexcept;
     Renderer& operator=(Renderer&&) noexcept;
 
-    // The frame at t in 0..1 over the whole morph (see Morph), in host memory; waits for the device.
+    // The frame at t in 0..1 over the whole morph (see Morph), in host memory; waits for the device. A t outside
+    // 0..1, or NaN, is a Usage error (setting "t"); so is one in the times given to renderFrames.
     RgbaImage render(double t);
     void render(double t, RgbaImage& into); // reuses `into`'s storage
     // Blend shapes: one weight per target (see Morph::blendShapes), any values (not only 0..1).

@@ -69,6 +69,35 @@ TEST_CASE("API: keyframes render over the whole sequence, and the version is the
     CHECK(engine.validationMessages() == 0);
 }
 
+TEST_CASE("API: a t outside 0..1, or NaN, is a usage error naming t", "[gpu][api]") {
+    vkmorph::Engine engine({.validation = true});
+    vkmorph::Morph morph({vkmorph::meshFromArrays(kSquare, kTriangles), vkmorph::meshFromArrays(shifted(1.0f), kTriangles)});
+    vkmorph::RenderSettings settings;
+    settings.width = settings.height = 16;
+    vkmorph::Renderer renderer(engine, morph, settings);
+    for (double t : {-0.25, 1.5, std::numeric_limits<double>::quiet_NaN(), std::numeric_limits<double>::infinity()}) {
+        try {
+            (void)renderer.render(t);
+            FAIL("render(" << t << ") did not throw");
+        } catch (const vkmorph::Error& e) {
+            CHECK(e.kind() == vkmorph::ErrorKind::Usage);
+            CHECK(e.setting() == "t");
+        }
+        CHECK_THROWS_AS(morph.geometry(engine, t), vkmorph::Error);
+        CHECK_THROWS_AS(vkmorph::locate(morph, t), vkmorph::Error);
+        std::vector<double> times = {0.0, t};
+        CHECK_THROWS_AS(renderer.renderFrames(times, [](std::size_t, const vkmorph::RgbaImage&) {}), vkmorph::Error);
+    }
+    CHECK_THROWS_WITH(renderer.render(1.5), "t: must be in 0..1, not 1.5");
+    CHECK(renderer.render(1.0).width == 16); // the ends themselves are in range
+    CHECK(engine.validationMessages() == 0);
+}
+
+TEST_CASE("API: a mesh without a name is called so in messages", "[api]") {
+    CHECK_THROWS_WITH(vkmorph::Morph({vkmorph::Mesh(), vkmorph::meshFromArrays(kSquare, kTriangles)}),
+                      Catch::StartsWith("a mesh without a name: "));
+}
+
 TEST_CASE("API: bad arrays are input errors", "[api]") {
     using vkmorph::Error;
     CHECK_THROWS_AS(vkmorph::meshFromArrays(std::vector<float>{0, 0}, kTriangles), Error);
