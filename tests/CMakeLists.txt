@@ -33,7 +33,8 @@ file(GLOB IO_TEST_SOURCES CONFIGURE_DEPENDS io/*.cpp bench/*.cpp)
 add_executable(vkmorph_io_tests ${IO_TEST_SOURCES} ${CMAKE_SOURCE_DIR}/src/cli/stats.cpp
                ${CMAKE_SOURCE_DIR}/src/cli/progress.cpp ${CMAKE_SOURCE_DIR}/src/cli/environment.cpp
                ${CMAKE_SOURCE_DIR}/src/cli/bench_report.cpp ${CMAKE_SOURCE_DIR}/src/cli/bench_run.cpp
-               ${CMAKE_SOURCE_DIR}/src/cli/option_values.cpp ${CMAKE_SOURCE_DIR}/src/cli/stream_probe.cpp)
+               ${CMAKE_SOURCE_DIR}/src/cli/option_values.cpp ${CMAKE_SOURCE_DIR}/src/cli/stream_probe.cpp
+               ${CMAKE_SOURCE_DIR}/src/cli/text_input.cpp)
 target_include_directories(vkmorph_io_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(vkmorph_io_tests PRIVATE vkmorph_internal vkmorph_catch_main nlohmann_json::nlohmann_json)
 catch_discover_tests(vkmorph_io_tests TEST_PREFIX "io: ")

@@ -2,9 +2,10 @@
 # Builds the libFuzzer targets (tools/fuzz/: clang, AddressSanitizer + UndefinedBehaviorSanitizer) into build-fuzz/
 # (or $FUZZ_BUILD_DIR) and runs each, one after the other, for SECONDS (default 30), or only the targets named:
 #
-#   tools/fuzz.sh [SECONDS] [obj] [job]
+#   tools/fuzz.sh [SECONDS] [obj] [job] [weight-map]
 #
-# Seeds: tests/data/obj/*.obj and data/models/suzanne.obj for obj, tools/fuzz/corpus/job/ for job; what the fuzzer
+# Seeds: tests/data/obj/*.obj and data/models/suzanne.obj for obj, tools/fuzz/corpus/job/ for job,
+# tools/fuzz/corpus/weight-map/ for weight-map; what the fuzzer
 # finds beyond them stays in build-fuzz/corpus/TARGET/ for the next run. A crash, a leak, a hang (over -timeout
 # seconds for one input) or a blow-up in memory stops the script with the input saved under
 # build-fuzz/artifacts/TARGET/; make it a regression test (tests/data/fuzz-regressions/, see tests/mesh/
@@ -17,20 +18,22 @@ if [[ ${1:-} =~ ^[0-9]+$ ]]; then
   shift
 fi
 targets=("$@")
-[ ${#targets[@]} -gt 0 ] || targets=(obj job)
+[ ${#targets[@]} -gt 0 ] || targets=(obj job weight-map)
 build=${FUZZ_BUILD_DIR:-$root/build-fuzz}
 jobs=${FUZZ_JOBS:-1}
 
 "$root/tools/install-deps.sh" --fuzz
 cmake -S "$root" -B "$build" -DCMAKE_CXX_COMPILER=clang++ -DCMAKE_BUILD_TYPE=RelWithDebInfo \
   -DVKMORPH_FUZZ=ON -DVKMORPH_BUILD_TESTS=OFF >/dev/null
-cmake --build "$build" -j "$(nproc)" --target "${targets[@]/#/vkmorph_fuzz_}"
+names=("${targets[@]//-/_}")
+cmake --build "$build" -j "$(nproc)" --target "${names[@]/#/vkmorph_fuzz_}"
 
 for target in "${targets[@]}"; do
   case $target in
     obj) seeds=("$root/tests/data/obj" "$root/data/models/suzanne.obj") ;;
     job) seeds=("$root/tools/fuzz/corpus/job") ;;
-    *) echo "fuzz: unknown target '$target' (obj, job)" >&2; exit 2 ;;
+    weight-map) seeds=("$root/tools/fuzz/corpus/weight-map") ;;
+    *) echo "fuzz: unknown target '$target' (obj, job, weight-map)" >&2; exit 2 ;;
   esac
   corpus=$build/corpus/$target
   artifacts=$build/artifacts/$target
@@ -40,7 +43,7 @@ for target in "${targets[@]}"; do
   # (the .mtl files, the CREDITS) and write what it finds into the first one.
   for seed in "${seeds[@]}"; do
     if [ -d "$seed" ]; then
-      find "$seed" -maxdepth 1 -type f \( -name '*.obj' -o -name '*.json' \) -exec cp -f {} "$corpus/" \;
+      find "$seed" -maxdepth 1 -type f \( -name '*.obj' -o -name '*.json' -o -name '*.txt' \) -exec cp -f {} "$corpus/" \;
     else
       cp -f "$seed" "$corpus/"
     fi
@@ -50,7 +53,7 @@ for target in "${targets[@]}"; do
   [ "$jobs" -le 1 ] || fuzz_args+=(-fork="$jobs")
   echo "fuzz: $target for ${seconds}s ($log)" >&2
   status=0
-  "$build/tools/fuzz/vkmorph_fuzz_$target" "${fuzz_args[@]}" "$corpus" >"$log" 2>&1 || status=$?
+  "$build/tools/fuzz/vkmorph_fuzz_${target//-/_}" "${fuzz_args[@]}" "$corpus" >"$log" 2>&1 || status=$?
   # The last status line ("#N DONE cov: C ft: F corp: ...") and the final statistics.
   done_line=$(grep -E '^#[0-9]+' "$log" | tail -1 || true)
   runs=$(sed -n 's/^stat::number_of_executed_units: *//p' "$log" | tail -1)

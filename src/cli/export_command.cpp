@@ -6,6 +6,7 @@
 #include "cli/commands.h"
 #include "cli/environment.h"
 #include "cli/morph_options.h"
+#include "cli/option_values.h"
 
 namespace vkmorph::cli {
 namespace {
@@ -17,7 +18,7 @@ struct ExportOptions {
 
 int exportMorph(const ExportOptions& options) {
     if (!(options.t >= 0.0 && options.t <= 1.0))
-        throw Error(ErrorKind::Usage, "--t " + std::to_string(options.t) + ": must be between 0 and 1");
+        throw Error(ErrorKind::Usage, "--t " + formatNumber(options.t) + ": must be between 0 and 1");
     const RenderJob& job = options.job;
     if (job.out.empty()) throw Error(ErrorKind::Usage, "--out: the OBJ file to write");
     std::vector<std::string> warnings;

@@ -1,6 +1,8 @@
 #include <csignal>
 #include <cstdio>
 #include <exception>
+#include <string>
+#include <vector>
 
 #include <malloc.h>
 
@@ -10,6 +12,22 @@
 #include "cli/option_values.h"
 
 namespace {
+
+// An option the command does not have: the one it is most likely a slip of, as "--frames", or "".
+std::string suggestOption(const CLI::App& app, const std::string& argument) {
+    const std::string name = argument.substr(0, argument.find('='));
+    if (!name.starts_with("--") || name.size() < 3) return "";
+    const CLI::App* command = &app;
+    for (const CLI::App* sub : app.get_subcommands()) command = sub;
+    std::vector<std::string> names;
+    for (const CLI::Option* option : command->get_options())
+        for (const std::string& longName : option->get_lnames()) {
+            if (name == "--" + longName) return ""; // a known one
+            names.push_back(longName);
+        }
+    const std::string close = vkmorph::closestName(name.substr(2), names);
+    return close.empty() ? "" : "--" + close;
+}
 
 // lavapipe's (llvmpipe's) worker threads allocate and free tens of MiB for every frame. With glibc's default trim
 // threshold (128 KiB) each free hands the pages of the threads' arenas back to the kernel (madvise, about 10,000
@@ -47,9 +65,20 @@ int main(int argc, char** argv) {
                              "bench (vkmorph --help)\n", argv[1]);
         return 2;
     }
+    // CLI11's messages in the style of every other: "vkmorph: error: ...".
+    app.failure_message([](const CLI::App*, const CLI::Error& e) {
+        return std::string("vkmorph: error: ") + e.what() + " (vkmorph SUBCOMMAND --help)\n";
+    });
     try {
         app.parse(argc, argv);
     } catch (const CLI::ParseError& e) {
+        if (e.get_exit_code() != 0)
+            for (int i = 1; i < argc; ++i)
+                if (std::string close = suggestOption(app, argv[i]); !close.empty()) {
+                    std::fprintf(stderr, "vkmorph: error: unknown option %s: did you mean %s?\n", argv[i],
+                                 close.c_str());
+                    return 2;
+                }
         int code = app.exit(e); // prints help, version or the error
         return code == 0 ? 0 : 2;
     }

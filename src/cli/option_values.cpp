@@ -5,6 +5,7 @@
 #include <cmath>
 #include <cstdio>
 
+#include <algorithm>
 #include <map>
 
 namespace vkmorph {
@@ -33,7 +34,43 @@ std::vector<float> splitNumbers(const std::string& option, const std::string& te
     return values;
 }
 
+// Edit distance of two short words (option names, keys).
+std::size_t editDistance(const std::string& a, const std::string& b) {
+    std::vector<std::size_t> row(b.size() + 1);
+    for (std::size_t j = 0; j <= b.size(); ++j) row[j] = j;
+    for (std::size_t i = 1; i <= a.size(); ++i) {
+        std::size_t diagonal = row[0];
+        row[0] = i;
+        for (std::size_t j = 1; j <= b.size(); ++j) {
+            const std::size_t above = row[j];
+            row[j] = std::min({row[j] + 1, row[j - 1] + 1, diagonal + (a[i - 1] == b[j - 1] ? 0 : 1)});
+            diagonal = above;
+        }
+    }
+    return row[b.size()];
+}
+
 } // namespace
+
+std::string formatNumber(double value) {
+    char text[32];
+    std::snprintf(text, sizeof text, "%g", value);
+    return text;
+}
+
+std::string closestName(const std::string& word, const std::vector<std::string>& names) {
+    std::string best;
+    std::size_t bestDistance = std::max<std::size_t>(1, word.size() / 3) + 1; // more than this is another word
+    for (const std::string& name : names) {
+        // "fram" for "frames": the beginning of a name counts as one slip.
+        const std::size_t d = word.size() >= 3 && name.starts_with(word) ? 1 : editDistance(word, name);
+        if (d < bestDistance) {
+            bestDistance = d;
+            best = name;
+        }
+    }
+    return best;
+}
 
 Color parseColor(const std::string& option, const std::string& text) {
     const std::string expected = "a colour: #rrggbb, #rrggbbaa, r,g,b[,a] in 0..1, or transparent";

@@ -25,6 +25,12 @@ void parseIndexedVec3(const std::string& option, const std::string& text, std::u
 // The index of `text` in `choices`, or a Usage Error listing them.
 std::size_t parseChoice(const std::string& option, const std::string& text, const std::vector<std::string>& choices);
 
+// A number as people write it: 1.5, 0.3, 1e+20 (not 1.500000).
+std::string formatNumber(double value);
+
+// The name among `names` that `word` is most likely a slip of (a letter or two off, or its beginning), or "".
+std::string closestName(const std::string& word, const std::vector<std::string>& names);
+
 // "surface", "wire", "points", "hidden-line" joined by '+', e.g. "surface+wire"; a Usage Error naming the bad part.
 RenderModes parseModes(const std::string& option, const std::string& text);
 std::string toString(const RenderModes& modes);

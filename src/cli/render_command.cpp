@@ -11,6 +11,7 @@
 #include "cli/commands.h"
 #include "cli/environment.h"
 #include "cli/interrupt.h"
+#include "cli/option_values.h"
 #include "cli/progress.h"
 #include "cli/render_job.h"
 
@@ -61,7 +62,7 @@ int renderJob(const RenderJob& job, Engine* shared) {
         throw Error(ErrorKind::Usage, "--frames " + std::to_string(job.frames) + ": must be 1.." +
                                           std::to_string(kMaxFrames));
     if (job.t && !(*job.t >= 0.0 && *job.t <= 1.0))
-        throw Error(ErrorKind::Usage, "--t " + std::to_string(*job.t) + ": must be between 0 and 1");
+        throw Error(ErrorKind::Usage, "--t " + formatNumber(*job.t) + ": must be between 0 and 1");
     RenderSettings settings = toRenderSettings(job);
 
     // Everything that can be wrong with the input is found before anything is written.
@@ -94,6 +95,7 @@ int renderJob(const RenderJob& job, Engine* shared) {
     std::string names;
     for (std::size_t k = 0; k < morph.keyframeCount(); ++k) names += (names.empty() ? "" : " -> ") + morph.keyframeSource(k);
     if (job.loop) names += " -> " + morph.keyframeSource(0);
+    if (job.meshes.size() == 1) names = job.meshes.front();
 
     std::optional<Engine> own;
     if (!shared) own.emplace(deviceOptions(job.device, job.validate));
@@ -121,8 +123,8 @@ int renderJob(const RenderJob& job, Engine* shared) {
     progress.finish();
     if (!job.quiet) {
         // stdout may be carrying the frames themselves.
-        std::fprintf(job.out == "-" ? stderr : stdout, "vkmorph: rendered %s on %s: %u frames of %ux%u: %s\n",
-                     names.c_str(), engine.deviceName().c_str(), std::uint32_t(selected.size()), settings.width,
+        std::fprintf(job.out == "-" ? stderr : stdout, "vkmorph: rendered %s on %s: %u frame%s of %ux%u: %s\n",
+                     names.c_str(), engine.deviceName().c_str(), std::uint32_t(selected.size()), selected.size() == 1 ? "" : "s", settings.width,
                      settings.height, partial ? ("selected frames of " + writer.describe()).c_str() : writer.describe().c_str());
     }
     return 0;

@@ -14,6 +14,7 @@
 
 #include "cli/environment.h"
 #include "cli/option_values.h"
+#include "cli/text_input.h"
 
 namespace vkmorph::cli {
 namespace {
@@ -29,13 +30,33 @@ struct Field {
     std::function<void(const RenderJob& from, RenderJob& to)> copy;
 };
 
+// Text in a message, cut short when long.
+std::string cutShort(std::string text) {
+    constexpr std::size_t kShown = 60;
+    if (text.size() > kShown) text = text.substr(0, kShown - 3) + "...";
+    return text;
+}
+
+// A value as the message shows it: its JSON, cut short.
+std::string shown(const json& value) { return cutShort(value.dump()); }
+
 [[noreturn]] void wrongType(const std::string& file, const std::string& key, const json& value, const char* expected) {
-    throw Error(ErrorKind::Input, file + ": '" + key + "' must be " + expected + ", not " + value.dump());
+    throw Error(ErrorKind::Input, file + ": '" + key + "' must be " + expected + ", not " + shown(value));
+}
+
+// Every string of a job is a name, a path or a value of an option: none holds a NUL, which would cut it short
+// where the system reads it ("a.obj\u0000junk" would load a.obj).
+std::string stringValue(const json& v, const std::string& file, const std::string& key) {
+    std::string text = v.get<std::string>();
+    if (text.find('\0') != std::string::npos)
+        throw Error(ErrorKind::Input, file + ": '" + key + "' holds a NUL character (\\u0000), which no name or path "
+                                      "may: " + shown(v));
+    return text;
 }
 
 void readValue(const json& v, std::string& out, const std::string& file, const std::string& key) {
     if (!v.is_string()) wrongType(file, key, v, "a string");
-    out = v.get<std::string>();
+    out = stringValue(v, file, key);
 }
 void readValue(const json& v, std::uint32_t& out, const std::string& file, const std::string& key) {
     if (!v.is_number_integer() || v.get<std::int64_t>() < 0 ||
@@ -62,7 +83,7 @@ void readValue(const json& v, std::vector<std::string>& out, const std::string& 
     out.clear();
     for (const json& item : v) {
         if (!item.is_string()) wrongType(file, key, v, "a list of strings");
-        out.push_back(item.get<std::string>());
+        out.push_back(stringValue(item, file, key));
     }
 }
 void readValue(const json& v, std::vector<float>& out, const std::string& file, const std::string& key) {
@@ -112,7 +133,16 @@ template <class T> Field option(std::string key, std::string names, T RenderJob:
 Field listOption(std::string key, std::string names, std::vector<float> RenderJob::*member, std::size_t count,
                  std::string help) {
     return field<std::vector<float>>(key, member, [names, count, help](CLI::App& app, std::vector<float>& value) {
-        return app.add_option(names, value, help)->delimiter(',')->expected(int(count))->capture_default_str();
+        // One argument "x,y,z": the mesh paths after it are not taken as more values.
+        return app.add_option(names, value, help)->delimiter(',')->expected(int(count))->allow_extra_args(false)
+            ->capture_default_str();
+    });
+}
+
+// A repeatable option of one value each time: the mesh paths after it are not taken as more values.
+Field repeatable(std::string key, std::string names, std::vector<std::string> RenderJob::*member, std::string help) {
+    return field<std::vector<std::string>>(key, member, [names, help](CLI::App& app, std::vector<std::string>& value) {
+        return app.add_option(names, value, help)->allow_extra_args(false);
     });
 }
 
@@ -125,13 +155,15 @@ Field flag(std::string key, std::string names, bool RenderJob::*member, std::str
 std::vector<Field> makeFields() {
     std::vector<Field> f;
     f.push_back(field<std::vector<std::string>>("meshes", &RenderJob::meshes, [](CLI::App& app, auto& value) {
-        return app.add_option("meshes", value, "Keyframes A.obj B.obj [C.obj ...] (none: the built-in demo morph)")
+        return app.add_option("meshes", value, "Keyframes A.obj B.obj [C.obj ...] (one: that mesh, still or with --orbit; none: the built-in demo "
+                              "morph)")
             ->expected(0, 64);
     }));
     f.push_back(option("frames", "--frames,-n", &RenderJob::frames,
                        "Frames in total; with two meshes and no hold, frame i is at t = i/(N-1)"));
     f.push_back(flag("loop", "--loop", &RenderJob::loop, "Morph back from the last keyframe to the first"));
-    f.push_back(option("hold", "--hold", &RenderJob::hold, "Frames each keyframe is held (at least 1)"));
+    f.push_back(option("hold", "--hold", &RenderJob::hold,
+                       "Frames each keyframe is held (0: shown in one frame, as if 1)"));
     f.push_back(option("easing", "--easing", &RenderJob::easing,
                        "linear, smoothstep, quad-in-out, cubic-in-out or sine-in-out, within each segment"));
     f.push_back(option("align", "--align", &RenderJob::align,
@@ -187,11 +219,11 @@ std::vector<Field> makeFields() {
     f.push_back(listOption("rotate", "--rotate", &RenderJob::rotate, 3,
                            "Rotate the whole scene by x,y,z degrees about the centre of its bounds"));
     f.push_back(listOption("scale", "--scale", &RenderJob::scale, 3, "Scale the whole scene by x,y,z about its centre"));
-    f.push_back(option("model-translate", "--model-translate", &RenderJob::modelTranslate,
+    f.push_back(repeatable("model-translate", "--model-translate", &RenderJob::modelTranslate,
                        "INDEX:x,y,z moves one mesh (0 = start, 1 = end); repeatable"));
-    f.push_back(option("model-rotate", "--model-rotate", &RenderJob::modelRotate,
+    f.push_back(repeatable("model-rotate", "--model-rotate", &RenderJob::modelRotate,
                        "INDEX:x,y,z rotates one mesh about its own centre, in degrees; repeatable"));
-    f.push_back(option("model-scale", "--model-scale", &RenderJob::modelScale,
+    f.push_back(repeatable("model-scale", "--model-scale", &RenderJob::modelScale,
                        "INDEX:x,y,z scales one mesh about its own centre; repeatable"));
     f.push_back(option("projection", "--projection", &RenderJob::projection, "ortho (fitted to the bounds) or perspective"));
     f.push_back(listOption("camera", "--camera", &RenderJob::camera, 3,
@@ -218,24 +250,31 @@ const std::vector<Field>& fields() {
     return all;
 }
 
-std::string readJobFile(const std::string& path) {
-    std::error_code error;
-    auto status = std::filesystem::status(path, error);
-    if (std::filesystem::is_directory(status)) throw Error(ErrorKind::Input, path + ": is a directory, not a job file");
-    // A device such as /dev/zero would never end; a pipe is read up to the limit.
-    if (std::filesystem::exists(status) && !std::filesystem::is_regular_file(status) &&
-        status.type() != std::filesystem::file_type::fifo)
-        throw Error(ErrorKind::Input, path + ": is not a regular file");
-    std::ifstream in(path, std::ios::binary);
-    if (!in) throw Error(ErrorKind::Input, path + ": cannot open the job file");
-    constexpr std::size_t kMaxJobBytes = 16u << 20; // a job of options is small
-    std::string text;
-    char chunk[1 << 16];
-    while (in.read(chunk, sizeof chunk) || in.gcount() > 0) {
-        text.append(chunk, std::size_t(in.gcount()));
-        if (text.size() > kMaxJobBytes) throw Error(ErrorKind::Input, path + ": larger than 16 MiB, which no job file is");
+constexpr std::size_t kMaxJobBytes = std::size_t{16} << 20; // a job of options is small
+// 16 MiB a line, as an OBJ line; 64 MiB in all, 16 M values of "0.5\n".
+constexpr TextLimits kWeightMapLimits{.maxLine = std::size_t{16} << 20, .maxTotal = std::size_t{64} << 20};
+// A job's values are at most a list inside the object; anything deeper is not a job, and would only cost stack.
+constexpr std::size_t kMaxJobDepth = 32;
+
+// The byte offset of the first bracket that opens a value nested deeper than kMaxJobDepth, or npos. Strings are
+// skipped (with their escapes); the text need not be valid JSON, the parser says what else is wrong.
+std::size_t tooDeep(const std::string& text) {
+    std::size_t depth = 0;
+    bool inString = false;
+    for (std::size_t i = 0; i < text.size(); ++i) {
+        const char c = text[i];
+        if (inString) {
+            if (c == '\\') ++i;
+            else if (c == '"') inString = false;
+        } else if (c == '"') {
+            inString = true;
+        } else if (c == '[' || c == '{') {
+            if (++depth > kMaxJobDepth) return i;
+        } else if ((c == ']' || c == '}') && depth > 0) {
+            --depth;
+        }
     }
-    return text;
+    return std::string::npos;
 }
 
 // Line and column of a byte offset, for JSON syntax errors.
@@ -263,6 +302,20 @@ Transform& modelTransform(RenderSettings& s, const RenderJob& job, const std::st
 
 } // namespace
 
+void placeBeside(RenderJob& job, const std::string& jobFile) {
+    if (jobFile == "-") return; // stdin: relative to the working directory
+    const std::filesystem::path directory = std::filesystem::path(jobFile).parent_path();
+    if (directory.empty()) return;
+    auto place = [&](std::string& path) {
+        if (path.empty() || path == "-" || std::filesystem::path(path).is_absolute()) return;
+        path = (directory / path).string();
+    };
+    for (std::string& mesh : job.meshes) place(mesh);
+    place(job.weightMap);
+    place(job.out);
+    place(job.sheet);
+}
+
 struct RenderJobOptions::Fields {
     std::vector<CLI::Option*> options; // in the order of fields()
 };
@@ -279,7 +332,8 @@ bool RenderJobOptions::printJobRequested() const { return printJob_; }
 
 void RenderJobOptions::applyJobFile() {
     if (jobFile_.empty()) return;
-    RenderJob fromFile = jobFromJson(readJobFile(jobFile_), jobFile_);
+    RenderJob fromFile = jobFromJson(readTextInput(jobFile_, "job file", {kMaxJobBytes, kMaxJobBytes}), inputName(jobFile_));
+    placeBeside(fromFile, jobFile_);
     const std::vector<Field>& all = fields();
     for (std::size_t i = 0; i < all.size(); ++i)
         if (fields_->options[i]->count() == 0) all[i].copy(fromFile, job_);
@@ -291,43 +345,56 @@ std::string toJson(const RenderJob& job) {
     return out.dump(2) + "\n";
 }
 
-RenderJob jobFromJson(const std::string& text, const std::string& name) {
+RenderJob jobFromJson(const std::string& text, const std::string& name, std::size_t line) {
+    // A job that is one line of a file (a batch) is named by that line, and its positions are on it.
+    const std::string where = line > 0 ? name + ":" + std::to_string(line) : name;
+    auto at = [&](std::size_t byte) {
+        if (line == 0) return name + ":" + position(text, byte);
+        return where + ":" + position(text, byte).substr(position(text, byte).find(':') + 1);
+    };
+    if (std::size_t deep = tooDeep(text); deep != std::string::npos)
+        throw Error(ErrorKind::Input, at(deep) + ": values nested more than " + std::to_string(kMaxJobDepth) +
+                                          " deep, which no job is");
     json in;
     try {
         in = json::parse(text);
     } catch (const json::parse_error& e) {
         std::string what = e.what();
         std::size_t cut = what.find("syntax error");
-        throw Error(ErrorKind::Input, name + ":" + position(text, e.byte > 0 ? e.byte - 1 : 0) + ": not valid JSON: " +
+        throw Error(ErrorKind::Input, at(e.byte > 0 ? e.byte - 1 : 0) + ": not valid JSON: " +
                                           (cut == std::string::npos ? what : what.substr(cut)));
     } catch (const json::exception& e) {
         // A number too large for a double (1e999), and the like.
         std::string what = e.what();
         std::size_t cut = what.find("] ");
-        throw Error(ErrorKind::Input, name + ": not valid JSON: " + (cut == std::string::npos ? what : what.substr(cut + 2)));
+        throw Error(ErrorKind::Input, where + ": not valid JSON: " + (cut == std::string::npos ? what : what.substr(cut + 2)));
     }
-    if (!in.is_object()) throw Error(ErrorKind::Input, name + ": a job file holds one JSON object of options");
+    if (!in.is_object()) throw Error(ErrorKind::Input, where + ": a job file holds one JSON object of options");
     RenderJob job;
     for (const auto& [key, value] : in.items()) {
         const Field* match = nullptr;
         for (const Field& f : fields())
             if (f.key == key) match = &f;
         if (!match) {
+            std::vector<std::string> keys;
+            for (const Field& f : fields()) keys.push_back(f.key);
+            const std::string unknown = "'" + cutShort(key) + "'";
+            if (std::string close = closestName(key, keys); !close.empty())
+                throw Error(ErrorKind::Input, where + ": unknown key " + unknown + ": did you mean '" + close + "'?");
             std::string known;
-            for (const Field& f : fields()) known += (known.empty() ? "" : ", ") + f.key;
-            throw Error(ErrorKind::Input, name + ": unknown key '" + key + "' (keys: " + known + ")");
+            for (const std::string& k : keys) known += (known.empty() ? "" : ", ") + k;
+            throw Error(ErrorKind::Input, where + ": unknown key " + unknown + " (keys: " + known + ")");
         }
-        match->read(value, job, name);
+        match->read(value, job, where);
     }
     return job;
 }
 
-std::vector<float> readWeightMap(const std::string& path) {
-    std::ifstream in(path);
-    if (!in) throw Error(ErrorKind::Input, path + ": cannot open the weight map");
+static std::vector<float> readWeightMap(LineReader& in, const std::string& name) {
     std::vector<float> values;
     std::string line;
-    for (std::size_t number = 1; std::getline(in, line); ++number) {
+    std::size_t number = 0;
+    while (in.next(line, number)) {
         line = line.substr(0, line.find('#'));
         std::istringstream words(line);
         std::string word;
@@ -335,17 +402,24 @@ std::vector<float> readWeightMap(const std::string& path) {
             float value = 0.0f;
             auto [ptr, ec] = std::from_chars(word.data(), word.data() + word.size(), value);
             if (ec != std::errc() || ptr != word.data() + word.size() || !(value >= 0.0f && value <= 1.0f))
-                throw inputError(path, number, "'" + word + "' is not a number in 0..1");
+                throw inputError(name, number, "'" + cutShort(word) + "' is not a number in 0..1");
             values.push_back(value);
         }
     }
     return values;
 }
 
+std::vector<float> readWeightMap(const std::string& path) {
+    LineReader in(path, "weight map", kWeightMapLimits);
+    return readWeightMap(in, inputName(path));
+}
+
+std::vector<float> weightMapFromText(const std::string& text, const std::string& name) {
+    LineReader in(std::make_unique<std::istringstream>(text), name, "weight map", kWeightMapLimits);
+    return readWeightMap(in, name);
+}
+
 std::vector<Mesh> loadKeyframes(const RenderJob& job, std::vector<std::string>* warnings) {
-    if (job.meshes.size() == 1)
-        throw Error(ErrorKind::Usage, "render takes two or more meshes (A.obj B.obj [C.obj ...]), or none for the "
-                                      "built-in demo");
     if (job.meshes.size() > 64) throw Error(ErrorKind::Usage, "at most 64 keyframes");
     if (job.meshes.empty()) return {Mesh::demoSphere(), Mesh::demoCube()};
     std::vector<Mesh> keyframes;
@@ -354,6 +428,7 @@ std::vector<Mesh> loadKeyframes(const RenderJob& job, std::vector<std::string>* 
         if (warnings)
             for (const std::string& w : keyframes.back().info().warnings) warnings->push_back(w);
     }
+    if (keyframes.size() == 1) keyframes.push_back(keyframes.front()); // one mesh: a still, or an orbit about it
     return keyframes;
 }
 

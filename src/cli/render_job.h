@@ -95,8 +95,13 @@ private:
 
 // The job as JSON (pretty-printed, keys in a fixed order): the format --job reads.
 std::string toJson(const RenderJob& job);
-// Reads a job file; `name` is used in messages. Throws an Input Error for bad JSON, unknown keys or wrong types.
-RenderJob jobFromJson(const std::string& text, const std::string& name);
+// Reads a job file; `name` is used in messages. Throws an Input Error for bad JSON, values nested deeper than a job's,
+// unknown keys, wrong types or a NUL in a string. `line` > 0: the text is that line of the file (a batch job).
+RenderJob jobFromJson(const std::string& text, const std::string& name, std::size_t line = 0);
+
+// Makes the job's relative paths (meshes, weight map, output, sheet) relative to the job file's directory, as they
+// are written in it. Nothing for stdin ("-").
+void placeBeside(RenderJob& job, const std::string& jobFile);
 
 // The job's meshes: its files, or the built-in demo's two shapes when it names none. Warnings (a missing material
 // file) go to `warnings`.
@@ -112,7 +117,10 @@ Morph prepareMorph(const RenderJob& job, std::vector<std::string>* warnings = nu
 // Usage Error naming the option for values that are not valid.
 RenderSettings toRenderSettings(const RenderJob& job);
 
-// Reads a weight map: one number in 0..1 per vertex, separated by white space; `#` starts a comment.
+// Reads a weight map: one number in 0..1 per vertex, separated by white space; `#` starts a comment. At most 16 MiB
+// a line and 64 MiB in all.
 std::vector<float> readWeightMap(const std::string& path);
+// The same from text in memory; `name` is used in messages.
+std::vector<float> weightMapFromText(const std::string& text, const std::string& name);
 
 } // namespace vkmorph::cli

@@ -26,11 +26,20 @@ fs::path pipelineCachePath(const fs::path& directory, const VkPhysicalDeviceProp
     return directory / (file + ".bin");
 }
 
+// A cache is only ever a help: whatever is at its path (a directory, a device, an unreadable or damaged file) is
+// passed over, never an error of the render.
 std::vector<std::uint8_t> readPipelineCache(const fs::path& path, const VkPhysicalDeviceProperties& device) {
     if (path.empty()) return {};
-    std::ifstream in(path, std::ios::binary);
-    if (!in) return {};
-    std::vector<std::uint8_t> data((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    std::error_code error;
+    if (!fs::is_regular_file(path, error)) return {};
+    std::vector<std::uint8_t> data;
+    try {
+        std::ifstream in(path, std::ios::binary);
+        if (!in) return {};
+        data.assign(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
+    } catch (const std::exception&) {
+        return {};
+    }
     // VkPipelineCacheHeaderVersionOne: length, version, vendor, device, UUID. Drivers check it too, but a file
     // from another device or a damaged one is dropped here rather than handed over.
     VkPipelineCacheHeaderVersionOne header{};

@@ -5,6 +5,9 @@
 #include <cstring>
 #include <string>
 
+#include <csignal>
+#include <filesystem>
+
 #include <unistd.h>
 
 #include "core/error.h"
@@ -17,7 +20,12 @@ void writeFileAtomic(const std::filesystem::path& path, std::span<const std::uin
 
     auto fail = [&](const char* what, int error) {
         std::remove(temporary.c_str());
-        throw Error(ErrorKind::Runtime, path.string() + ": " + what + ": " + std::strerror(error));
+        // Where the file cannot be at all (a directory that is read-only, missing or not one) the path given is
+        // wrong: an input error, as the commands that check their output directory first report it.
+        const bool badPath = error == EACCES || error == EROFS || error == ENOENT || error == ENOTDIR ||
+                             error == EISDIR || error == EPERM;
+        throw Error(badPath ? ErrorKind::Input : ErrorKind::Runtime, path.string() + ": " + what + ": " +
+                                                                         std::strerror(error));
     };
     std::FILE* file = std::fopen(temporary.c_str(), "wb");
     if (!file) fail("cannot create the file", errno);
@@ -30,6 +38,24 @@ void writeFileAtomic(const std::filesystem::path& path, std::span<const std::uin
     }
     if (!written) fail("cannot write the file", writeError);
     if (std::rename(temporary.c_str(), path.c_str()) != 0) fail("cannot rename the finished file into place", errno);
+}
+
+void removeStaleTemporaries(const std::filesystem::path& directory, const std::string& ending) {
+    namespace fs = std::filesystem;
+    std::error_code error;
+    fs::directory_iterator entries(directory.empty() ? fs::path(".") : directory, error);
+    if (error) return;
+    const std::string marker = ending + ".tmp-";
+    for (const fs::directory_entry& entry : entries) {
+        const std::string name = entry.path().filename().string();
+        const std::size_t at = name.rfind(marker);
+        if (at == std::string::npos || at + marker.size() == name.size()) continue;
+        const std::string digits = name.substr(at + marker.size());
+        if (digits.find_first_not_of("0123456789") != std::string::npos || digits.size() > 9) continue;
+        const pid_t pid = static_cast<pid_t>(std::stol(digits));
+        // Only a writer that is gone: a running one (or another process that now has its number) is left alone.
+        if (pid > 0 && ::kill(pid, 0) != 0 && errno == ESRCH) fs::remove(entry.path(), error);
+    }
 }
 
 } // namespace vkmorph

@@ -4,11 +4,17 @@
 #include <cstdint>
 #include <filesystem>
 #include <span>
+#include <string>
 
 namespace vkmorph {
 
 // Writes `bytes` to `path` atomically. On any failure (disk full, no permission) the temporary file is removed,
-// `path` is left as it was, and a vkmorph::Error of kind Runtime names the file and the reason.
+// `path` is left as it was, and a vkmorph::Error names the file and the reason: of kind Input where the path cannot
+// be written at all (no permission, a missing or read-only directory), Runtime otherwise (disk full).
 void writeFileAtomic(const std::filesystem::path& path, std::span<const std::uint8_t> bytes);
+
+// Removes the temporary files "NAME<ending>.tmp-PID" that writeFileAtomic left in `directory` when its process was
+// killed (SIGKILL) before it could: those of processes that no longer run. Errors are ignored.
+void removeStaleTemporaries(const std::filesystem::path& directory, const std::string& ending);
 
 } // namespace vkmorph

@@ -119,6 +119,25 @@ std::unique_ptr<FrameSink> makeFrameOutput(const OutputSpec& spec, std::FILE* st
     return std::make_unique<PngSequenceSink>(std::move(pattern), spec.frameCount, spec.encoderThreads);
 }
 
+// The path as the file system sees it ("./x.png" and "x.png", through symbolic links), for comparing outputs.
+fs::path resolved(const fs::path& path) {
+    const fs::path given = path.empty() ? fs::path(".") : path;
+    std::error_code error;
+    fs::path full = fs::weakly_canonical(fs::absolute(given, error), error);
+    return error ? fs::absolute(given).lexically_normal() : full;
+}
+
+// Whether the contact sheet would be written over one of the frames.
+bool sheetIsAFrame(const OutputSpec& spec) {
+    if (spec.out.empty() || spec.out == "-" || spec.sheet.empty()) return false;
+    const FilePattern pattern = framePattern(spec);
+    const fs::path sheet = resolved(spec.sheet);
+    if (resolved(pattern.expand(0).parent_path()) != sheet.parent_path()) return false;
+    for (std::uint32_t i = 0; i < (pattern.numbered() ? spec.frameCount : 1); ++i)
+        if (pattern.expand(i).filename() == sheet.filename()) return true;
+    return false;
+}
+
 std::unique_ptr<FrameSink> makeSheet(const OutputSpec& spec) {
     const std::string& sheet = spec.sheet;
     if (sheet == "-") throw Error(ErrorKind::Usage, "the contact sheet is a PNG file and cannot go to stdout");
@@ -146,8 +165,9 @@ std::unique_ptr<FrameSink> makeFrameSink(const OutputSpec& spec, std::FILE* stdo
         throw Error(ErrorKind::Usage, "contact sheet columns given, but no contact sheet");
     if (spec.out.empty() && format != "auto")
         throw Error(ErrorKind::Usage, "format " + format + " given, but no output for the frames");
-    if (!spec.out.empty() && spec.out == spec.sheet)
-        throw Error(ErrorKind::Usage, "\"" + spec.out + "\" is given both for the frames and for the contact sheet");
+    if (!spec.out.empty() && (spec.out == spec.sheet || sheetIsAFrame(spec)))
+        throw Error(ErrorKind::Usage, "the contact sheet \"" + spec.sheet + "\" would be written over a frame of \"" +
+                                          spec.out + "\": give it another name");
 
     std::vector<std::unique_ptr<FrameSink>> sinks;
     if (!spec.out.empty()) sinks.push_back(makeFrameOutput(spec, stdoutStream));

@@ -5,6 +5,7 @@
 #include <utility>
 
 #include "core/error.h"
+#include "io/atomic_file.h"
 #include "io/output_location.h"
 #include "io/png.h"
 
@@ -38,6 +39,7 @@ void PngSequenceSink::write(std::uint32_t index, const RgbaImage& frame) {
     // The pattern keeps its number in the file name, so every frame shares this one directory.
     if (!directoryReady_) {
         createOutputDirectory(path.parent_path());
+        removeStaleTemporaries(path.parent_path(), ".png");
         directoryReady_ = true;
     }
     // The first frame is written in place, so that a path that cannot be written fails the first write().

@@ -90,6 +90,9 @@ std::vector<glm::vec2> firstTexcoords(std::size_t vertexCount, const tinyobj::at
 // The sizes single precision renders faithfully: a mesh larger than this cannot have its squared distances taken
 // in floats, one smaller has edges whose cross products fall below them.
 constexpr double kLargestSize = 1e18, kSmallestSize = 1e-9;
+// How far from the origin, in its own diagonals, a mesh may lie: the file's doubles there are 1.1e-16 of the
+// distance apart, so at 1e12 diagonals the positions still hold its shape to 1.1e-4 of its size after centring.
+constexpr double kFarthestInDiagonals = 1e12;
 
 // The positions as floats. A mesh that lies far from the origin for its size (more than 1024 of its diagonals) is
 // centred first, from the file's doubles, so that floats keep its detail (at 1024 diagonals their spacing is 1.2e-4
@@ -118,6 +121,11 @@ void placePositions(MeshData& mesh, const tinyobj::attrib_t& attrib, const ObjSc
     if (diagonal > 0.0 && diagonal < kSmallestSize)
         throw inputError(sourceName, 0, "is " + size(diagonal) + " units across: smaller than " +
                                             size(kSmallestSize) + ", less than single precision renders; scale it up");
+    if (diagonal > 0.0 && farthest > kFarthestInDiagonals * diagonal)
+        throw inputError(sourceName, 0, "lies " + size(farthest) + " units from the origin but is only " +
+                                            size(diagonal) + " across: more than " + size(kFarthestInDiagonals) +
+                                            " times its size, so its coordinates cannot hold its shape; move it "
+                                            "nearer the origin");
     mesh.positions.resize(n);
     if (diagonal > 0.0 && farthest > 1024.0 * diagonal) {
         mesh.origin = (lo + hi) * 0.5;

@@ -131,6 +131,9 @@ std::string readFile(const fs::path& path, const std::string& name) {
     if (!fs::is_regular_file(status) && status.type() != fs::file_type::fifo)
         throw inputError(name, 0, "is not a regular file");
 
+    if (fs::is_regular_file(status) && fs::file_size(path, ec) > kMaxObjFileBytes && !ec)
+        throw inputError(name, 0, kObjFileTooLarge);
+
     errno = 0;
     std::ifstream in(path, std::ios::binary);
     if (!in) throw inputError(name, 0, std::string("cannot be read: ") + (errno ? std::strerror(errno) : "open failed"));
@@ -140,6 +143,7 @@ std::string readFile(const fs::path& path, const std::string& name) {
     while (in.read(chunk, sizeof chunk) || in.gcount() > 0) {
         const std::string_view piece(chunk, static_cast<std::size_t>(in.gcount()));
         lineLimit.add(piece, name);
+        if (bytes.size() + piece.size() > kMaxObjFileBytes) throw inputError(name, 0, kObjFileTooLarge);
         bytes.append(piece);
     }
     if (in.bad()) throw inputError(name, 0, std::string("cannot be read: ") + (errno ? std::strerror(errno) : "read failed"));

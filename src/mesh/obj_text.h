@@ -13,6 +13,11 @@ inline constexpr std::size_t kMaxObjLineBytes = std::size_t{16} << 20;
 // What the error says, after "file:line: ".
 inline constexpr const char* kObjLineTooLong = "the line is longer than 16 MiB, the most an OBJ line may hold";
 
+// The largest OBJ file vkmorph reads: about 15 M vertices with their faces, more than the morph of a pair this size
+// computes in a reasonable time; a stream that never ends (a pipe) stops here rather than filling the memory.
+inline constexpr std::size_t kMaxObjFileBytes = std::size_t{1} << 30;
+inline constexpr const char* kObjFileTooLarge = "larger than 1 GiB, the most an OBJ file may hold";
+
 // Counts line ends ("\n", "\r\n" or a lone "\r", as the parser does) over bytes given in pieces, and finds a line
 // longer than kMaxObjLineBytes as soon as its bytes arrive, so that a reader can stop there.
 class ObjLineLimit {

@@ -28,8 +28,9 @@ glm::vec3 turnAboutY(const glm::vec3& v, float degrees) {
 CameraSetup setupCamera(const Bounds& bounds, float aspect, const CameraSettings& camera, const LightSettings& light,
                         float sequenceFraction) {
     glm::vec3 center = bounds.center();
-    // A flat or single-point mesh still gets a usable, non-degenerate frustum.
-    float radius = std::max(0.5f * bounds.diagonal(), 1e-6f);
+    // A flat or single-point mesh still gets a usable, non-degenerate frustum: at least what a float resolves at
+    // the centre's distance from the origin (a fixed floor would make a mesh a millionth across a dot).
+    float radius = std::max(0.5f * bounds.diagonal(), std::max(1e-5f * glm::length(center), 1e-20f));
     bool perspective = camera.projection == Projection::Perspective;
 
     // The field of view across the smaller side of the frame.

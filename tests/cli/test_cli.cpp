@@ -62,7 +62,7 @@ TEST_CASE("vkmorph reports bad input with exit code 2 and writes nothing", "[cli
     };
     std::vector<Case> cases = {
         {"render missing.obj missing.obj", "missing.obj"},
-        {"render '" + data("obj/box.obj") + "'", "two or more meshes"},
+        {"render '" + data("obj/box.obj") + "' --hold x", "--hold"},
         {"render --size 0x0", "--size 0x0"},
         {"render --size 64", "WIDTHxHEIGHT"},
         {"render --frames 0", "--frames 0"},

@@ -16,6 +16,7 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include "io/png.h"
 #include "support/cli_runner.h"
 #include "support/validated_context.h"
 
@@ -200,11 +201,12 @@ TEST_CASE("hostile input: a 1 GB line", "[cli][hostile]") {
         out << kTriangle << "v 0 0 0";
         std::string chunk;
         while (chunk.size() < (1u << 20)) chunk += " 0.125";
-        for (int i = 0; i < 1024 && out; ++i) out.write(chunk.data(), std::streamsize(chunk.size()));
+        // 1000 MiB: below the 1 GiB an OBJ file may be, which a larger one is refused for before it is read.
+        for (int i = 0; i < 1000 && out; ++i) out.write(chunk.data(), std::streamsize(chunk.size()));
         out << "\nf 1 2 3\n";
         REQUIRE(out.good());
     }
-    REQUIRE(fs::file_size(path) > (std::uintmax_t(1) << 30));
+    REQUIRE(fs::file_size(path) > std::uintmax_t(1000) << 20);
     const MeasuredRun r = runMeasured("render long-line.obj " + box() + " --out never-written", dir);
     fs::remove(path);
     INFO(r.output);
@@ -307,5 +309,138 @@ TEST_CASE("hostile input: a job file with values of the wrong type", "[cli][host
 // Also: test_cli_job.cpp ("fram").
 TEST_CASE("hostile input: a job file with unknown keys", "[cli][hostile][job]") {
     expectInputError({"job-keys", {{"job.json", "{\"frames\": 3,\n \"colour\": \"#ffffff\"}"}}, "render --job job.json",
-                      {"job.json: unknown key 'colour' (keys: meshes, frames"}});
+                      {"job.json: unknown key 'colour': did you mean 'color'?"}});
+    expectInputError({"job-keys-far", {{"job.json", "{\"frames\": 3,\n \"palette\": \"#ffffff\"}"}},
+                      "render --job job.json", {"job.json: unknown key 'palette' (keys: meshes, frames"}});
+}
+
+namespace {
+
+// `vkmorph ARGS` (or a bash script, for pipes) in a fresh directory holding `inputs`: exit 2, the error carrying
+// every needle, and nothing written besides the inputs and the logs. For commands without --out (info, batch).
+test::CliResult expectScriptError(const std::string& name, const std::vector<std::pair<std::string, std::string>>& inputs,
+                                  const std::string& script, const std::vector<std::string>& needles) {
+    const fs::path dir = test::testOutputDir("hostile-" + name);
+    for (const auto& [file, bytes] : inputs) writeBytes(dir / file, bytes);
+    const std::set<std::string> before = filesIn(dir);
+    const test::CliResult r = test::runScript(script, dir);
+    INFO(script << "\n" << r.output);
+    CHECK(r.exitCode == 2);
+    CHECK_THAT(r.output, Contains("vkmorph: error: "));
+    for (const std::string& needle : needles) CHECK_THAT(r.output, Contains(needle));
+    std::set<std::string> after = filesIn(dir);
+    after.erase("script.sh");
+    after.erase("script-output.txt");
+    CHECK(after == before);
+    return r;
+}
+
+std::string nested(std::size_t depth) {
+    return "{\"frames\": " + std::string(depth, '[') + std::string(depth, ']') + "}";
+}
+
+} // namespace
+
+// The value's error message once printed it whole, recursively: 70,000 levels overflowed the stack (exit 139).
+TEST_CASE("hostile input: a job value nested 70,000 deep", "[cli][hostile][job]") {
+    expectInputError({"job-deep", {{"deep.json", nested(70000)}}, "render --job deep.json",
+                      {"deep.json:1:43: values nested more than 32 deep, which no job is"}});
+    // As deep as a job may be, the value is refused for its type, and the message shows the start of it.
+    expectInputError({"job-deep-32", {{"deep.json", nested(31)}}, "render --job deep.json",
+                      {"deep.json: 'frames' must be a whole number"}});
+}
+
+// A NUL ends a string where the system reads it: "ok.obj\u0000junk" loaded ok.obj, and an output with one failed only
+// after the device was made, naming the part before it.
+TEST_CASE("hostile input: a NUL inside a job's string", "[cli][hostile][job]") {
+    const std::string ok = box().substr(1, box().size() - 2);
+    expectInputError({"job-nul-mesh", {{"job.json", R"({"meshes": [")" + ok + R"(\u0000junk", ")" + ok + R"("]})"}},
+                      "render --job job.json", {"job.json: 'meshes' holds a NUL character (\\u0000)"}});
+    const test::CliResult r = expectInputError({"job-nul-out", {{"job.json", R"({"out": "a\u0000b/"})"}},
+                                                "render --job job.json --print-job", {"job.json: 'out' holds a NUL"}});
+    CHECK_THAT(r.output, !Contains("llvmpipe")); // refused before any device was made
+}
+
+// Every reader has a limit on a line and on the whole, checked as the bytes arrive, and refuses devices.
+TEST_CASE("hostile input: streams that never end", "[cli][hostile]") {
+    expectInputError({"weight-map-device", {}, "render --weight-map /dev/zero", {"/dev/zero: is not a regular file"}});
+    expectScriptError("batch-device", {}, "\"$VKMORPH\" batch /dev/zero", {"/dev/zero: is not a regular file"});
+    // One endless line, through a pipe.
+    expectScriptError("weight-map-endless-line", {},
+                      "\"$VKMORPH\" render --weight-map <(yes 0.5 | tr '\\n' ' ') --out never-written",
+                      {"the line is longer than 16 MiB, the most a weight map line may hold"});
+    expectScriptError("batch-endless-line", {}, "\"$VKMORPH\" batch <(yes ' ' | tr -d '\\n')",
+                      {":1: the line is longer than 16 MiB, the most a batch file line may hold"});
+    // Endless lines: long comments, which cost little to read. (The batch file's 1 GiB: tests/io/test_text_input.cpp,
+    // with small limits.)
+    expectScriptError("weight-map-endless", {},
+                      "\"$VKMORPH\" render --weight-map <(yes \"# $(printf '%4000s' '')\") -o never",
+                      {"larger than 64 MiB, the most a weight map may hold"});
+    // An OBJ file: a regular one is refused by its size before a byte is read (a sparse file here), a stream when
+    // it has brought that much.
+    expectScriptError("obj-huge-file", {}, "truncate -s 1100M huge.obj && \"$VKMORPH\" info huge.obj; c=$?; rm huge.obj; exit $c",
+                      {"huge.obj: larger than 1 GiB, the most an OBJ file may hold"});
+}
+
+// A FIFO is read as any reader reads one: once a writer opens it. With none, vkmorph waits (as cat does; the test
+// stops it after 1 s), and a writer that comes later is read.
+TEST_CASE("hostile input: a FIFO with no writer", "[cli][hostile]") {
+    const fs::path dir = test::testOutputDir("hostile-fifo");
+    writeBytes(dir / "tri.obj", kTriangle + "f 1 2 3\n");
+    const test::CliResult r = test::runScript("rm -f p.obj; mkfifo p.obj\n"
+                                              "timeout 1 \"$VKMORPH\" info p.obj; echo \"no writer: exit $?\"\n"
+                                              "timeout 1 \"$VKMORPH\" render --job p.obj; echo \"job: exit $?\"\n"
+                                              "(sleep 0.2; cat tri.obj > p.obj) &\n"
+                                              "timeout 60 \"$VKMORPH\" info p.obj; echo \"late writer: exit $?\"\n"
+                                              "rm p.obj",
+                                              dir);
+    INFO(r.output);
+    CHECK_THAT(r.output, Contains("no writer: exit 124"));
+    CHECK_THAT(r.output, Contains("job: exit 124"));
+    CHECK_THAT(r.output, Contains("vertices   3"));
+    CHECK_THAT(r.output, Contains("late writer: exit 0"));
+}
+
+namespace {
+
+// A tetrahedron with edges of `scale` along the axes.
+std::string tetrahedron(double scale) {
+    std::string text;
+    const double corners[4][3] = {{0, 0, 0}, {1, 0, 0}, {0, 1, 0}, {0, 0, 1}};
+    for (const auto& c : corners) {
+        char line[160];
+        std::snprintf(line, sizeof line, "v %.17g %.17g %.17g\n", c[0] * scale, c[1] * scale, c[2] * scale);
+        text += line;
+    }
+    return text + "f 1 3 2\nf 1 2 4\nf 1 4 3\nf 2 3 4\n";
+}
+
+} // namespace
+
+// Finite coordinates the renderer cannot use are input errors with the reason (too large, too small, too far out
+// for the file's numbers to hold the shape); all else renders: a mesh 1e-8 across fills the frame as one 1 across.
+TEST_CASE("hostile input: finite but extreme coordinates", "[cli][hostile]") {
+    std::string far;
+    for (const char* corner : {"v 1e20 0 0", "v 100000000000000000001 0 0", "v 1e20 1 0", "v 1e20 0 1"})
+        far += std::string(corner) + "\n";
+    expectInputError({"far", {{"far.obj", far + "f 1 3 2\nf 1 2 4\nf 1 4 3\nf 2 3 4\n"}}, "render far.obj",
+                      {"far.obj: lies 1e+20 units from the origin but is only 1.41 across", "move it nearer"}});
+    expectInputError({"huge", {{"huge.obj", tetrahedron(1e20)}}, "render huge.obj",
+                      {"huge.obj: is 1.73e+20 units across: larger than 1e+18"}});
+    expectInputError({"tiny", {{"tiny.obj", tetrahedron(1e-12)}}, "render tiny.obj",
+                      {"tiny.obj: is 1.73e-12 units across: smaller than 1e-09"}});
+
+    const fs::path dir = test::testOutputDir("hostile-extreme-renders");
+    std::size_t covered[2] = {0, 0};
+    for (int i = 0; i < 2; ++i) {
+        writeBytes(dir / "tet.obj", tetrahedron(i == 0 ? 1.0 : 1e-8));
+        const test::CliResult r = test::runCli("render tet.obj --t 0 -s 32x32 -q -o tet.png", dir);
+        INFO(r.output);
+        REQUIRE(r.exitCode == 0);
+        const RgbaImage image = readPng(dir / "tet.png");
+        for (std::size_t p = 0; p < image.pixels.size(); p += 4)
+            if (image.pixels[p] != image.pixels[0] || image.pixels[p + 1] != image.pixels[1]) ++covered[i];
+    }
+    CHECK(covered[0] > 100);
+    CHECK(covered[1] == covered[0]);
 }

@@ -3,7 +3,8 @@
 # each for a bounded time.
 #
 #   vkmorph_fuzz_obj  bytes -> parseObj -> mesh checks -> correspondence with a small mesh
-#   vkmorph_fuzz_job  bytes -> jobFromJson -> toJson round trip -> toRenderSettings
+#   vkmorph_fuzz_job         bytes -> jobFromJson (a job file, a batch line) -> toJson round trip -> toRenderSettings
+#   vkmorph_fuzz_weight_map  bytes -> weightMapFromText
 #
 # The code under test is compiled here with coverage instrumentation and the sanitizers: the mesh, loader and
 # correspondence sources for fuzz_obj (no Vulkan involved), render_job.cpp for fuzz_job, which links the rest of
@@ -27,9 +28,11 @@ target_link_libraries(vkmorph_fuzz_obj PRIVATE glm::glm tinyobjloader::tinyobjlo
                                                Eigen3::Eigen)
 target_link_options(vkmorph_fuzz_obj PRIVATE -fsanitize=fuzzer,${VKMORPH_FUZZ_SANITIZERS})
 
-add_executable(vkmorph_fuzz_job fuzz_job.cpp ${src}/cli/render_job.cpp ${src}/cli/option_values.cpp
-               ${src}/cli/environment.cpp)
-target_include_directories(vkmorph_fuzz_job PRIVATE ${src})
-target_compile_options(vkmorph_fuzz_job PRIVATE ${VKMORPH_FUZZ_COMPILE_OPTIONS})
-target_link_libraries(vkmorph_fuzz_job PRIVATE vkmorph CLI11::CLI11 nlohmann_json::nlohmann_json)
-target_link_options(vkmorph_fuzz_job PRIVATE -fsanitize=fuzzer,${VKMORPH_FUZZ_SANITIZERS})
+foreach(target job weight_map)
+  add_executable(vkmorph_fuzz_${target} fuzz_${target}.cpp ${src}/cli/render_job.cpp ${src}/cli/option_values.cpp
+                 ${src}/cli/environment.cpp ${src}/cli/text_input.cpp)
+  target_include_directories(vkmorph_fuzz_${target} PRIVATE ${src})
+  target_compile_options(vkmorph_fuzz_${target} PRIVATE ${VKMORPH_FUZZ_COMPILE_OPTIONS})
+  target_link_libraries(vkmorph_fuzz_${target} PRIVATE vkmorph CLI11::CLI11 nlohmann_json::nlohmann_json)
+  target_link_options(vkmorph_fuzz_${target} PRIVATE -fsanitize=fuzzer,${VKMORPH_FUZZ_SANITIZERS})
+endforeach()

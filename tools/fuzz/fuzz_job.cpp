@@ -1,5 +1,6 @@
-// libFuzzer target for job files: bytes -> vkmorph::cli::jobFromJson -> toRenderSettings, and the printed job
-// (toJson) must read back and print the same bytes, as `--print-job` promises.
+// libFuzzer target for job files: bytes -> vkmorph::cli::jobFromJson (as a job file, and as a line of a batch file)
+// -> toRenderSettings, and the printed job (toJson) must read back and print the same bytes, as `--print-job`
+// promises. Values nested past the job's depth limit must be refused (the seeds nested-*.json start near it).
 //
 // A bug is: anything but a vkmorph::Error escaping (a std::exception from nlohmann::json, say), an input error
 // that does not name the file, a printed job that does not read back the same, a sanitizer report, a hang or a
@@ -34,6 +35,18 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
         return 0;
     } catch (const std::exception& e) {
         bug(std::string("jobFromJson: not a vkmorph::Error: ") + e.what());
+    }
+
+    // The same text as a line of a batch file: its errors name the file and that line.
+    if (text.find('\n') == std::string::npos) {
+        try {
+            vkmorph::cli::jobFromJson(text, "fuzz.jsonl", 7);
+        } catch (const vkmorph::Error& e) {
+            if (e.kind() != vkmorph::ErrorKind::Input || !std::string_view(e.what()).starts_with("fuzz.jsonl:7:"))
+                bug(std::string("a batch line's error does not name the file and line: ") + e.what());
+        } catch (const std::exception& e) {
+            bug(std::string("jobFromJson (a batch line): not a vkmorph::Error: ") + e.what());
+        }
     }
 
     try {

@@ -1,0 +1,134 @@
+// The command line as people use it: options that take lists, slips in names, job files beside their meshes and on
+// stdin, one mesh, and outputs that must not clash or be broken by what a past run left.
+#include <catch2/catch.hpp>
+
+#include <filesystem>
+#include <fstream>
+#include <string>
+
+#include <unistd.h>
+
+#include "support/cli_runner.h"
+#include "support/validated_context.h"
+
+using namespace vkmorph;
+namespace fs = std::filesystem;
+using Catch::Matchers::Contains;
+using test::CliResult;
+using test::runCli;
+
+namespace {
+
+std::string box() { return "'" + test::testData("obj/box.obj") + "'"; }
+
+} // namespace
+
+TEST_CASE("list options take one x,y,z argument and leave the meshes after them", "[cli][gpu]") {
+    const fs::path dir = test::testOutputDir("cli-usage-lists");
+    for (const char* option : {"--rotate 0,30,0", "--view 10,20", "--camera 3,2,3", "--model-scale 0:1,2,1",
+                               "--translate 0,0,1"}) {
+        CliResult r = runCli(std::string("render ") + option + " " + box() + " " + box() + " -n 1 -s 16x16 -q -o f.png", dir);
+        INFO(option << "\n" << r.output);
+        CHECK(r.exitCode == 0);
+    }
+}
+
+TEST_CASE("a mistyped option or job key is answered with the likely one", "[cli]") {
+    const fs::path dir = test::testOutputDir("cli-usage-slips");
+    CliResult r = runCli("render --fram 3", dir);
+    CHECK(r.exitCode == 2);
+    CHECK_THAT(r.output, Contains("vkmorph: error: unknown option --fram: did you mean --frames?"));
+    r = runCli("render --frames=x", dir);
+    CHECK(r.exitCode == 2);
+    CHECK_THAT(r.output, Contains("vkmorph: error: ")); // CLI11's own messages in the same style
+    std::ofstream(dir / "job.json") << R"({"colour": "#ffffff"})";
+    r = runCli("render --job job.json", dir);
+    CHECK(r.exitCode == 2);
+    CHECK_THAT(r.output, Contains("vkmorph: error: job.json: unknown key 'colour': did you mean 'color'?"));
+    r = runCli("render --t 1.5", dir);
+    CHECK_THAT(r.output, Contains("--t 1.5: must be between 0 and 1"));
+}
+
+TEST_CASE("a job's paths are relative to the job file, and --job - reads stdin", "[cli][gpu][job]") {
+    const fs::path dir = test::testOutputDir("cli-usage-job-paths");
+    fs::create_directories(dir / "jobs");
+    fs::copy_file(test::testData("obj/box.obj"), dir / "jobs/box.obj", fs::copy_options::overwrite_existing);
+    std::ofstream(dir / "jobs/job.json") << R"({"meshes": ["box.obj"], "t": 0, "size": "16x16", "out": "box.png"})";
+    CliResult r = runCli("render --job jobs/job.json", dir);
+    INFO(r.output);
+    CHECK(r.exitCode == 0);
+    CHECK(fs::exists(dir / "jobs/box.png"));
+    CHECK_THAT(r.output, Contains("rendered jobs/box.obj on") && Contains(": 1 frame of 16x16"));
+    // On stdin, relative to the working directory; an option on the command line still wins.
+    r = test::runScript("cd jobs && \"$VKMORPH\" render --job - -o stdin.png -q < job.json", dir);
+    CHECK(r.exitCode == 0);
+    CHECK(fs::exists(dir / "jobs/stdin.png"));
+}
+
+TEST_CASE("one mesh renders as a still", "[cli][gpu]") {
+    const fs::path dir = test::testOutputDir("cli-usage-one-mesh");
+    CliResult r = runCli("render " + box() + " -n 2 --orbit 90 -s 16x16 -o frames/", dir);
+    INFO(r.output);
+    CHECK(r.exitCode == 0);
+    CHECK(fs::exists(dir / "frames/frame_0001.png"));
+    CHECK(test::readText(dir / "frames/frame_0000.png") != test::readText(dir / "frames/frame_0001.png"));
+}
+
+TEST_CASE("outputs: a sheet over a frame, a cache in the way, a read-only directory, stale temporaries",
+          "[cli][gpu]") {
+    const fs::path dir = test::testOutputDir("cli-usage-outputs");
+    // The same file by another name.
+    CliResult r = runCli("render -n 1 -s 16x16 -o x.png --sheet ./x.png", dir);
+    CHECK(r.exitCode == 2);
+    CHECK_THAT(r.output, Contains("the contact sheet \"./x.png\" would be written over a frame of \"x.png\""));
+    r = runCli("render -n 3 -s 16x16 -o d/ --sheet d/../d/frame_0002.png", dir);
+    CHECK(r.exitCode == 2);
+    CHECK_FALSE(fs::exists(dir / "d"));
+
+    // A pipeline cache is only a help: a directory where its file would be is passed over.
+    fs::remove_all(dir / "cache");
+    r = runCli("render -n 1 -s 16x16 -q -o c.png", dir, "XDG_CACHE_HOME='" + (dir / "cache").string() + "'");
+    REQUIRE(r.exitCode == 0);
+    std::size_t caches = 0;
+    for (const auto& entry : fs::directory_iterator(dir / "cache/vkmorph")) {
+        const fs::path path = entry.path();
+        fs::remove(path);
+        fs::create_directory(path);
+        ++caches;
+    }
+    CHECK(caches > 0);
+    r = runCli("render -n 1 -s 16x16 -q -o c.png", dir, "XDG_CACHE_HOME='" + (dir / "cache").string() + "'");
+    CHECK(r.exitCode == 0);
+
+    // What a killed process left (its number no longer runs) goes; a running one's temporary stays.
+    fs::create_directories(dir / "frames");
+    std::ofstream(dir / "frames/frame_0000.png.tmp-999999999") << "half";
+    const std::string running = "frames/frame_0001.png.tmp-" + std::to_string(::getpid());
+    std::ofstream(dir / running) << "in progress";
+    r = runCli("render -n 2 -s 16x16 -q -o frames/", dir);
+    CHECK(r.exitCode == 0);
+    CHECK_FALSE(fs::exists(dir / "frames/frame_0000.png.tmp-999999999"));
+    CHECK(fs::exists(dir / running));
+}
+
+// As root every directory is writable, so the CLI is run as `nobody` (setpriv) there, as for unreadable files.
+TEST_CASE("export into a directory it cannot write is an input error, as for render", "[cli][gpu]") {
+    std::string asUser;
+    const fs::path dir = test::testOutputDir("cli-usage-export-read-only");
+    if (::geteuid() == 0) {
+        asUser = "setpriv --reuid=65534 --regid=65534 --clear-groups env";
+        if (runCli("--version", dir, asUser).exitCode != 0) {
+            WARN("running as root without a way to run vkmorph as nobody (setpriv): not tested");
+            return;
+        }
+    }
+    fs::create_directories(dir / "ro");
+    fs::permissions(dir / "ro", fs::perms::owner_read | fs::perms::owner_exec | fs::perms::group_read |
+                                    fs::perms::group_exec | fs::perms::others_read | fs::perms::others_exec);
+    CliResult r = runCli("export --t 0.5 -q -o ro/x.obj", dir, asUser);
+    INFO(r.output);
+    CHECK(r.exitCode == 2);
+    CHECK_THAT(r.output, Contains("ro/x.obj: cannot create the file: Permission denied"));
+    r = runCli("render -n 1 -s 16x16 -q -o ro/x.png", dir, asUser);
+    CHECK(r.exitCode == 2);
+}
