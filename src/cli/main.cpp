@@ -1,6 +1,7 @@
 #include <csignal>
 #include <cstdio>
 #include <exception>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -12,6 +13,25 @@
 #include "cli/option_values.h"
 
 namespace {
+
+// CLI11's help as the commands behave: "--vertex-colors,--no-vertex-colors" without the "{false}" of the negated
+// name (which reads as the default), and "[meshes...]" for a list of any length rather than "[meshes(0x)]".
+class HelpFormatter : public CLI::Formatter {
+public:
+    std::string make_option_name(const CLI::Option* option, bool positional) const override {
+        std::string name = CLI::Formatter::make_option_name(option, positional);
+        for (std::size_t open; (open = name.find('{')) != std::string::npos;) {
+            const std::size_t close = name.find('}', open);
+            name.erase(open, close == std::string::npos ? std::string::npos : close - open + 1);
+        }
+        return name;
+    }
+    std::string make_usage(const CLI::App* app, std::string name) const override {
+        std::string usage = CLI::Formatter::make_usage(app, std::move(name));
+        for (std::size_t at; (at = usage.find("(0x)")) != std::string::npos;) usage.replace(at, 4, "...");
+        return usage;
+    }
+};
 
 // An option the command does not have: the one it is most likely a slip of, as "--frames", or "".
 std::string suggestOption(const CLI::App& app, const std::string& argument) {
@@ -45,6 +65,7 @@ int main(int argc, char** argv) {
     CLI::App app{"vkmorph: headless Vulkan renderer that morphs 3D models", "vkmorph"};
     app.set_version_flag("--version", std::string("vkmorph ") + VKMORPH_VERSION_STRING);
     app.require_subcommand(1);
+    app.formatter(std::make_shared<HelpFormatter>()); // before the subcommands, which take it over
 
     vkmorph::cli::Action run;
     vkmorph::cli::addRenderCommand(app, run);

@@ -1,10 +1,13 @@
 #include <algorithm>
 #include <charconv>
+#include <filesystem>
 #include <cstdio>
 #include <memory>
 #include <optional>
 #include <string>
 #include <vector>
+
+#include <unistd.h>
 
 #include <CLI/CLI.hpp>
 
@@ -64,6 +67,16 @@ int renderJob(const RenderJob& job, Engine* shared) {
     if (job.t && !(*job.t >= 0.0 && *job.t <= 1.0))
         throw Error(ErrorKind::Usage, "--t " + formatNumber(*job.t) + ": must be between 0 and 1");
     RenderSettings settings = toRenderSettings(job);
+    const bool stream = job.out == "-";
+    if (stream && ::isatty(STDOUT_FILENO))
+        throw Error(ErrorKind::Usage, "--out -: the frames are a binary stream, and stdout is a terminal: pipe it "
+                                      "(vkmorph render -o - | ffmpeg -i - -pix_fmt yuv420p morph.mp4) or redirect it "
+                                      "(vkmorph render -o - > morph.y4m)");
+    if (stream && job.format != "rgba" && (settings.width % 2 || settings.height % 2) && !job.quiet)
+        std::fprintf(stderr, "vkmorph: warning: %ux%u has an odd side: a yuv420p video (H.264, H.265) needs even "
+                             "sides (--size %ux%u, or ffmpeg -vf pad=ceil(iw/2)*2:ceil(ih/2)*2)\n",
+                     settings.width, settings.height, settings.width + settings.width % 2,
+                     settings.height + settings.height % 2);
 
     // Everything that can be wrong with the input is found before anything is written.
     std::vector<std::string> warnings;
@@ -84,6 +97,9 @@ int renderJob(const RenderJob& job, Engine* shared) {
         .encoderThreads = encoderThreads(),
     });
 
+    const OutputSettings output{.out = job.out, .format = job.format, .frameCount = frameCount,
+                                .width = settings.width, .height = settings.height};
+    std::vector<std::filesystem::path> stale = staleFrames(output);
     std::vector<std::uint32_t> selected = selectFrames(job, frameCount);
     bool partial = selected.size() != frameCount;
     if (partial && (job.out == "-" || !job.sheet.empty()))
@@ -103,6 +119,10 @@ int renderJob(const RenderJob& job, Engine* shared) {
     std::uint32_t messagesBefore = engine.validationMessages();
     Renderer renderer(engine, std::move(morph), settings);
 
+    if (job.clean) {
+        for (const std::filesystem::path& file : stale) std::filesystem::remove(file);
+        stale.clear();
+    }
     installInterruptHandlers();
     ProgressReporter progress(std::uint32_t(selected.size()), {.quiet = job.quiet});
     // Pipelined: frames are submitted ahead, so the device draws the next frames while this thread writes out
@@ -121,6 +141,11 @@ int renderJob(const RenderJob& job, Engine* shared) {
     }
     writer.finish();
     progress.finish();
+    if (!stale.empty() && !job.quiet)
+        std::fprintf(stderr, "vkmorph: warning: %zu file%s beside the frames match the output's pattern beyond its last "
+                             "frame (%s%s), left by an earlier run: a tool reading the pattern takes them too; --clean "
+                             "removes them\n", stale.size(), stale.size() == 1 ? "" : "s", stale.front().c_str(),
+                     stale.size() > 1 ? (" .. " + stale.back().filename().string()).c_str() : "");
     if (!job.quiet) {
         // stdout may be carrying the frames themselves.
         std::fprintf(job.out == "-" ? stderr : stdout, "vkmorph: rendered %s on %s: %u frame%s of %ux%u: %s\n",
@@ -142,7 +167,7 @@ struct RenderCommand {
 void addRenderCommand(CLI::App& app, Action& run) {
     auto command = std::make_shared<RenderCommand>();
     CLI::App* cmd = app.add_subcommand(
-        "render", "Render frames of START.obj morphing into END.obj (no meshes: the built-in demo morph)");
+        "render", "Render frames of A.obj morphing into B.obj [into C.obj ...] (one mesh: that mesh; none: the built-in demo morph)");
     command->options = std::make_unique<RenderJobOptions>(*cmd, command->job);
     cmd->callback([&run, command] {
         run = [command] {

@@ -192,8 +192,11 @@ std::vector<Field> makeFields() {
     f.push_back(option("size", "--size,-s", &RenderJob::size, "Frame size WIDTHxHEIGHT"));
     f.push_back(option("out", "--out,-o", &RenderJob::out,
                        "DIR/ (DIR/frame_0000.png ...), a pattern such as out/f_%04d.png, FILE.png for a single frame, "
-                       "- for a Y4M stream on stdout (vkmorph render -o - | ffmpeg -i - morph.mp4), or \"\" with "
-                       "--sheet for the sheet alone"));
+                       "- for a Y4M stream on stdout (vkmorph render -o - | ffmpeg -i - -pix_fmt yuv420p morph.mp4: a "
+                       "video every player plays, at even sizes), or \"\" with --sheet for the sheet alone"));
+    f.push_back(flag("clean", "--clean", &RenderJob::clean,
+                     "Remove the files an earlier, longer run left that match the output's pattern beyond the last "
+                     "frame"));
     f.push_back(option("format", "--format", &RenderJob::format, "auto, png, y4m or rgba: y4m and raw rgba are for --out -"));
     f.push_back(option("sheet", "--sheet", &RenderJob::sheet, "Also write a contact sheet of the morph to this PNG"));
     f.push_back(option("sheet-columns", "--sheet-columns", &RenderJob::sheetColumns,
@@ -212,7 +215,7 @@ std::vector<Field> makeFields() {
     f.push_back(option("vertex-shape", "--vertex-shape", &RenderJob::vertexShape, "none, circle or square"));
     f.push_back(option("vertex-size", "--vertex-size", &RenderJob::vertexSize, "Vertex marker size in pixels"));
     f.push_back(option("vertex-color", "--vertex-color", &RenderJob::vertexColor, "Vertex marker colour"));
-    f.push_back(option("msaa", "--msaa", &RenderJob::msaa, "Samples per pixel: 1, 2, 4 or 8, as the device allows"));
+    f.push_back(option("msaa", "--msaa", &RenderJob::msaa, "Samples per pixel, a count the device has (lavapipe: 1 or 4; another names those it has)"));
     f.push_back(option("background", "--background", &RenderJob::background,
                        "Background colour: #rrggbb, #rrggbbaa, r,g,b[,a], or transparent"));
     f.push_back(listOption("translate", "--translate", &RenderJob::translate, 3, "Move the whole scene by x,y,z"));

@@ -70,6 +70,7 @@ struct RenderJob {
     float lightIntensity = 0.8f;
     float ambient = 0.2f;
 
+    bool clean = false;                  // remove the frames of an earlier, longer run first
     std::string device;
     bool validate = false;
     bool quiet = false;

@@ -54,6 +54,20 @@ FilePattern::FilePattern(const std::string& text) : text_(text) {
     if (!numbered_) std::swap(prefix_, suffix_);
 }
 
+std::optional<std::uint32_t> FilePattern::indexOf(const std::filesystem::path& file) const {
+    const std::string name = file.string();
+    if (!numbered_) return name == suffix_ ? std::optional<std::uint32_t>(0) : std::nullopt;
+    if (name.size() <= prefix_.size() + suffix_.size() || !name.starts_with(prefix_) || !name.ends_with(suffix_))
+        return std::nullopt;
+    const std::string number = name.substr(prefix_.size(), name.size() - prefix_.size() - suffix_.size());
+    const std::size_t digits = number.find_first_not_of(' ');
+    if (digits == std::string::npos || number.size() - digits > 9 ||
+        number.find_first_not_of("0123456789", digits) != std::string::npos)
+        return std::nullopt;
+    const auto index = static_cast<std::uint32_t>(std::stoul(number.substr(digits)));
+    return expand(index) == file ? std::optional<std::uint32_t>(index) : std::nullopt;
+}
+
 std::filesystem::path FilePattern::expand(std::uint32_t index) const {
     if (!numbered_) return suffix_;
     std::string number = std::to_string(index);

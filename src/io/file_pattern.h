@@ -3,6 +3,7 @@
 
 #include <cstdint>
 #include <filesystem>
+#include <optional>
 #include <string>
 
 namespace vkmorph {
@@ -20,6 +21,8 @@ public:
     bool numbered() const { return numbered_; }
     // The file name of frame `index`.
     std::filesystem::path expand(std::uint32_t index) const;
+    // The frame whose file name is `file` (exactly as expand() writes it), if any.
+    std::optional<std::uint32_t> indexOf(const std::filesystem::path& file) const;
     // The pattern as given, for messages.
     const std::string& text() const { return text_; }
 

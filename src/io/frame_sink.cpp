@@ -150,6 +150,24 @@ std::unique_ptr<FrameSink> makeSheet(const OutputSpec& spec) {
 
 } // namespace
 
+std::vector<fs::path> framesBeyond(const OutputSpec& spec) {
+    std::vector<fs::path> stale;
+    if (spec.out.empty() || spec.out == "-") return stale;
+    const FilePattern pattern = framePattern(spec);
+    if (!pattern.numbered()) return stale;
+    const fs::path directory = pattern.expand(0).parent_path();
+    std::error_code error;
+    fs::directory_iterator entries(directory.empty() ? fs::path(".") : directory, error);
+    if (error) return stale;
+    for (const fs::directory_entry& entry : entries) {
+        const fs::path file = directory / entry.path().filename();
+        if (std::optional<std::uint32_t> index = pattern.indexOf(file); index && *index >= spec.frameCount)
+            stale.push_back(file);
+    }
+    std::sort(stale.begin(), stale.end());
+    return stale;
+}
+
 std::unique_ptr<FrameSink> makeFrameSink(const OutputSpec& spec, std::FILE* stdoutStream) {
     if (spec.frameCount == 0) throw Error(ErrorKind::Usage, "the frame count must be at least 1");
     if (spec.width == 0 || spec.height == 0) throw Error(ErrorKind::Usage, "the frame size must be at least 1x1");

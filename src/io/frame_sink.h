@@ -4,8 +4,10 @@
 
 #include <cstdint>
 #include <cstdio>
+#include <filesystem>
 #include <memory>
 #include <string>
+#include <vector>
 
 #include "core/image.h"
 #include "core/settings.h"
@@ -33,6 +35,11 @@ using OutputSpec = OutputSettings; // core/settings.h
 // a bad pattern, several frames into one file, nothing to write) are vkmorph::Error of kind Usage; a path that
 // cannot be used (a file where a directory must be, no permission) is of kind Input. A stream goes to
 // `stdoutStream`, which the sink does not close.
+// Files in the frames' directory that match the output's pattern with a frame number this run does not write
+// (>= frameCount): left by an earlier, longer run, they would be taken for frames of this one (ffmpeg -i
+// frame_%04d.png). None for a stream or a single file.
+std::vector<std::filesystem::path> framesBeyond(const OutputSpec& spec);
+
 std::unique_ptr<FrameSink> makeFrameSink(const OutputSpec& spec, std::FILE* stdoutStream = stdout);
 
 } // namespace vkmorph

@@ -470,4 +470,6 @@ void FrameWriter::write(std::uint32_t index, const RgbaImage& frame) { impl_->si
 void FrameWriter::finish() { impl_->sink->finish(); }
 std::string FrameWriter::describe() const { return impl_->sink->describe(); }
 
+std::vector<std::filesystem::path> staleFrames(const OutputSettings& settings) { return framesBeyond(settings); }
+
 } // namespace vkmorph

@@ -292,4 +292,9 @@ private:
     std::unique_ptr<Impl> impl_;
 };
 
+// Files beside the frames that match the output's numbered pattern with a number of frameCount or more: left by an
+// earlier, longer run, a tool that reads the pattern (ffmpeg -i frame_%04d.png) would take them for frames of this
+// one. None for a stream or a single file. Throws as FrameWriter does for an output that is not valid.
+VKMORPH_API std::vector<std::filesystem::path> staleFrames(const OutputSettings& settings);
+
 } // namespace vkmorph

@@ -3,8 +3,12 @@
 #include <catch2/catch.hpp>
 
 #include <filesystem>
+#include <cstdlib>
 #include <fstream>
+#include <regex>
+#include <sstream>
 #include <string>
+#include <vector>
 
 #include <unistd.h>
 
@@ -131,4 +135,95 @@ TEST_CASE("export into a directory it cannot write is an input error, as for ren
     CHECK_THAT(r.output, Contains("ro/x.obj: cannot create the file: Permission denied"));
     r = runCli("render -n 1 -s 16x16 -q -o ro/x.png", dir, asUser);
     CHECK(r.exitCode == 2);
+}
+
+namespace {
+
+// `text` with every match of `pattern` replaced by `with`.
+std::string replaceAll(std::string text, const std::regex& pattern, const std::string& with) {
+    return std::regex_replace(text, pattern, with);
+}
+
+// The README's usage examples ("    vkmorph ..." after "Examples:"), each made small: a.obj, b.obj, c.obj are test
+// meshes, frames are 16x16 and few, data/ is the project's.
+std::vector<std::string> readmeExamples() {
+    const std::string root = test::testData("../..");
+    std::istringstream readme(test::readText(root + "/README.md"));
+    std::vector<std::string> examples;
+    bool inExamples = false;
+    for (std::string line; std::getline(readme, line);) {
+        if (line == "Examples:") inExamples = true;
+        else if (inExamples && !line.empty() && !line.starts_with("    ")) break;
+        if (!inExamples || !line.starts_with("    vkmorph ")) continue;
+        std::string command = line.substr(4, line.find("  #") == std::string::npos ? std::string::npos
+                                                                                   : line.find("  #") - 4);
+        command = replaceAll(command, std::regex(R"(\bdata/)"), root + "/data/");
+        command = replaceAll(command, std::regex(R"(\ba\.obj)"), test::testData("obj/box.obj"));
+        command = replaceAll(command, std::regex(R"(\bb\.obj)"), test::testData("obj/regr01.obj"));
+        command = replaceAll(command, std::regex(R"(\bc\.obj)"), test::testData("obj/concave_polygon.obj"));
+        command = replaceAll(command, std::regex(R"((-n|--frames) [0-9]+)"), "$1 4");
+        command = replaceAll(command, std::regex(R"(--hold [0-9]+)"), "--hold 1");
+        command = replaceAll(command, std::regex(R"(-s [0-9]+x[0-9]+)"), "-s 16x16");
+        if (command.starts_with("vkmorph render")) {
+            std::string extra;
+            if (command.find(" -s ") == std::string::npos) extra += " -s 16x16";
+            if (!std::regex_search(command, std::regex(R"((-n|--frames|--t) )"))) extra += " -n 4";
+            command.insert(std::string("vkmorph render").size(), extra);
+        }
+        examples.push_back("\"$VKMORPH\"" + command.substr(std::string("vkmorph").size()));
+    }
+    return examples;
+}
+
+} // namespace
+
+// Each example of the README's usage section runs as written (small), in order (the job one prints is read next).
+TEST_CASE("the README's usage examples run", "[cli][gpu][readme]") {
+    const fs::path dir = test::testOutputDir("cli-usage-readme");
+    const std::vector<std::string> examples = readmeExamples();
+    CHECK(examples.size() >= 8);
+    const bool ffmpeg = std::system("command -v ffmpeg >/dev/null 2>&1") == 0;
+    for (const std::string& example : examples) {
+        if (!ffmpeg && example.find("ffmpeg") != std::string::npos) {
+            WARN("no ffmpeg: not run: " << example);
+            continue;
+        }
+        const CliResult r = test::runScript(
+            "set -o pipefail\n" + std::regex_replace(example, std::regex("\\| ffmpeg "), "| ffmpeg -y -loglevel error "), dir);
+        INFO(example << "\n" << r.output);
+        CHECK(r.exitCode == 0);
+        CHECK_THAT(r.output, !Contains("error"));
+    }
+}
+
+TEST_CASE("frames of an earlier, longer run are warned of, and --clean removes them", "[cli][gpu]") {
+    const fs::path dir = test::testOutputDir("cli-usage-stale");
+    fs::remove_all(dir / "d");
+    REQUIRE(runCli("render -n 5 -s 16x16 -q -o d/", dir).exitCode == 0);
+    std::ofstream(dir / "d/notes.txt") << "mine";
+    CliResult r = runCli("render -n 2 -s 16x16 -o d/", dir);
+    CHECK(r.exitCode == 0);
+    CHECK_THAT(r.output, Contains("warning: 3 files beside the frames match the output's pattern beyond its last frame "
+                                  "(d/frame_0002.png .. frame_0004.png)"));
+    r = runCli("render -n 2 -s 16x16 -o d/ --clean", dir);
+    CHECK(r.exitCode == 0);
+    CHECK_THAT(r.output, !Contains("warning"));
+    CHECK(fs::exists(dir / "d/frame_0001.png"));
+    CHECK_FALSE(fs::exists(dir / "d/frame_0002.png"));
+    CHECK(fs::exists(dir / "d/notes.txt")); // only files of the pattern
+}
+
+TEST_CASE("a stream is refused on a terminal, and an odd size is warned of", "[cli][gpu]") {
+    const fs::path dir = test::testOutputDir("cli-usage-stream");
+    if (std::system("command -v script >/dev/null 2>&1") == 0) {
+        // script(1) gives the command a terminal for stdout.
+        const CliResult r = test::runScript("script -qec \"'$VKMORPH' render -o - -n 1 -s 16x16\" /dev/null", dir);
+        CHECK(r.exitCode == 2);
+        CHECK_THAT(r.output, Contains("stdout is a terminal") && Contains("-pix_fmt yuv420p"));
+    } else {
+        WARN("no script(1): the terminal case is not tested");
+    }
+    const CliResult r = test::runScript("\"$VKMORPH\" render -o - -n 1 -s 15x16 > f.y4m", dir);
+    CHECK(r.exitCode == 0);
+    CHECK_THAT(r.output, Contains("warning: 15x16 has an odd side") && Contains("--size 16x16"));
 }
