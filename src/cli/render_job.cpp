@@ -2,12 +2,17 @@
 
 #include <algorithm>
 #include <charconv>
+#include <chrono>
+#include <cstdio>
+#include <cstdlib>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <functional>
 #include <limits>
 #include <sstream>
+
+#include <unistd.h>
 
 #include <CLI/CLI.hpp>
 #include <nlohmann/json.hpp>
@@ -108,6 +113,17 @@ void readValue(const json& v, std::optional<double>& out, const std::string& fil
 }
 
 json writeValue(const std::optional<double>& v) { return v ? json(*v) : json(nullptr); }
+// A float as written: the shortest decimal that reads back as the same float (0.3, not 0.30000001192092896).
+json writeValue(float v) {
+    char text[32];
+    const auto [end, ec] = std::to_chars(text, text + sizeof text, v);
+    return ec == std::errc() ? json(std::strtod(std::string(text, end).c_str(), nullptr)) : json(double(v));
+}
+json writeValue(const std::vector<float>& v) {
+    json list = json::array();
+    for (float x : v) list.push_back(writeValue(x));
+    return list;
+}
 template <class T> json writeValue(const T& v) { return json(v); }
 
 template <class T>
@@ -452,9 +468,43 @@ MorphSettings toMorphSettings(const RenderJob& job) {
     return settings;
 }
 
+namespace {
+
+// A status line on a terminal while the morph is built (the correspondence of two large, different meshes takes
+// seconds): erased when it was quick, else replaced by how long it took and what was built.
+class MorphStatus {
+public:
+    explicit MorphStatus(const RenderJob& job)
+        : shown_(!job.quiet && job.meshes.size() >= 2 && ::isatty(STDERR_FILENO)),
+          start_(std::chrono::steady_clock::now()) {
+        if (shown_) std::fprintf(stderr, "vkmorph: building the morph of %zu meshes ...", job.meshes.size());
+    }
+    ~MorphStatus() {
+        if (shown_) std::fputs("\r\033[K", stderr);
+    }
+    void done(const Morph& morph) {
+        if (!shown_) return;
+        shown_ = false;
+        const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
+        std::fputs("\r\033[K", stderr);
+        if (seconds >= 1.0)
+            std::fprintf(stderr, "vkmorph: morph built in %.1f s: %s\n", seconds, morph.report(0).description.c_str());
+    }
+
+private:
+    bool shown_;
+    std::chrono::steady_clock::time_point start_;
+};
+
+} // namespace
+
 Morph prepareMorph(const RenderJob& job, std::vector<std::string>* warnings) {
     MorphSettings settings = toMorphSettings(job); // options first: a bad one is reported before meshes load
-    return Morph(loadKeyframes(job, warnings), settings);
+    std::vector<Mesh> keyframes = loadKeyframes(job, warnings);
+    MorphStatus status(job);
+    Morph morph(std::move(keyframes), settings);
+    status.done(morph);
+    return morph;
 }
 
 RenderSettings toRenderSettings(const RenderJob& job) {

@@ -20,10 +20,9 @@ void writeFileAtomic(const std::filesystem::path& path, std::span<const std::uin
 
     auto fail = [&](const char* what, int error) {
         std::remove(temporary.c_str());
-        // Where the file cannot be at all (a directory that is read-only, missing or not one) the path given is
-        // wrong: an input error, as the commands that check their output directory first report it.
-        const bool badPath = error == EACCES || error == EROFS || error == ENOENT || error == ENOTDIR ||
-                             error == EISDIR || error == EPERM;
+        // A place the user may not write (no permission, a read-only file system) is the path given that is wrong:
+        // an input error, as the commands that check their output directory first report it.
+        const bool badPath = error == EACCES || error == EROFS || error == EPERM;
         throw Error(badPath ? ErrorKind::Input : ErrorKind::Runtime, path.string() + ": " + what + ": " +
                                                                          std::strerror(error));
     };

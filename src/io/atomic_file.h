@@ -9,8 +9,8 @@
 namespace vkmorph {
 
 // Writes `bytes` to `path` atomically. On any failure (disk full, no permission) the temporary file is removed,
-// `path` is left as it was, and a vkmorph::Error names the file and the reason: of kind Input where the path cannot
-// be written at all (no permission, a missing or read-only directory), Runtime otherwise (disk full).
+// `path` is left as it was, and a vkmorph::Error names the file and the reason: of kind Input where the path may not
+// be written (no permission, a read-only file system), Runtime otherwise (disk full, a directory gone).
 void writeFileAtomic(const std::filesystem::path& path, std::span<const std::uint8_t> bytes);
 
 // Removes the temporary files "NAME<ending>.tmp-PID" that writeFileAtomic left in `directory` when its process was

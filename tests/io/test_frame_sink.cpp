@@ -169,7 +169,7 @@ TEST_CASE("bad output options are usage errors that name the problem", "[io][sin
              s.format = "y4m";
          }), "format y4m given, but no output"},
         {"frame and sheet one file", with(spec(d + "/one.png", 1), [&](OutputSpec& s) { s.sheet = d + "/one.png"; }),
-         "both for the frames and for the contact sheet"},
+         "would be written over a frame of"},
         {"sheet to stdout", with(spec(""), [](OutputSpec& s) { s.sheet = "-"; }), "cannot go to stdout"},
         {"sheet not png", with(spec(""), [&](OutputSpec& s) { s.sheet = d + "/s.jpg"; }), "must end in .png"},
     };
