@@ -98,8 +98,8 @@ int batch(const BatchOptions& options) {
     }
     if (jobs == 0) throw Error(ErrorKind::Input, name + ": no jobs: a batch file holds one JSON job per line");
     if (!options.quiet || failed)
-        std::fprintf(stderr, "vkmorph: batch %s: %zu jobs, %zu failed, %.2f s (%.0f ms per job)\n",
-                     name.c_str(), jobs, failed, seconds, jobs ? 1000.0 * seconds / double(jobs) : 0.0);
+        std::fprintf(stderr, "vkmorph: batch %s: %zu job%s, %zu failed, %.2f s (%.0f ms per job)\n",
+                     name.c_str(), jobs, jobs == 1 ? "" : "s", failed, seconds, jobs ? 1000.0 * seconds / double(jobs) : 0.0);
     return failed ? 1 : 0;
 }
 
