@@ -68,11 +68,12 @@ int renderJob(const RenderJob& job, Engine* shared) {
         throw Error(ErrorKind::Usage, "--t " + formatNumber(*job.t) + ": must be between 0 and 1");
     RenderSettings settings = toRenderSettings(job);
     const bool stream = job.out == "-";
+    const bool video = stream || (job.out.size() > 4 && job.out.ends_with(".y4m"));
     if (stream && ::isatty(STDOUT_FILENO))
         throw Error(ErrorKind::Usage, "--out -: the frames are a binary stream, and stdout is a terminal: pipe it "
                                       "(vkmorph render -o - | ffmpeg -i - -pix_fmt yuv420p morph.mp4) or redirect it "
                                       "(vkmorph render -o - > morph.y4m)");
-    if (stream && job.format != "rgba" && (settings.width % 2 || settings.height % 2) && !job.quiet)
+    if (video && job.format != "rgba" && (settings.width % 2 || settings.height % 2) && !job.quiet)
         std::fprintf(stderr, "vkmorph: warning: %ux%u has an odd side: a yuv420p video (H.264, H.265) needs even "
                              "sides (--size %ux%u, or ffmpeg -vf pad=ceil(iw/2)*2:ceil(ih/2)*2)\n",
                      settings.width, settings.height, settings.width + settings.width % 2,
@@ -102,7 +103,7 @@ int renderJob(const RenderJob& job, Engine* shared) {
     std::vector<std::filesystem::path> stale = staleFrames(output);
     std::vector<std::uint32_t> selected = selectFrames(job, frameCount);
     bool partial = selected.size() != frameCount;
-    if (partial && (job.out == "-" || !job.sheet.empty()))
+    if (partial && (video || !job.sheet.empty()))
         throw Error(ErrorKind::Usage, "--shard and --frames-range write numbered PNG files: not a stream or a sheet");
     if (selected.empty()) throw Error(ErrorKind::Usage, "--shard " + job.shard + ": no frames in this shard");
     std::vector<double> selectedTimes;

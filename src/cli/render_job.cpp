@@ -208,8 +208,9 @@ std::vector<Field> makeFields() {
     f.push_back(option("size", "--size,-s", &RenderJob::size, "Frame size WIDTHxHEIGHT"));
     f.push_back(option("out", "--out,-o", &RenderJob::out,
                        "DIR/ (DIR/frame_0000.png ...), a pattern such as out/f_%04d.png, FILE.png for a single frame, "
-                       "- for a Y4M stream on stdout (vkmorph render -o - | ffmpeg -i - -pix_fmt yuv420p morph.mp4: a "
-                       "video every player plays, at even sizes), or \"\" with --sheet for the sheet alone"));
+                       "FILE.y4m for a Y4M video file, - for a Y4M stream on stdout (vkmorph render -o - | ffmpeg -i - "
+                       "-pix_fmt yuv420p morph.mp4: a video every player plays, at even sizes), or \"\" with --sheet "
+                       "for the sheet alone"));
     f.push_back(flag("clean", "--clean", &RenderJob::clean,
                      "Remove the files an earlier, longer run left that match the output's pattern beyond the last "
                      "frame"));

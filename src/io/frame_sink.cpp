@@ -15,6 +15,7 @@
 #include "io/png_sequence_sink.h"
 #include "io/stream_sink.h"
 #include "io/y4m.h"
+#include "io/y4m_file_sink.h"
 
 namespace vkmorph {
 namespace fs = std::filesystem;
@@ -56,6 +57,9 @@ bool isDirectory(const std::string& path) {
     std::error_code error;
     return fs::is_directory(path, error);
 }
+
+// "-o morph.y4m": the Y4M stream as a file.
+bool isY4mFile(const OutputSpec& spec) { return lowerExtension(spec.out) == ".y4m" && spec.format != "png"; }
 
 // Names that are surely meant as a file of another kind, not as a new directory to put PNG frames in.
 bool looksLikeOtherFile(const std::string& out) {
@@ -111,9 +115,14 @@ std::unique_ptr<FrameSink> makeFrameOutput(const OutputSpec& spec, std::FILE* st
         return std::make_unique<StreamSink>(stdoutStream, "stdout", stream, spec.width, spec.height,
                                             frameRateRatio(spec.fps), spec.frameCount);
     }
-    if (format == "y4m" || format == "rgba")
+    if ((format == "y4m" && lowerExtension(spec.out) != ".y4m") || format == "rgba")
         throw Error(ErrorKind::Usage, "the format " + format + " is a stream to stdout: use the output \"-\" (and "
                                       "redirect it, \"> morph." + format + "\"), or the format png for files");
+    if (isY4mFile(spec)) {
+        checkOutputDirectory(fs::path(spec.out).parent_path());
+        return std::make_unique<Y4mFileSink>(spec.out, spec.width, spec.height, frameRateRatio(spec.fps),
+                                             spec.frameCount);
+    }
     FilePattern pattern = framePattern(spec);
     checkOutputDirectory(pattern.expand(0).parent_path());
     return std::make_unique<PngSequenceSink>(std::move(pattern), spec.frameCount, spec.encoderThreads);
@@ -129,7 +138,7 @@ fs::path resolved(const fs::path& path) {
 
 // Whether the contact sheet would be written over one of the frames.
 bool sheetIsAFrame(const OutputSpec& spec) {
-    if (spec.out.empty() || spec.out == "-" || spec.sheet.empty()) return false;
+    if (spec.out.empty() || spec.out == "-" || isY4mFile(spec) || spec.sheet.empty()) return false;
     const FilePattern pattern = framePattern(spec);
     const fs::path sheet = resolved(spec.sheet);
     if (resolved(pattern.expand(0).parent_path()) != sheet.parent_path()) return false;
@@ -152,7 +161,7 @@ std::unique_ptr<FrameSink> makeSheet(const OutputSpec& spec) {
 
 std::vector<fs::path> framesBeyond(const OutputSpec& spec) {
     std::vector<fs::path> stale;
-    if (spec.out.empty() || spec.out == "-") return stale;
+    if (spec.out.empty() || spec.out == "-" || isY4mFile(spec)) return stale;
     const FilePattern pattern = framePattern(spec);
     if (!pattern.numbered()) return stale;
     const fs::path directory = pattern.expand(0).parent_path();

@@ -227,3 +227,20 @@ TEST_CASE("a stream is refused on a terminal, and an odd size is warned of", "[c
     CHECK(r.exitCode == 0);
     CHECK_THAT(r.output, Contains("warning: 15x16 has an odd side") && Contains("--size 16x16"));
 }
+
+TEST_CASE("-o FILE.y4m writes the stream as a file, whole or not at all", "[cli][gpu]") {
+    const fs::path dir = test::testOutputDir("cli-usage-y4m-file");
+    fs::remove_all(dir / "video");
+    CliResult r = runCli("render -n 3 -s 16x16 -q -o video/m.y4m", dir);
+    INFO(r.output);
+    REQUIRE(r.exitCode == 0);
+    const std::string video = test::readText(dir / "video/m.y4m");
+    CHECK(video.starts_with("YUV4MPEG2 W16 H16 F30:1"));
+    CHECK(video.size() == video.find('\n') + 1 + 3 * (6 + 16 * 16 * 3)); // "FRAME\n" and 4:4:4 planes
+    std::size_t files = 0;
+    for (const auto& entry : fs::directory_iterator(dir / "video")) files += entry.is_regular_file() ? 1 : 0;
+    CHECK(files == 1); // no temporary left
+    r = runCli("render -n 3 -s 16x16 -o part.y4m --shard 0/2", dir);
+    CHECK(r.exitCode == 2);
+    CHECK_FALSE(fs::exists(dir / "part.y4m"));
+}
