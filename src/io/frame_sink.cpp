@@ -15,6 +15,7 @@
 #include "io/png_sequence_sink.h"
 #include "io/stream_sink.h"
 #include "io/y4m.h"
+#include "io/y4m_file_sink.h"
 
 namespace vkmorph {
 namespace fs = std::filesystem;
@@ -56,6 +57,9 @@ bool isDirectory(const std::string& path) {
     std::error_code error;
     return fs::is_directory(path, error);
 }
+
+// "-o morph.y4m": the Y4M stream as a file.
+bool isY4mFile(const OutputSpec& spec) { return lowerExtension(spec.out) == ".y4m" && spec.format != "png"; }
 
 // Names that are surely meant as a file of another kind, not as a new directory to put PNG frames in.
 bool looksLikeOtherFile(const std::string& out) {
@@ -111,12 +115,36 @@ std::unique_ptr<FrameSink> makeFrameOutput(const OutputSpec& spec, std::FILE* st
         return std::make_unique<StreamSink>(stdoutStream, "stdout", stream, spec.width, spec.height,
                                             frameRateRatio(spec.fps), spec.frameCount);
     }
-    if (format == "y4m" || format == "rgba")
+    if ((format == "y4m" && lowerExtension(spec.out) != ".y4m") || format == "rgba")
         throw Error(ErrorKind::Usage, "the format " + format + " is a stream to stdout: use the output \"-\" (and "
                                       "redirect it, \"> morph." + format + "\"), or the format png for files");
+    if (isY4mFile(spec)) {
+        checkOutputDirectory(fs::path(spec.out).parent_path());
+        return std::make_unique<Y4mFileSink>(spec.out, spec.width, spec.height, frameRateRatio(spec.fps),
+                                             spec.frameCount);
+    }
     FilePattern pattern = framePattern(spec);
     checkOutputDirectory(pattern.expand(0).parent_path());
     return std::make_unique<PngSequenceSink>(std::move(pattern), spec.frameCount, spec.encoderThreads);
+}
+
+// The path as the file system sees it ("./x.png" and "x.png", through symbolic links), for comparing outputs.
+fs::path resolved(const fs::path& path) {
+    const fs::path given = path.empty() ? fs::path(".") : path;
+    std::error_code error;
+    fs::path full = fs::weakly_canonical(fs::absolute(given, error), error);
+    return error ? fs::absolute(given).lexically_normal() : full;
+}
+
+// Whether the contact sheet would be written over one of the frames.
+bool sheetIsAFrame(const OutputSpec& spec) {
+    if (spec.out.empty() || spec.out == "-" || isY4mFile(spec) || spec.sheet.empty()) return false;
+    const FilePattern pattern = framePattern(spec);
+    const fs::path sheet = resolved(spec.sheet);
+    if (resolved(pattern.expand(0).parent_path()) != sheet.parent_path()) return false;
+    for (std::uint32_t i = 0; i < (pattern.numbered() ? spec.frameCount : 1); ++i)
+        if (pattern.expand(i).filename() == sheet.filename()) return true;
+    return false;
 }
 
 std::unique_ptr<FrameSink> makeSheet(const OutputSpec& spec) {
@@ -130,6 +158,24 @@ std::unique_ptr<FrameSink> makeSheet(const OutputSpec& spec) {
 }
 
 } // namespace
+
+std::vector<fs::path> framesBeyond(const OutputSpec& spec) {
+    std::vector<fs::path> stale;
+    if (spec.out.empty() || spec.out == "-" || isY4mFile(spec)) return stale;
+    const FilePattern pattern = framePattern(spec);
+    if (!pattern.numbered()) return stale;
+    const fs::path directory = pattern.expand(0).parent_path();
+    std::error_code error;
+    fs::directory_iterator entries(directory.empty() ? fs::path(".") : directory, error);
+    if (error) return stale;
+    for (const fs::directory_entry& entry : entries) {
+        const fs::path file = directory / entry.path().filename();
+        if (std::optional<std::uint32_t> index = pattern.indexOf(file); index && *index >= spec.frameCount)
+            stale.push_back(file);
+    }
+    std::sort(stale.begin(), stale.end());
+    return stale;
+}
 
 std::unique_ptr<FrameSink> makeFrameSink(const OutputSpec& spec, std::FILE* stdoutStream) {
     if (spec.frameCount == 0) throw Error(ErrorKind::Usage, "the frame count must be at least 1");
@@ -146,8 +192,9 @@ std::unique_ptr<FrameSink> makeFrameSink(const OutputSpec& spec, std::FILE* stdo
         throw Error(ErrorKind::Usage, "contact sheet columns given, but no contact sheet");
     if (spec.out.empty() && format != "auto")
         throw Error(ErrorKind::Usage, "format " + format + " given, but no output for the frames");
-    if (!spec.out.empty() && spec.out == spec.sheet)
-        throw Error(ErrorKind::Usage, "\"" + spec.out + "\" is given both for the frames and for the contact sheet");
+    if (!spec.out.empty() && (spec.out == spec.sheet || sheetIsAFrame(spec)))
+        throw Error(ErrorKind::Usage, "the contact sheet \"" + spec.sheet + "\" would be written over a frame of \"" +
+                                          spec.out + "\": give it another name");
 
     std::vector<std::unique_ptr<FrameSink>> sinks;
     if (!spec.out.empty()) sinks.push_back(makeFrameOutput(spec, stdoutStream));

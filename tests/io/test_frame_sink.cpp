@@ -160,7 +160,8 @@ TEST_CASE("bad output options are usage errors that name the problem", "[io][sin
         {"rgba to files", with(spec(d + "/f/"), [](OutputSpec& s) { s.format = "rgba"; }), "stream to stdout"},
         {"several frames, one file", spec(d + "/frame.png", 3), "is one file but there are 3 frames"},
         {"a video name", spec(d + "/morph.mp4"), "a Y4M stream to stdout (\"-\"), which ffmpeg makes into a video"},
-        {"a y4m name", spec(d + "/morph.y4m"), "stream to stdout"},
+        {"a y4m name as PNG", with(spec(d + "/morph.y4m"), [](OutputSpec& s) { s.format = "png"; }),
+         "stream to stdout"},
         {"not .png", spec(d + "/f_%04d.jpg"), "must end in .png"},
         {"bad pattern", spec(d + "/f_%s.png"), "\"%s\" is not allowed"},
         {"no number, several frames", spec(d + "/f_%%.png"), "is one file but there are 3 frames"},
@@ -169,7 +170,7 @@ TEST_CASE("bad output options are usage errors that name the problem", "[io][sin
              s.format = "y4m";
          }), "format y4m given, but no output"},
         {"frame and sheet one file", with(spec(d + "/one.png", 1), [&](OutputSpec& s) { s.sheet = d + "/one.png"; }),
-         "both for the frames and for the contact sheet"},
+         "would be written over a frame of"},
         {"sheet to stdout", with(spec(""), [](OutputSpec& s) { s.sheet = "-"; }), "cannot go to stdout"},
         {"sheet not png", with(spec(""), [&](OutputSpec& s) { s.sheet = d + "/s.jpg"; }), "must end in .png"},
     };
