@@ -23,7 +23,7 @@ using test::runCli;
 
 namespace {
 
-std::string box() { return "'" + test::testData("obj/box.obj") + "'"; }
+std::string boxArg() { return test::quotedTestData("obj/box.obj"); }
 
 } // namespace
 
@@ -31,7 +31,7 @@ TEST_CASE("list options take one x,y,z argument and leave the meshes after them"
     const fs::path dir = test::testOutputDir("cli-usage-lists");
     for (const char* option : {"--rotate 0,30,0", "--view 10,20", "--camera 3,2,3", "--model-scale 0:1,2,1",
                                "--translate 0,0,1"}) {
-        CliResult r = runCli(std::string("render ") + option + " " + box() + " " + box() + " -n 1 -s 16x16 -q -o f.png", dir);
+        CliResult r = runCli(std::string("render ") + option + " " + boxArg() + " " + boxArg() + " -n 1 -s 16x16 -q -o f.png", dir);
         INFO(option << "\n" << r.output);
         CHECK(r.exitCode == 0);
     }
@@ -71,7 +71,7 @@ TEST_CASE("a job's paths are relative to the job file, and --job - reads stdin",
 
 TEST_CASE("one mesh renders as a still", "[cli][gpu]") {
     const fs::path dir = test::testOutputDir("cli-usage-one-mesh");
-    CliResult r = runCli("render " + box() + " -n 2 --orbit 90 -s 16x16 -o frames/", dir);
+    CliResult r = runCli("render " + boxArg() + " -n 2 --orbit 90 -s 16x16 -o frames/", dir);
     INFO(r.output);
     CHECK(r.exitCode == 0);
     CHECK(fs::exists(dir / "frames/frame_0001.png"));

@@ -64,7 +64,7 @@ void writeBytes(const fs::path& path, const std::string& bytes) {
     std::ofstream(path, std::ios::binary) << bytes;
 }
 
-std::string box() { return "'" + test::testData("obj/box.obj") + "'"; }
+std::string box() { return test::quotedTestData("obj/box.obj"); }
 
 // One row: `vkmorph ARGS --out never-written` in a fresh directory holding `inputs`, expecting exit code 2, an
 // error carrying every one of `needles`, and no file or directory besides the inputs and the log.

@@ -26,6 +26,7 @@ CliResult runScript(const std::string& script, const std::filesystem::path& work
 }
 
 std::string testData(const std::string& relative) { return std::string(VKMORPH_TEST_DATA_DIR) + "/" + relative; }
+std::string quotedTestData(const std::string& relative) { return "'" + testData(relative) + "'"; }
 
 std::string readText(const std::filesystem::path& path) {
     std::ifstream in(path, std::ios::binary);

@@ -21,6 +21,8 @@ CliResult runScript(const std::string& script, const std::filesystem::path& work
 
 // Path of a file under tests/data.
 std::string testData(const std::string& relative);
+// The same in single quotes, for a command line.
+std::string quotedTestData(const std::string& relative);
 
 std::string readText(const std::filesystem::path& path);
 
