@@ -27,6 +27,8 @@ find_package(nlohmann_json REQUIRED)
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(SPNG REQUIRED IMPORTED_TARGET spng)
+pkg_check_modules(WEBP REQUIRED IMPORTED_TARGET libwebpmux libwebp)
+find_package(GIF 5 REQUIRED)
 find_program(GLSLANG_VALIDATOR glslangValidator REQUIRED)
 
 # Designated initialisers leave the other members zero on purpose; GCC 12 warns about that anyway.
@@ -122,7 +124,7 @@ set_target_properties(vkmorph PROPERTIES VERSION ${PROJECT_VERSION} SOVERSION ${
                                          POSITION_INDEPENDENT_CODE ON)
 target_link_libraries(vkmorph
   PUBLIC Vulkan::Vulkan
-  PRIVATE glm::glm tinyobjloader::tinyobjloader meshoptimizer::meshoptimizer PkgConfig::SPNG)
+  PRIVATE glm::glm tinyobjloader::tinyobjloader meshoptimizer::meshoptimizer PkgConfig::SPNG PkgConfig::WEBP GIF::GIF)
 
 # The library with every layer's headers, for the tests of its internals (not installed).
 add_library(vkmorph_internal INTERFACE)
@@ -169,9 +171,9 @@ file(RELATIVE_PATH PC_PREFIX_FROM_PCFILEDIR /${CMAKE_INSTALL_LIBDIR}/pkgconfig /
 # A static library lists what it needs on Libs itself, so that `pkg-config --libs vkmorph` links as it stands.
 if(BUILD_SHARED_LIBS)
   set(PC_LIBS_EXTRA "")
-  set(PC_REQUIRES_PRIVATE "spng")
+  set(PC_REQUIRES_PRIVATE "spng libwebpmux libwebp")
 else()
-  set(PC_LIBS_EXTRA "-lspng -ltinyobjloader -lmeshoptimizer")
+  set(PC_LIBS_EXTRA "-lspng -lwebpmux -lwebp -lgif -ltinyobjloader -lmeshoptimizer")
   set(PC_REQUIRES_PRIVATE "")
 endif()
 configure_file(cmake/vkmorph.pc.in ${CMAKE_BINARY_DIR}/vkmorph.pc @ONLY)

@@ -80,3 +80,17 @@ target_link_libraries(vkmorph_readme_example PRIVATE vkmorph)
 # The layers of src/ point one way; the command line and the public header see only what they may.
 add_test(NAME "layers: includes point down, the CLI sees only the public header, no getenv or flags in the library"
          COMMAND bash ${CMAKE_SOURCE_DIR}/tools/check-layers.sh ${CMAKE_SOURCE_DIR})
+
+# Animations, videos and the report page, read back by decoders that are not vkmorph's (Pillow, ffprobe, headless
+# Chromium) from small Python scripts. Debian's python3 first: Pillow is its python3-pil.
+find_program(VKMORPH_TEST_PYTHON python3 PATHS /usr/bin NO_DEFAULT_PATH)
+find_program(VKMORPH_TEST_PYTHON python3)
+add_test(NAME "anim: WebP, GIF, mp4 and webm read back by Pillow and ffprobe match the PNG frames"
+         COMMAND ${VKMORPH_TEST_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/anim/check_animations.py
+                 $<TARGET_FILE:vkmorph_cli> ${CMAKE_CURRENT_BINARY_DIR}/output/anim)
+add_test(NAME "anim: the report page loads in headless Chromium, self-contained, showing the animation and the sheet"
+         COMMAND ${VKMORPH_TEST_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/anim/check_report.py
+                 $<TARGET_FILE:vkmorph_cli> ${CMAKE_CURRENT_BINARY_DIR}/output/report)
+set_tests_properties("anim: WebP, GIF, mp4 and webm read back by Pillow and ffprobe match the PNG frames"
+                     "anim: the report page loads in headless Chromium, self-contained, showing the animation and the sheet"
+                     PROPERTIES ENVIRONMENT "VK_LOADER_DEBUG=;VKMORPH_VALIDATE=1")

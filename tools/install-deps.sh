@@ -2,7 +2,8 @@
 # Installs the Debian 12 packages vkmorph needs (as root, or through sudo); does nothing when they are there.
 #
 #   install-deps.sh           to build and run the vkmorph tool and the library (what tools/demo.sh needs)
-#   install-deps.sh --test    also what the test suite needs: the validation layers, Catch2, ffmpeg
+#   install-deps.sh --test    also what the test suite needs: the validation layers, Catch2, ffmpeg, Pillow and
+#                             Chromium (they decode the animations and open the report page)
 #   install-deps.sh --fuzz    also clang and its libFuzzer (tools/fuzz.sh)
 set -euo pipefail
 
@@ -10,10 +11,11 @@ packages=(
   cmake g++ make pkg-config ccache
   libvulkan-dev mesa-vulkan-drivers glslang-tools
   libglm-dev libtinyobjloader-dev libcli11-dev nlohmann-json3-dev libspng-dev libmeshoptimizer-dev libeigen3-dev
+  libwebp-dev libgif-dev
 )
 case "${1:-}" in
   "") ;;
-  --test) packages+=(vulkan-validationlayers catch2 ffmpeg) ;;
+  --test) packages+=(vulkan-validationlayers catch2 ffmpeg python3-pil chromium) ;;
   --fuzz) packages+=(clang libclang-rt-14-dev) ;;
   *) echo "usage: install-deps.sh [--test|--fuzz]" >&2; exit 2 ;;
 esac

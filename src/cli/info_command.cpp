@@ -7,33 +7,17 @@
 
 #include "cli/commands.h"
 #include "cli/morph_options.h"
+#include "cli/report_page.h"
 
 namespace vkmorph::cli {
 namespace {
-
-void printMesh(const MeshInfo& m) {
-    std::printf("%s\n", m.source.c_str());
-    std::printf("  vertices   %zu\n  triangles  %zu\n  edges      %zu\n", m.vertices, m.triangles, m.edges);
-    if (m.points > 0) std::printf("  points     %zu\n", m.points);
-    std::printf("  normals    %s\n", m.normalsFromFile ? "from the file" : "computed (area-weighted)");
-    std::printf("  texcoords  %s\n  colors     %s\n", m.texcoords ? "yes" : "no", m.colors ? "yes" : "no");
-    std::printf("  bounds     (%g, %g, %g) .. (%g, %g, %g), diagonal %g\n", m.bounds.min.x, m.bounds.min.y,
-                m.bounds.min.z, m.bounds.max.x, m.bounds.max.y, m.bounds.max.z, m.diagonal);
-    std::printf("  components %zu\n  boundary edges %zu, non-manifold edges %zu, non-manifold vertices %zu\n",
-                m.components, m.boundaryEdges, m.nonManifoldEdges, m.nonManifoldVertices);
-    std::printf("  degenerate faces %zu, loose vertices %zu\n", m.degenerateFaces, m.looseVertices);
-    std::printf("  Euler characteristic %ld, genus %s\n", m.eulerCharacteristic,
-                m.genus >= 0 ? std::to_string(m.genus).c_str()
-                             : "undefined (not a closed, consistently wound manifold)");
-    for (const std::string& w : m.warnings) std::printf("  warning    %s\n", w.c_str());
-}
 
 int info(const RenderJob& job) {
     MorphSettings settings = toMorphSettings(job);
     std::vector<Mesh> meshes;
     for (const std::string& file : job.meshes) {
         meshes.push_back(Mesh::load(file));
-        printMesh(meshes.back().info());
+        std::fputs(meshText(meshes.back().info()).c_str(), stdout);
     }
     if (meshes.size() < 2) return 0;
     // Each pair on its own, as the morph through all of them would build it.

@@ -1,5 +1,6 @@
 #include <algorithm>
 #include <charconv>
+#include <chrono>
 #include <cstdio>
 #include <memory>
 #include <optional>
@@ -13,11 +14,16 @@
 #include "cli/interrupt.h"
 #include "cli/progress.h"
 #include "cli/render_job.h"
+#include "cli/report_page.h"
 
 namespace vkmorph::cli {
 namespace {
 
 constexpr std::uint32_t kMaxFrames = 1000000;
+
+double millisecondsSince(std::chrono::steady_clock::time_point start) {
+    return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+}
 
 std::uint32_t parseNumber(const std::string& option, const std::string& text, const std::string& part) {
     std::uint32_t value = 0;
@@ -66,27 +72,40 @@ int renderJob(const RenderJob& job, Engine* shared) {
 
     // Everything that can be wrong with the input is found before anything is written.
     std::vector<std::string> warnings;
-    Morph morph = prepareMorph(job, &warnings);
+    auto clock = std::chrono::steady_clock::now();
+    ReportFacts facts;
+    Morph morph = prepareMorph(job, &warnings, job.report.empty() ? nullptr : &facts.meshes);
+    facts.timings.prepareMs = millisecondsSince(clock);
     if (!job.quiet)
         for (const std::string& w : warnings) std::fprintf(stderr, "vkmorph: warning: %s\n", w.c_str());
     std::uint32_t frameCount = job.t ? 1 : job.frames;
     std::vector<double> times = job.t ? std::vector<double>{*job.t} : sequenceTimes(morph, frameCount, job.hold);
-    FrameWriter writer({
-        .out = job.out,
-        .format = job.format,
-        .sheet = job.sheet,
-        .sheetColumns = job.sheetColumns,
-        .frameCount = frameCount,
-        .width = settings.width,
-        .height = settings.height,
-        .fps = job.fps,
-        .encoderThreads = encoderThreads(),
-    });
+    // Only a report: no frames of its own.
+    std::optional<FrameWriter> writer;
+    if (!job.out.empty() || !job.sheet.empty() || job.report.empty())
+        writer.emplace(OutputSettings{
+            .out = job.out,
+            .format = job.format,
+            .sheet = job.sheet,
+            .sheetColumns = job.sheetColumns,
+            .frameCount = frameCount,
+            .width = settings.width,
+            .height = settings.height,
+            .fps = job.fps,
+            .loopCount = job.loop ? 0u : 1u, // a morph that returns to its start plays for ever, else once
+            .quality = job.quality ? std::optional<float>(float(*job.quality)) : std::nullopt,
+            .dither = job.dither,
+            .encoderThreads = encoderThreads(),
+        });
+    std::unique_ptr<ReportWriter> report;
+    if (!job.report.empty())
+        report = std::make_unique<ReportWriter>(job.report, job, frameCount, settings.width, settings.height);
 
     std::vector<std::uint32_t> selected = selectFrames(job, frameCount);
     bool partial = selected.size() != frameCount;
-    if (partial && (job.out == "-" || !job.sheet.empty()))
-        throw Error(ErrorKind::Usage, "--shard and --frames-range write numbered PNG files: not a stream or a sheet");
+    if (partial && ((writer && !writer->framesStandAlone()) || report))
+        throw Error(ErrorKind::Usage, "--shard and --frames-range write numbered PNG files: not a stream, an "
+                                      "animation, a video, a sheet or a report");
     if (selected.empty()) throw Error(ErrorKind::Usage, "--shard " + job.shard + ": no frames in this shard");
     std::vector<double> selectedTimes;
     for (std::uint32_t frame : selected) selectedTimes.push_back(times[frame]);
@@ -95,18 +114,34 @@ int renderJob(const RenderJob& job, Engine* shared) {
     for (std::size_t k = 0; k < morph.keyframeCount(); ++k) names += (names.empty() ? "" : " -> ") + morph.keyframeSource(k);
     if (job.loop) names += " -> " + morph.keyframeSource(0);
 
+    if (report) {
+        clock = std::chrono::steady_clock::now();
+        for (std::size_t i = 0; i < morph.segmentCount(); ++i)
+            facts.segments.push_back({.from = morph.keyframeSource(i),
+                                      .to = morph.keyframeSource((i + 1) % morph.keyframeCount()),
+                                      .correspondence = morph.report(i),
+                                      .fidelity = morph.fidelity(i)});
+        facts.timings.fidelityMs = millisecondsSince(clock);
+        facts.title = names;
+    }
+
+    clock = std::chrono::steady_clock::now();
     std::optional<Engine> own;
     if (!shared) own.emplace(deviceOptions(job.device, job.validate));
     Engine& engine = shared ? *shared : *own;
     std::uint32_t messagesBefore = engine.validationMessages();
     Renderer renderer(engine, std::move(morph), settings);
+    facts.timings.deviceMs = millisecondsSince(clock);
+    facts.device = engine.deviceName();
 
     installInterruptHandlers();
     ProgressReporter progress(std::uint32_t(selected.size()), {.quiet = job.quiet});
     // Pipelined: frames are submitted ahead, so the device draws the next frames while this thread writes out
     // the oldest one.
+    clock = std::chrono::steady_clock::now();
     renderer.renderFrames(selectedTimes, [&](std::size_t n, const RgbaImage& frame) {
-        writer.write(selected[n], frame);
+        if (writer) writer->write(selected[n], frame);
+        if (report) report->write(selected[n], frame);
         progress.update(std::uint32_t(n + 1));
         if (int signal = interruptSignal())
             throw Error(ErrorKind::Runtime, "interrupted by signal " + std::to_string(signal) + " after " +
@@ -117,13 +152,18 @@ int renderJob(const RenderJob& job, Engine* shared) {
         std::fprintf(stderr, "vkmorph: error: %u validation messages\n", messages);
         return 1;
     }
-    writer.finish();
+    facts.timings.renderMs = millisecondsSince(clock);
+    clock = std::chrono::steady_clock::now();
+    if (writer) writer->finish();
+    if (report) report->finish(facts, millisecondsSince(clock));
     progress.finish();
     if (!job.quiet) {
         // stdout may be carrying the frames themselves.
+        std::string what = writer ? writer->describe() : "";
+        if (report) what += (what.empty() ? "report " : ", report ") + report->describe();
         std::fprintf(job.out == "-" ? stderr : stdout, "vkmorph: rendered %s on %s: %u frames of %ux%u: %s\n",
                      names.c_str(), engine.deviceName().c_str(), std::uint32_t(selected.size()), settings.width,
-                     settings.height, partial ? ("selected frames of " + writer.describe()).c_str() : writer.describe().c_str());
+                     settings.height, partial ? ("selected frames of " + what).c_str() : what.c_str());
     }
     return 0;
 }

@@ -160,13 +160,23 @@ std::vector<Field> makeFields() {
     f.push_back(option("size", "--size,-s", &RenderJob::size, "Frame size WIDTHxHEIGHT"));
     f.push_back(option("out", "--out,-o", &RenderJob::out,
                        "DIR/ (DIR/frame_0000.png ...), a pattern such as out/f_%04d.png, FILE.png for a single frame, "
+                       "morph.webp or morph.gif (animated; --loop loops it), morph.mp4 or morph.webm (by ffmpeg), "
                        "- for a Y4M stream on stdout (vkmorph render -o - | ffmpeg -i - morph.mp4), or \"\" with "
                        "--sheet for the sheet alone"));
-    f.push_back(option("format", "--format", &RenderJob::format, "auto, png, y4m or rgba: y4m and raw rgba are for --out -"));
+    f.push_back(option("format", "--format", &RenderJob::format,
+                       "auto (from --out's name), png, y4m or rgba: y4m and raw rgba are for --out -"));
     f.push_back(option("sheet", "--sheet", &RenderJob::sheet, "Also write a contact sheet of the morph to this PNG"));
     f.push_back(option("sheet-columns", "--sheet-columns", &RenderJob::sheetColumns,
                        "Columns of the contact sheet (0: automatic)"));
-    f.push_back(option("fps", "--fps", &RenderJob::fps, "Frames per second of a Y4M stream"));
+    f.push_back(option("fps", "--fps", &RenderJob::fps, "Frames per second of a Y4M stream, an animation or a video"));
+    f.push_back(field<std::optional<double>>("quality", &RenderJob::quality, [](CLI::App& app, std::optional<double>& value) {
+        return app.add_option_function<double>("--quality", [&value](const double& q) { value = q; },
+                                               "Lossy WebP at this quality, 0..100 (default: lossless)");
+    }));
+    f.push_back(flag("dither", "--dither", &RenderJob::dither, "GIF: ordered dithering of each frame to its palette"));
+    f.push_back(option("report", "--report", &RenderJob::report,
+                       "Also write a report folder: index.html with the animation, the contact sheet, the job, the "
+                       "meshes, the correspondence and timings"));
     f.push_back(option("mode", "--mode,-m", &RenderJob::mode,
                        "surface, wire, points, hidden-line, or a combination joined by + (surface+wire, wire+points)"));
     f.push_back(option("shading", "--shading", &RenderJob::shading, "gouraud, flat or phong"));
@@ -374,9 +384,12 @@ MorphSettings toMorphSettings(const RenderJob& job) {
     return settings;
 }
 
-Morph prepareMorph(const RenderJob& job, std::vector<std::string>* warnings) {
+Morph prepareMorph(const RenderJob& job, std::vector<std::string>* warnings, std::vector<MeshInfo>* infos) {
     MorphSettings settings = toMorphSettings(job); // options first: a bad one is reported before meshes load
-    return Morph(loadKeyframes(job, warnings), settings);
+    std::vector<Mesh> keyframes = loadKeyframes(job, warnings);
+    if (infos)
+        for (const Mesh& mesh : keyframes) infos->push_back(mesh.info());
+    return Morph(std::move(keyframes), settings);
 }
 
 RenderSettings toRenderSettings(const RenderJob& job) {

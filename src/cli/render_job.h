@@ -39,6 +39,9 @@ struct RenderJob {
     std::string sheet;
     std::uint32_t sheetColumns = 0;
     double fps = 30.0;
+    std::optional<double> quality;       // lossy WebP at this quality (0..100); none: lossless
+    bool dither = false;                 // GIF: ordered dithering
+    std::string report;                  // a report folder (index.html, the animation, the sheet, the job)
 
     std::string mode = "surface";
     std::string shading = "gouraud";
@@ -106,7 +109,9 @@ std::vector<Mesh> loadKeyframes(const RenderJob& job, std::vector<std::string>* 
 MorphSettings toMorphSettings(const RenderJob& job);
 
 // Loads the job's meshes and builds the morph. Throws a Usage or Input Error before any device work.
-Morph prepareMorph(const RenderJob& job, std::vector<std::string>* warnings = nullptr);
+// `infos`, when given, receives each keyframe's MeshInfo.
+Morph prepareMorph(const RenderJob& job, std::vector<std::string>* warnings = nullptr,
+                   std::vector<MeshInfo>* infos = nullptr);
 
 // The render settings the job asks for, with the raster switches of the environment (see environment.h). Throws a
 // Usage Error naming the option for values that are not valid.

@@ -176,8 +176,11 @@ struct OutputSettings {
     // (a video or image name such as "morph.mp4" is refused with a hint instead of becoming a directory).
     // "out/f_%04d.png": a pattern (%d, %0Nd; %% for a percent sign). "frame.png": one file, for one frame.
     // "-": a stream. Empty: no frames, only the contact sheet.
+    // "morph.webp", "morph.gif": one animated image; "morph.mp4", "morph.webm": a video made by the ffmpeg program
+    // (see `ffmpeg`). ".apng" is refused: no library of Debian 12 writes animated PNG (docs/design.md).
     std::string out;
-    // "auto" (png for files, y4m for "-"), "png", "y4m" or "rgba" (the last two for "-" only).
+    // "auto" (from the name: png for files, webp, gif, mp4 or webm by the extension, y4m for "-"), "png", "y4m" or
+    // "rgba" (the last two for "-" only), or "webp", "gif", "mp4", "webm", which must match the extension.
     std::string format = "auto";
     // A contact sheet PNG of frames across the morph, written at the end; empty: none.
     std::string sheet;
@@ -186,8 +189,18 @@ struct OutputSettings {
     std::uint32_t frameCount = 0; // at least 1
     std::uint32_t width = 0;      // of every frame, at least 1
     std::uint32_t height = 0;
-    // Frames per second of a Y4M stream (> 0, at most 1000); 29.97 is written as 30000:1001.
+    // Frames per second of a Y4M stream, an animation or a video (> 0, at most 1000); 29.97 is written as
+    // 30000:1001 in Y4M. A GIF counts in hundredths of a second: its delays alternate so that they add up.
     double fps = 30;
+    // How often an animation (WebP, GIF) plays: 0 for ever, 1 once, N times. Videos carry no loop count.
+    std::uint32_t loopCount = 0;
+    // Animated WebP: nullopt is lossless (the frames exactly); 0..100 is lossy at that quality (75 is libwebp's
+    // default). Only for WebP.
+    std::optional<float> quality;
+    // GIF: an ordered (Bayer 8x8) dither of each frame to its palette; off, each pixel takes the nearest colour.
+    bool dither = false;
+    // The program that makes mp4 and webm files, found on PATH as a shell finds it (or a path to it).
+    std::string ffmpeg = "ffmpeg";
     // Threads that encode PNG frames while the next ones are drawn (0: on the calling thread). One by default:
     // lavapipe's own threads want the other cores (docs/performance.md).
     std::uint32_t encoderThreads = 1;

@@ -11,25 +11,52 @@
 
 namespace vkmorph {
 
-void writeFileAtomic(const std::filesystem::path& path, std::span<const std::uint8_t> bytes) {
+std::filesystem::path temporaryPath(const std::filesystem::path& path, const char* suffix) {
     std::filesystem::path temporary = path;
-    temporary += ".tmp-" + std::to_string(::getpid());
+    temporary += ".tmp-" + std::to_string(::getpid()) + suffix;
+    return temporary;
+}
 
-    auto fail = [&](const char* what, int error) {
-        std::remove(temporary.c_str());
-        throw Error(ErrorKind::Runtime, path.string() + ": " + what + ": " + std::strerror(error));
-    };
-    std::FILE* file = std::fopen(temporary.c_str(), "wb");
-    if (!file) fail("cannot create the file", errno);
-    bool written = std::fwrite(bytes.data(), 1, bytes.size(), file) == bytes.size();
-    int writeError = errno;
-    // fclose flushes: a full disk often shows only here.
-    if (std::fclose(file) != 0 && written) {
-        written = false;
-        writeError = errno;
+void writeFileAtomic(const std::filesystem::path& path, std::span<const std::uint8_t> bytes) {
+    AtomicFile file(path);
+    file.write(bytes.data(), bytes.size());
+    file.commit();
+}
+
+AtomicFile::AtomicFile(std::filesystem::path path) : path_(std::move(path)), temporary_(temporaryPath(path_)) {
+    file_ = std::fopen(temporary_.c_str(), "wb");
+    if (!file_) fail("cannot create the file", errno);
+}
+
+AtomicFile::~AtomicFile() {
+    if (file_) {
+        std::fclose(file_);
+        std::remove(temporary_.c_str());
     }
-    if (!written) fail("cannot write the file", writeError);
-    if (std::rename(temporary.c_str(), path.c_str()) != 0) fail("cannot rename the finished file into place", errno);
+}
+
+void AtomicFile::fail(const char* what, int error) {
+    if (file_) std::fclose(file_);
+    file_ = nullptr;
+    std::remove(temporary_.c_str());
+    throw Error(ErrorKind::Runtime, path_.string() + ": " + what + ": " + std::strerror(error));
+}
+
+void AtomicFile::write(const void* bytes, std::size_t size) {
+    if (size > 0 && std::fwrite(bytes, 1, size, file_) != size) fail("cannot write the file", errno);
+}
+
+void AtomicFile::commit() {
+    // fclose flushes: a full disk often shows only here.
+    std::FILE* file = file_;
+    file_ = nullptr;
+    if (std::fclose(file) != 0) {
+        file_ = nullptr;
+        int error = errno;
+        std::remove(temporary_.c_str());
+        throw Error(ErrorKind::Runtime, path_.string() + ": cannot write the file: " + std::strerror(error));
+    }
+    if (std::rename(temporary_.c_str(), path_.c_str()) != 0) fail("cannot rename the finished file into place", errno);
 }
 
 } // namespace vkmorph

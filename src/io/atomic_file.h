@@ -2,6 +2,7 @@
 #pragma once
 
 #include <cstdint>
+#include <cstdio>
 #include <filesystem>
 #include <span>
 
@@ -10,5 +11,30 @@ namespace vkmorph {
 // Writes `bytes` to `path` atomically. On any failure (disk full, no permission) the temporary file is removed,
 // `path` is left as it was, and a vkmorph::Error of kind Runtime names the file and the reason.
 void writeFileAtomic(const std::filesystem::path& path, std::span<const std::uint8_t> bytes);
+
+// The temporary name writeFileAtomic and AtomicFile write `path` under: "path.tmp-PID" (+ `suffix`).
+std::filesystem::path temporaryPath(const std::filesystem::path& path, const char* suffix = "");
+
+// A file written piece by piece that appears whole at commit() or not at all: until then it is a temporary file
+// beside the target, removed by the destructor if commit() was never reached.
+class AtomicFile {
+public:
+    // Creates the temporary file (not its directory); a vkmorph::Error of kind Runtime when it cannot.
+    explicit AtomicFile(std::filesystem::path path);
+    ~AtomicFile();
+    AtomicFile(const AtomicFile&) = delete;
+    AtomicFile& operator=(const AtomicFile&) = delete;
+
+    // Appends bytes; throws (Runtime, naming the file) on a failed write.
+    void write(const void* bytes, std::size_t size);
+    // Closes, flushing, and renames the file into place; throws on failure (and the temporary file is removed).
+    void commit();
+    const std::filesystem::path& path() const { return path_; }
+
+private:
+    [[noreturn]] void fail(const char* what, int error);
+    std::filesystem::path path_, temporary_;
+    std::FILE* file_ = nullptr;
+};
 
 } // namespace vkmorph

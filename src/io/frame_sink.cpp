@@ -10,10 +10,14 @@
 
 #include "core/error.h"
 #include "io/contact_sheet.h"
+#include "io/background_sink.h"
 #include "io/file_pattern.h"
+#include "io/gif_sink.h"
 #include "io/output_location.h"
 #include "io/png_sequence_sink.h"
 #include "io/stream_sink.h"
+#include "io/video_sink.h"
+#include "io/webp_sink.h"
 #include "io/y4m.h"
 
 namespace vkmorph {
@@ -40,6 +44,9 @@ public:
         for (const auto& sink : sinks_) text += (text.empty() ? "" : ", ") + sink->describe();
         return text;
     }
+    bool framesStandAlone() const override {
+        return std::all_of(sinks_.begin(), sinks_.end(), [](const auto& sink) { return sink->framesStandAlone(); });
+    }
 
 private:
     std::vector<std::unique_ptr<FrameSink>> sinks_;
@@ -59,8 +66,8 @@ bool isDirectory(const std::string& path) {
 
 // Names that are surely meant as a file of another kind, not as a new directory to put PNG frames in.
 bool looksLikeOtherFile(const std::string& out) {
-    static const char* const kExtensions[] = {".jpg", ".jpeg", ".gif", ".webp", ".bmp", ".tif", ".tiff", ".y4m",
-                                              ".mp4", ".mkv",  ".webm", ".mov", ".avi", ".rgba", ".raw"};
+    static const char* const kExtensions[] = {".jpg", ".jpeg", ".bmp", ".tif", ".tiff", ".y4m", ".mkv",
+                                              ".mov", ".avi", ".rgba", ".raw"};
     std::string extension = lowerExtension(out);
     return std::find(std::begin(kExtensions), std::end(kExtensions), extension) != std::end(kExtensions);
 }
@@ -87,8 +94,8 @@ FilePattern framePattern(const OutputSpec& spec) {
     if (directory && !isDirectory(out) && looksLikeOtherFile(out))
         throw Error(ErrorKind::Usage,
                     "output \"" + out + "\": frames are written as PNG files (a directory \"out/\", a pattern "
-                    "\"out/f_%04d.png\" or one \"frame.png\") or as a Y4M stream to stdout (\"-\"), which "
-                    "ffmpeg makes into a video");
+                    "\"out/f_%04d.png\" or one \"frame.png\"), as one animation or video (morph.webp, morph.gif, "
+                    "morph.mp4, morph.webm) or as a Y4M stream to stdout (\"-\")");
     if (directory) return FilePattern((fs::path(escapePercent(out)) / "frame_%04d.png").string());
 
     FilePattern pattern(out);
@@ -102,8 +109,57 @@ FilePattern framePattern(const OutputSpec& spec) {
     return pattern;
 }
 
+constexpr const char* kAnimationFormats[] = {"webp", "gif", "mp4", "webm", "apng"};
+
+bool isAnimationFormat(const std::string& format) {
+    return std::find(std::begin(kAnimationFormats), std::end(kAnimationFormats), format) != std::end(kAnimationFormats);
+}
+
+// The animation or video format a name ends in; empty for any other name.
+std::string animationFormat(const std::string& out) {
+    std::string extension = lowerExtension(out);
+    return extension.size() > 1 && isAnimationFormat(extension.substr(1)) ? extension.substr(1) : "";
+}
+
+// One animation or video file. Its encoder runs on a thread of its own (BackgroundSink).
+std::unique_ptr<FrameSink> makeAnimation(const OutputSpec& spec, const std::string& format) {
+    const fs::path path = spec.out;
+    if (format == "apng")
+        throw Error(ErrorKind::Usage, "output \"" + spec.out + "\": animated PNG is not supported (no library of "
+                                      "Debian 12 writes it): write morph.webp (lossless, every browser plays it), "
+                                      "morph.gif or PNG frames");
+    if (spec.out.back() == '/' || isDirectory(spec.out))
+        throw Error(ErrorKind::Input, spec.out + ": is a directory, not a ." + format + " file");
+    if (spec.quality && format != "webp")
+        throw settingError("quality", "is for WebP, not for " + format);
+    if (spec.quality && !(*spec.quality >= 0.0f && *spec.quality <= 100.0f))
+        throw settingError("quality", formatNumber(double(*spec.quality)) + " is not between 0 and 100");
+    if (spec.dither && format != "gif") throw settingError("dither", "is for GIF, not for " + format);
+    checkOutputDirectory(path.parent_path());
+    const AnimationOptions options{.fps = spec.fps, .loopCount = spec.loopCount, .quality = spec.quality,
+                                   .dither = spec.dither};
+    std::unique_ptr<FrameSink> sink;
+    if (format == "webp")
+        sink = std::make_unique<WebpSink>(path, spec.frameCount, spec.width, spec.height, options);
+    else if (format == "gif")
+        sink = std::make_unique<GifSink>(path, spec.frameCount, spec.width, spec.height, options);
+    else
+        sink = std::make_unique<VideoSink>(path, format == "mp4" ? VideoContainer::Mp4 : VideoContainer::Webm,
+                                           spec.frameCount, spec.width, spec.height, spec.fps, spec.ffmpeg);
+    return std::make_unique<BackgroundSink>(std::move(sink));
+}
+
 std::unique_ptr<FrameSink> makeFrameOutput(const OutputSpec& spec, std::FILE* stdoutStream) {
     const std::string& format = spec.format;
+    if (spec.out != "-") {
+        const std::string animation = animationFormat(spec.out);
+        if (!animation.empty() && (format == "auto" || format == animation)) return makeAnimation(spec, animation);
+        if (isAnimationFormat(format))
+            throw Error(ErrorKind::Usage, "format " + format + ": the output's name must end in ." + format + ", not \"" +
+                                              spec.out + "\"");
+    }
+    if (spec.quality) throw settingError("quality", "is for a WebP output only");
+    if (spec.dither) throw settingError("dither", "is for a GIF output only");
     if (spec.out == "-") {
         if (format == "png")
             throw Error(ErrorKind::Usage, "PNG frames cannot go to stdout (\"-\"): use the format y4m or rgba");
@@ -138,8 +194,8 @@ std::unique_ptr<FrameSink> makeFrameSink(const OutputSpec& spec, std::FILE* stdo
         throw Error(ErrorKind::Usage, "frame rate " + formatNumber(spec.fps) + ": must be more than 0 and at most " +
                                           formatNumber(kMaxFps));
     const std::string& format = spec.format;
-    if (format != "auto" && format != "png" && format != "y4m" && format != "rgba")
-        throw Error(ErrorKind::Usage, "format \"" + format + "\": expected auto, png, y4m or rgba");
+    if (format != "auto" && format != "png" && format != "y4m" && format != "rgba" && !isAnimationFormat(format))
+        throw Error(ErrorKind::Usage, "format \"" + format + "\": expected auto, png, y4m, rgba, webp, gif, mp4 or webm");
     if (spec.out.empty() && spec.sheet.empty())
         throw Error(ErrorKind::Usage, "no output and no contact sheet: nothing would be written");
     if (spec.sheetColumns > 0 && spec.sheet.empty())

@@ -1,5 +1,5 @@
-// Where rendered frames go: numbered PNG files, a single PNG, a Y4M or raw RGBA stream on stdout, a contact sheet,
-// or a sheet beside one of the others. The renderer hands each frame to a FrameSink and does not care which.
+// Where rendered frames go: numbered PNG files, a single PNG, a Y4M or raw RGBA stream on stdout, an animated WebP
+// or GIF, an mp4 or webm video (by ffmpeg), a contact sheet, or a sheet beside one of the others. The renderer hands each frame to a FrameSink and does not care which.
 #pragma once
 
 #include <cstdint>
@@ -25,6 +25,9 @@ public:
     virtual void finish() = 0;
     // What was written, for the final message: "out/frame_0000.png .. frame_0029.png".
     virtual std::string describe() const = 0;
+    // Whether each frame is a file of its own, so that a run may write any subset of the frames (shards); a
+    // stream, an animation, a video or a contact sheet needs every frame, in order.
+    virtual bool framesStandAlone() const { return false; }
 };
 
 using OutputSpec = OutputSettings; // core/settings.h

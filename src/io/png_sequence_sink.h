@@ -33,6 +33,7 @@ public:
     void finish() override;
     // "out/frame_0000.png .. frame_0029.png", or the one file's name.
     std::string describe() const override;
+    bool framesStandAlone() const override { return true; }
 
 private:
     void work();

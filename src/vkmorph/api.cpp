@@ -469,5 +469,6 @@ FrameWriter& FrameWriter::operator=(FrameWriter&&) noexcept = default;
 void FrameWriter::write(std::uint32_t index, const RgbaImage& frame) { impl_->sink->write(index, frame); }
 void FrameWriter::finish() { impl_->sink->finish(); }
 std::string FrameWriter::describe() const { return impl_->sink->describe(); }
+bool FrameWriter::framesStandAlone() const { return impl_->sink->framesStandAlone(); }
 
 } // namespace vkmorph

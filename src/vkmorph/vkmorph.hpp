@@ -273,7 +273,8 @@ private:
 
 // --- Outputs -------------------------------------------------------------------------------------------------------
 
-// Writes frames 0 .. frameCount - 1 as the settings say. Everything is checked in the constructor and nothing is
+// Writes frames 0 .. frameCount - 1 as the settings say: PNG files, a stream, an animated WebP or GIF, an mp4 or
+// webm video (through the ffmpeg program), a contact sheet (see OutputSettings). Everything is checked in the constructor and nothing is
 // written before the first frame; files are written atomically, so a run that fails leaves no half-made file.
 class VKMORPH_API FrameWriter {
 public:
@@ -285,6 +286,9 @@ public:
     void write(std::uint32_t index, const RgbaImage& frame);
     void finish(); // after the last frame: flushes a stream, writes the sheet
     std::string describe() const; // what was written, e.g. "out/frame_0000.png .. frame_0029.png"
+    // Whether each frame is a file of its own (PNG frames), so that a run may write only some of them; a stream,
+    // an animation, a video or a contact sheet takes every frame, in order.
+    bool framesStandAlone() const;
 
     struct Impl;
 

@@ -2,3 +2,6 @@
 # compiling; run by hand, not by the tests.
 add_executable(vkmorph_pair_tables pair_tables.cpp)
 target_link_libraries(vkmorph_pair_tables PRIVATE vkmorph_mesh)
+# What each output format costs a frame (encode_cost.cpp): the table in docs/performance.md.
+add_executable(vkmorph_encode_cost encode_cost.cpp)
+target_link_libraries(vkmorph_encode_cost PRIVATE vkmorph::vkmorph)
