@@ -37,10 +37,10 @@ std::string row(const std::string& name, const std::string& value) {
 }
 
 const char* kStyle = R"(body{font:15px/1.45 system-ui,sans-serif;margin:24px auto;max-width:1100px;padding:0 16px;
-color:#1f2129;background:#f6f6f4}h1{font-size:22px;margin:0 0 4px}h2{font-size:17px;margin:28px 0 8px}
+color:#1f2129;background:#f6f6f4}h1{font-size:20px;margin:0 0 4px;overflow-wrap:anywhere}h2{font-size:17px;margin:28px 0 8px}
 .lead{color:#555;margin:0 0 16px}.media{display:flex;flex-wrap:wrap;gap:20px;align-items:flex-start}
 figure{margin:0;background:#fff;border:1px solid #ddd;padding:8px}figure img{display:block;max-width:100%;
-height:auto;image-rendering:auto}figcaption{font-size:13px;color:#555;margin-top:6px}
+height:auto}#sheet{max-width:620px}figcaption{font-size:13px;color:#555;margin-top:6px}
 pre{background:#fff;border:1px solid #ddd;padding:10px;overflow:auto;font-size:12.5px;max-height:420px}
 table{border-collapse:collapse;background:#fff}th,td{border:1px solid #ddd;padding:4px 10px;text-align:left;
 vertical-align:top}th{background:#eee;font-weight:600}td.n{text-align:right;font-variant-numeric:tabular-nums})";

@@ -3,15 +3,11 @@
 // keeps its overlap) and at most `depth` frames wait in memory.
 #pragma once
 
-#include <condition_variable>
 #include <cstddef>
-#include <deque>
-#include <exception>
 #include <memory>
-#include <mutex>
 #include <thread>
-#include <vector>
 
+#include "io/frame_queue.h"
 #include "io/frame_sink.h"
 
 namespace vkmorph {
@@ -30,21 +26,8 @@ public:
     std::string describe() const override;
 
 private:
-    void work();
-
     std::unique_ptr<FrameSink> inner_;
-    std::size_t depth_;
-    struct Job {
-        std::uint32_t index;
-        RgbaImage frame;
-    };
-    std::mutex mutex_;
-    std::condition_variable changed_;
-    std::deque<Job> queue_;
-    std::vector<RgbaImage> spare_; // frames already encoded, reused
-    bool busy_ = false;
-    bool stopping_ = false;
-    std::exception_ptr error_;
+    FrameQueue queue_;
     std::thread worker_;
 };
 

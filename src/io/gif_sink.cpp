@@ -39,10 +39,7 @@ int bitsFor(std::size_t colors) {
 
 GifSink::GifSink(std::filesystem::path path, std::uint32_t frameCount, std::uint32_t width, std::uint32_t height,
                  AnimationOptions options)
-    : path_(std::move(path)), frameCount_(frameCount), width_(width), height_(height), options_(options) {
-    if (width_ > kMaxSide || height_ > kMaxSide)
-        throw Error(ErrorKind::Usage, path_.string() + ": GIF frames are at most 65535 pixels wide and high");
-}
+    : AnimationSink(std::move(path), frameCount, width, height, options, kMaxSide, "GIF") {}
 
 GifSink::~GifSink() { closeGif(); } // output_.file, not committed, removes the temporary file
 
@@ -87,7 +84,7 @@ void GifSink::begin() {
 }
 
 void GifSink::write(std::uint32_t index, const RgbaImage& frame) {
-    checkInOrder(index, written_, path_.string());
+    checkInOrder(index);
     if (!gif_) begin();
     PalettedImage image = quantize(frame, options_.dither);
 
@@ -128,8 +125,6 @@ void GifSink::finish() {
     output_.file.reset();
 }
 
-std::string GifSink::describe() const {
-    return path_.string() + " (animated GIF, " + describeFrames(frameCount_, width_, height_, options_.fps) + ")";
-}
+std::string GifSink::describe() const { return describeAs(options_.dither ? "dithered" : ""); }
 
 } // namespace vkmorph

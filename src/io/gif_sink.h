@@ -9,13 +9,13 @@
 #include <string>
 
 #include "io/atomic_file.h"
-#include "io/webp_sink.h"
+#include "io/animation_sink.h"
 
 struct GifFileType;
 
 namespace vkmorph {
 
-class GifSink : public FrameSink {
+class GifSink : public AnimationSink {
 public:
     // Frame delays are whole hundredths of a second (see animation_timing.h); `loopCount` 1 writes no loop
     // extension (played once), 0 or N the NETSCAPE2.0 one (for ever, or N plays: N - 1 repeats).
@@ -41,10 +41,6 @@ private:
     void check(int result, const char* what);
     void closeGif();
 
-    std::filesystem::path path_;
-    std::uint32_t frameCount_, width_, height_;
-    AnimationOptions options_;
-    std::uint32_t written_ = 0;
     Output output_;
     GifFileType* gif_ = nullptr;
 };

@@ -10,27 +10,21 @@
 
 namespace vkmorph {
 
+// One frame needs no thread; two queued per thread keep each busy without holding many frames in memory.
 PngSequenceSink::PngSequenceSink(FilePattern pattern, std::uint32_t frameCount, std::uint32_t encoderThreads)
-    : pattern_(std::move(pattern)), frameCount_(frameCount) {
-    // One frame needs no thread; two queued per thread keep each busy without holding many frames in memory.
+    : pattern_(std::move(pattern)), frameCount_(frameCount),
+      queue_(2 * std::size_t(frameCount > 1 ? encoderThreads : 0)) {
     std::uint32_t threads = frameCount_ > 1 ? encoderThreads : 0;
-    capacity_ = 2 * std::size_t(threads);
-    for (std::uint32_t i = 0; i < threads; ++i) workers_.emplace_back([this] { work(); });
+    for (std::uint32_t i = 0; i < threads; ++i)
+        workers_.emplace_back([this] {
+            queue_.serve([this](std::uint32_t index, const RgbaImage& frame) { writePng(pattern_.expand(index), frame); });
+        });
 }
 
 PngSequenceSink::~PngSequenceSink() {
-    {
-        // The frames handed over are still written (each file whole), unless writing has failed already.
-        std::lock_guard lock(mutex_);
-        stopping_ = true;
-        if (error_) queue_.clear();
-    }
-    changed_.notify_all();
+    // The frames handed over are still written (each file whole), unless writing has failed already.
+    queue_.stop(false);
     for (std::thread& worker : workers_) worker.join();
-}
-
-void PngSequenceSink::rethrow() {
-    if (error_) std::rethrow_exception(error_);
 }
 
 void PngSequenceSink::write(std::uint32_t index, const RgbaImage& frame) {
@@ -46,50 +40,11 @@ void PngSequenceSink::write(std::uint32_t index, const RgbaImage& frame) {
         firstWritten_ = true;
         return;
     }
-    std::unique_lock lock(mutex_);
-    changed_.wait(lock, [&] { return error_ || queue_.size() < capacity_; });
-    rethrow();
-    RgbaImage copy;
-    if (!spare_.empty()) {
-        copy = std::move(spare_.back());
-        spare_.pop_back();
-    }
-    copy.width = frame.width;
-    copy.height = frame.height;
-    copy.pixels.assign(frame.pixels.begin(), frame.pixels.end());
-    queue_.push_back({index, std::move(copy)});
-    lock.unlock();
-    changed_.notify_all();
-}
-
-void PngSequenceSink::work() {
-    std::unique_lock lock(mutex_);
-    for (;;) {
-        changed_.wait(lock, [&] { return stopping_ || !queue_.empty(); });
-        if (queue_.empty() || (stopping_ && error_)) return; // stopping, nothing (more) to write
-        Job job = std::move(queue_.front());
-        queue_.pop_front();
-        ++busy_;
-        lock.unlock();
-        std::exception_ptr failure;
-        try {
-            writePng(pattern_.expand(job.index), job.frame);
-        } catch (...) {
-            failure = std::current_exception();
-        }
-        lock.lock();
-        --busy_;
-        if (failure && !error_) error_ = failure;
-        spare_.push_back(std::move(job.frame));
-        changed_.notify_all();
-    }
+    queue_.push(index, frame);
 }
 
 void PngSequenceSink::finish() {
-    if (workers_.empty()) return;
-    std::unique_lock lock(mutex_);
-    changed_.wait(lock, [&] { return error_ || (queue_.empty() && busy_ == 0); });
-    rethrow();
+    if (!workers_.empty()) queue_.drain();
 }
 
 std::string PngSequenceSink::describe() const {

@@ -2,16 +2,13 @@
 // Encoding runs on worker threads, so that the renderer draws the next frames meanwhile.
 #pragma once
 
-#include <condition_variable>
 #include <cstdint>
-#include <deque>
-#include <exception>
-#include <mutex>
 #include <string>
 #include <thread>
 #include <vector>
 
 #include "io/file_pattern.h"
+#include "io/frame_queue.h"
 #include "io/frame_sink.h"
 
 namespace vkmorph {
@@ -36,26 +33,11 @@ public:
     bool framesStandAlone() const override { return true; }
 
 private:
-    void work();
-    void rethrow();
-
     FilePattern pattern_;
     std::uint32_t frameCount_;
     bool directoryReady_ = false;
     bool firstWritten_ = false;
-
-    struct Job {
-        std::uint32_t index;
-        RgbaImage frame;
-    };
-    std::mutex mutex_;
-    std::condition_variable changed_;
-    std::deque<Job> queue_;
-    std::vector<RgbaImage> spare_; // images of written frames, reused so that nothing is allocated per frame
-    std::size_t busy_ = 0;         // frames being encoded
-    std::size_t capacity_ = 0;     // queued frames at most
-    bool stopping_ = false;
-    std::exception_ptr error_;
+    FrameQueue queue_;
     std::vector<std::thread> workers_;
 };
 

@@ -18,7 +18,7 @@
 #include "core/error.h"
 #include "io/atomic_file.h"
 #include "io/output_location.h"
-#include "io/webp_sink.h"
+#include "io/animation_sink.h"
 #include "io/y4m.h"
 
 extern char** environ;

@@ -14,19 +14,6 @@
 
 namespace vkmorph {
 
-std::string describeFrames(std::uint32_t frameCount, std::uint32_t width, std::uint32_t height, double fps) {
-    char rate[32];
-    std::snprintf(rate, sizeof rate, "%g", fps);
-    return std::to_string(frameCount) + " frame" + (frameCount == 1 ? "" : "s") + " of " + std::to_string(width) +
-           "x" + std::to_string(height) + " at " + rate + " fps";
-}
-
-void checkInOrder(std::uint32_t index, std::uint32_t written, const std::string& what) {
-    if (index != written)
-        throw Error(ErrorKind::Usage, what + ": frame " + std::to_string(index) + " given where frame " +
-                                          std::to_string(written) + " was due: an animation takes every frame, in order");
-}
-
 namespace {
 
 constexpr double kMilliseconds = 1000.0;
@@ -50,10 +37,7 @@ WebPConfig encoderConfig(const AnimationOptions& options) {
 
 WebpSink::WebpSink(std::filesystem::path path, std::uint32_t frameCount, std::uint32_t width, std::uint32_t height,
                    AnimationOptions options)
-    : path_(std::move(path)), frameCount_(frameCount), width_(width), height_(height), options_(options) {
-    if (width_ > WEBP_MAX_DIMENSION || height_ > WEBP_MAX_DIMENSION)
-        throw Error(ErrorKind::Usage, path_.string() + ": WebP frames are at most " + std::to_string(WEBP_MAX_DIMENSION) +
-                                          " pixels wide and high");
+    : AnimationSink(std::move(path), frameCount, width, height, options, WEBP_MAX_DIMENSION, "WebP") {
     WebPAnimEncoderOptions encoderOptions;
     if (!WebPAnimEncoderOptionsInit(&encoderOptions))
         throw Error(ErrorKind::Runtime, "libwebp: the animation encoder's version does not match");
@@ -67,7 +51,7 @@ WebpSink::WebpSink(std::filesystem::path path, std::uint32_t frameCount, std::ui
 WebpSink::~WebpSink() { WebPAnimEncoderDelete(encoder_); }
 
 void WebpSink::write(std::uint32_t index, const RgbaImage& frame) {
-    checkInOrder(index, written_, path_.string());
+    checkInOrder(index);
     WebPConfig config = encoderConfig(options_);
     WebPPicture picture;
     if (!WebPPictureInit(&picture)) throw Error(ErrorKind::Runtime, "libwebp: the picture's version does not match");
@@ -105,8 +89,7 @@ void WebpSink::finish() {
 std::string WebpSink::describe() const {
     char quality[32] = "lossless";
     if (options_.quality) std::snprintf(quality, sizeof quality, "quality %g", double(*options_.quality));
-    return path_.string() + " (animated WebP, " + quality + ", " +
-           describeFrames(frameCount_, width_, height_, options_.fps) + ")";
+    return describeAs(quality);
 }
 
 } // namespace vkmorph

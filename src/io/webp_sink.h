@@ -3,23 +3,15 @@
 
 #include <cstdint>
 #include <filesystem>
-#include <optional>
 #include <string>
 
-#include "io/frame_sink.h"
+#include "io/animation_sink.h"
 
 struct WebPAnimEncoder;
 
 namespace vkmorph {
 
-struct AnimationOptions {
-    double fps = 30;
-    std::uint32_t loopCount = 0; // 0: for ever
-    std::optional<float> quality; // WebP: nullopt lossless, else lossy 0..100
-    bool dither = false;         // GIF
-};
-
-class WebpSink : public FrameSink {
+class WebpSink : public AnimationSink {
 public:
     WebpSink(std::filesystem::path path, std::uint32_t frameCount, std::uint32_t width, std::uint32_t height,
              AnimationOptions options);
@@ -33,18 +25,7 @@ public:
     std::string describe() const override;
 
 private:
-    std::filesystem::path path_;
-    std::uint32_t frameCount_, width_, height_;
-    AnimationOptions options_;
-    std::uint32_t written_ = 0;
     WebPAnimEncoder* encoder_ = nullptr;
 };
-
-// "30 frames of 512x512 at 30 fps", for the sinks' descriptions.
-std::string describeFrames(std::uint32_t frameCount, std::uint32_t width, std::uint32_t height, double fps);
-
-// Throws a Usage Error unless frame `index` is the next one (`written`) of an output that needs every frame in
-// order; `what` names the output.
-void checkInOrder(std::uint32_t index, std::uint32_t written, const std::string& what);
 
 } // namespace vkmorph

@@ -109,6 +109,11 @@ if "not supported" not in err or os.path.exists(path):
 _, err = run(cli, job + ["-o", os.path.join(work, "q.gif"), "--quality", "50"], expect=2)
 if "quality" not in err:
     fail("--quality with a GIF: %s" % err)
+# An animation takes every frame: a shard of one is refused before anything is written.
+path = os.path.join(work, "shard.webp")
+_, err = run(cli, job + ["-o", path, "--shard", "0/2"], expect=2)
+if "--shard" not in err or os.path.exists(path):
+    fail("--shard with an animation: %s" % err)
 leftovers = [f for f in os.listdir(work) if ".tmp-" in f]
 if leftovers:
     fail("temporary files left: %s" % leftovers)
