@@ -2,8 +2,9 @@
 # Installs the Debian 12 packages vkmorph needs (as root, or through sudo); does nothing when they are there.
 #
 #   install-deps.sh           to build and run the vkmorph tool and the library (what tools/demo.sh needs)
-#   install-deps.sh --test    also what the test suite needs: the validation layers, Catch2, ffmpeg, and the Python
-#                             module's build and tests (-DVKMORPH_PYTHON=ON): pybind11, numpy, pytest
+#   install-deps.sh --test    also what the test suite needs: the validation layers, Catch2, ffmpeg, the Python
+#                             module's build and tests (-DVKMORPH_PYTHON=ON: pybind11, numpy, pytest), Pillow
+#                             and Chromium (they decode the animations and open the report page)
 #   install-deps.sh --fuzz    also clang and its libFuzzer (tools/fuzz.sh)
 set -euo pipefail
 
@@ -11,10 +12,12 @@ packages=(
   cmake g++ make pkg-config ccache
   libvulkan-dev mesa-vulkan-drivers glslang-tools
   libglm-dev libtinyobjloader-dev libcli11-dev nlohmann-json3-dev libspng-dev libmeshoptimizer-dev libeigen3-dev
+  libwebp-dev libgif-dev
 )
 case "${1:-}" in
   "") ;;
-  --test) packages+=(vulkan-validationlayers catch2 ffmpeg python3-dev pybind11-dev python3-numpy python3-pytest) ;;
+  --test) packages+=(vulkan-validationlayers catch2 ffmpeg python3-dev pybind11-dev python3-numpy python3-pytest
+                    python3-pil chromium) ;;
   --fuzz) packages+=(clang libclang-rt-14-dev) ;;
   *) echo "usage: install-deps.sh [--test|--fuzz]" >&2; exit 2 ;;
 esac
