@@ -22,7 +22,7 @@ struct Cell {
 };
 
 // A box of histogram cells: the cells' indices and the bounds of their coordinates.
-struct Box {
+struct ColourBox {
     std::vector<std::uint32_t> cells;
     std::uint64_t pixels = 0;
     int low[3] = {kLevels, kLevels, kLevels}, high[3] = {-1, -1, -1};
@@ -30,7 +30,7 @@ struct Box {
 
 int coordinate(std::uint32_t cell, int axis) { return int(cell >> (kBits * (2 - axis))) & (kLevels - 1); }
 
-void fitBounds(Box& box, const std::vector<Cell>& histogram) {
+void fitBounds(ColourBox& box, const std::vector<Cell>& histogram) {
     box.pixels = 0;
     for (int a = 0; a < 3; ++a) {
         box.low[a] = kLevels;
@@ -45,7 +45,7 @@ void fitBounds(Box& box, const std::vector<Cell>& histogram) {
     }
 }
 
-int longestAxis(const Box& box) {
+int longestAxis(const ColourBox& box) {
     int axis = 0;
     for (int a = 1; a < 3; ++a)
         if (box.high[a] - box.low[a] > box.high[axis] - box.low[axis]) axis = a;
@@ -109,7 +109,7 @@ PalettedImage quantize(const RgbaImage& frame, bool dither, std::uint32_t maxCol
         ++cell.count;
         for (int a = 0; a < 3; ++a) cell.sum[a] += px[a];
     }
-    std::vector<Box> boxes(1);
+    std::vector<ColourBox> boxes(1);
     for (std::uint32_t c = 0; c < histogram.size(); ++c)
         if (histogram[c].count > 0) boxes[0].cells.push_back(c);
     fitBounds(boxes[0], histogram);
@@ -128,7 +128,7 @@ PalettedImage quantize(const RgbaImage& frame, bool dither, std::uint32_t maxCol
             }
         }
         if (pick == boxes.size()) break; // every box is one cell
-        Box& box = boxes[pick];
+        ColourBox& box = boxes[pick];
         const int axis = longestAxis(box);
         std::sort(box.cells.begin(), box.cells.end(),
                   [axis](std::uint32_t a, std::uint32_t b) { return coordinate(a, axis) < coordinate(b, axis); });
@@ -139,7 +139,7 @@ PalettedImage quantize(const RgbaImage& frame, bool dither, std::uint32_t maxCol
             seen += histogram[box.cells[cut - 1]].count;
             if (2 * seen >= box.pixels) break;
         }
-        Box upper;
+        ColourBox upper;
         upper.cells.assign(box.cells.begin() + std::ptrdiff_t(cut), box.cells.end());
         box.cells.resize(cut);
         fitBounds(box, histogram);
@@ -148,7 +148,7 @@ PalettedImage quantize(const RgbaImage& frame, bool dither, std::uint32_t maxCol
     }
 
     std::vector<std::uint32_t> cellColor(histogram.size(), kUnmapped);
-    for (const Box& box : boxes) {
+    for (const ColourBox& box : boxes) {
         std::uint64_t sum[3] = {0, 0, 0};
         for (std::uint32_t c : box.cells)
             for (int a = 0; a < 3; ++a) sum[a] += histogram[c].sum[a];
