@@ -228,7 +228,7 @@ TEST_CASE("a stream is refused on a terminal, and an odd size is warned of", "[c
     CHECK_THAT(r.output, Contains("warning: 15x16 has an odd side") && Contains("--size 16x16"));
 }
 
-TEST_CASE("-o FILE.y4m writes the stream as a file, whole or not at all", "[cli][gpu]") {
+TEST_CASE("render -o FILE.y4m writes the stream as a file, whole or not at all", "[cli][gpu]") {
     const fs::path dir = test::testOutputDir("cli-usage-y4m-file");
     fs::remove_all(dir / "video");
     CliResult r = runCli("render -n 3 -s 16x16 -q -o video/m.y4m", dir);
