@@ -3,6 +3,8 @@
 
 #include <algorithm>
 #include <filesystem>
+#include <string>
+#include <utility>
 
 #include "io/png.h"
 #include "support/cli_runner.h"
@@ -50,12 +52,22 @@ TEST_CASE("the same job renders the same bytes, and shards together are one run"
 
 TEST_CASE("bad shard and range options are usage errors", "[cli][shards]") {
     fs::path dir = test::testOutputDir("cli-shard-errors");
-    for (const char* args : {"--shard 3/3", "--shard 1", "--shard a/b", "--frames-range 5:2", "--frames-range 0:99",
-                             "--shard 0/2 --out -", "--shard 0/2 --sheet s.png"}) {
-        CliResult r = runCli(std::string("render -n 10 ") + args + " -o never", dir);
+    const std::pair<const char*, const char*> cases[] = {
+        {"--shard 3/3 -o never", "--shard 3/3: I/N needs 0 <= I < N"},
+        {"--shard 1 -o never", "--shard 1: expected I/N"},
+        {"--shard a/b -o never", "--shard a/b: expected I/N"},
+        {"--frames-range 5:2 -o never", "--frames-range 5:2: must satisfy A < B <= 10"},
+        {"--frames-range 0:99 -o never", "--frames-range 0:99: must satisfy A < B <= 10"},
+        {"--shard 0/2 --out -", "write numbered PNG files: not a stream"},
+        {"--shard 0/2 --sheet s.png -o never", "write numbered PNG files: not a stream"},
+    };
+    for (const auto& [args, needle] : cases) {
+        CliResult r = runCli(std::string("render -n 10 ") + args, dir);
         INFO(args << "\n" << r.output);
         CHECK(r.exitCode == 2);
+        CHECK(r.output.find(needle) != std::string::npos);
         CHECK_FALSE(fs::exists(dir / "never"));
+        CHECK_FALSE(fs::exists(dir / "s.png"));
     }
 }
 
