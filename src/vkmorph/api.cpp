@@ -475,14 +475,27 @@ void Renderer::record(VkCommandBuffer cmd, double t, const TargetImage& target) 
 
 struct FrameWriter::Impl {
     std::unique_ptr<FrameSink> sink;
+    std::uint32_t frameCount, width, height;
 };
 
 FrameWriter::FrameWriter(const OutputSettings& settings, std::FILE* stream)
-    : impl_(new Impl{makeFrameSink(settings, stream ? stream : stdout)}) {}
+    : impl_(new Impl{makeFrameSink(settings, stream ? stream : stdout), settings.frameCount, settings.width,
+                     settings.height}) {}
 FrameWriter::~FrameWriter() = default;
 FrameWriter::FrameWriter(FrameWriter&&) noexcept = default;
 FrameWriter& FrameWriter::operator=(FrameWriter&&) noexcept = default;
-void FrameWriter::write(std::uint32_t index, const RgbaImage& frame) { impl_->sink->write(index, frame); }
+void FrameWriter::write(std::uint32_t index, const RgbaImage& frame) {
+    if (index >= impl_->frameCount)
+        throw Error(ErrorKind::Usage, "FrameWriter::write: frame " + std::to_string(index) + " of a sequence of " +
+                                          std::to_string(impl_->frameCount) + " frames (0.." +
+                                          std::to_string(impl_->frameCount - 1) + ")");
+    if (frame.width != impl_->width || frame.height != impl_->height ||
+        frame.pixels.size() != std::size_t(frame.width) * frame.height * 4)
+        throw Error(ErrorKind::Usage, "FrameWriter::write: a " + std::to_string(frame.width) + "x" +
+                                          std::to_string(frame.height) + " frame where the output is " +
+                                          std::to_string(impl_->width) + "x" + std::to_string(impl_->height));
+    impl_->sink->write(index, frame);
+}
 void FrameWriter::finish() { impl_->sink->finish(); }
 std::string FrameWriter::describe() const { return impl_->sink->describe(); }
 bool FrameWriter::framesStandAlone() const { return impl_->sink->framesStandAlone(); }

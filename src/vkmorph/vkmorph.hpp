@@ -284,6 +284,8 @@ public:
     ~FrameWriter();
     FrameWriter(FrameWriter&&) noexcept;
     FrameWriter& operator=(FrameWriter&&) noexcept;
+    // Frame `index` (0..frameCount-1) of the sequence, of the settings' width and height (a Usage error
+    // otherwise).
     void write(std::uint32_t index, const RgbaImage& frame);
     void finish(); // after the last frame: flushes a stream, writes the sheet
     std::string describe() const; // what was written, e.g. "out/frame_0000.png .. frame_0029.png"

@@ -1,9 +1,11 @@
 // The public API (src/vkmorph/vkmorph.hpp): meshes from memory, blend shapes, errors.
 #include <catch2/catch.hpp>
 
+#include <filesystem>
 #include <limits>
 #include <vector>
 
+#include "support/validated_context.h"
 #include "vkmorph/vkmorph.hpp"
 
 namespace {
@@ -96,6 +98,28 @@ TEST_CASE("API: a t outside 0..1, or NaN, is a usage error naming t", "[gpu][api
 TEST_CASE("API: a mesh without a name is called so in messages", "[api]") {
     CHECK_THROWS_WITH(vkmorph::Morph({vkmorph::Mesh(), vkmorph::meshFromArrays(kSquare, kTriangles)}),
                       Catch::StartsWith("a mesh without a name: "));
+}
+
+TEST_CASE("API: FrameWriter refuses a frame of another size or beyond the sequence, and writes nothing for it", "[api]") {
+    const std::filesystem::path dir = vkmorph::test::testOutputDir("api-frame-writer");
+    std::filesystem::remove_all(dir / "frames");
+    vkmorph::OutputSettings out;
+    out.out = (dir / "frames").string() + "/";
+    out.frameCount = 2;
+    out.width = out.height = 4;
+    vkmorph::FrameWriter writer(out);
+    vkmorph::RgbaImage big{.width = 8, .height = 8, .pixels = std::vector<std::uint8_t>(8 * 8 * 4, 255)};
+    CHECK_THROWS_WITH(writer.write(0, big), "FrameWriter::write: a 8x8 frame where the output is 4x4");
+    vkmorph::RgbaImage frame{.width = 4, .height = 4, .pixels = std::vector<std::uint8_t>(4 * 4 * 4, 255)};
+    CHECK_THROWS_WITH(writer.write(7, frame), "FrameWriter::write: frame 7 of a sequence of 2 frames (0..1)");
+    vkmorph::RgbaImage torn{.width = 4, .height = 4, .pixels = std::vector<std::uint8_t>(10, 0)};
+    CHECK_THROWS_AS(writer.write(1, torn), vkmorph::Error);
+    writer.write(0, frame);
+    writer.write(1, frame);
+    writer.finish();
+    CHECK(std::filesystem::exists(dir / "frames/frame_0000.png"));
+    CHECK(std::filesystem::exists(dir / "frames/frame_0001.png"));
+    CHECK_FALSE(std::filesystem::exists(dir / "frames/frame_0007.png"));
 }
 
 TEST_CASE("API: bad arrays are input errors", "[api]") {
