@@ -23,8 +23,6 @@
 namespace vkmorph::cli {
 namespace {
 
-constexpr std::uint32_t kMaxFrames = 1000000;
-
 double millisecondsSince(std::chrono::steady_clock::time_point start) {
     return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
 }

@@ -64,9 +64,13 @@ void readValue(const json& v, std::string& out, const std::string& file, const s
     out = stringValue(v, file, key);
 }
 void readValue(const json& v, std::uint32_t& out, const std::string& file, const std::string& key) {
-    if (!v.is_number_integer() || v.get<std::int64_t>() < 0 ||
-        v.get<std::int64_t>() > std::numeric_limits<std::uint32_t>::max())
-        wrongType(file, key, v, "a whole number from 0 to 4294967295");
+    // A key with a range of its own has it here as on the command line; the others take any uint32.
+    const bool frames = key == "frames";
+    const std::int64_t low = frames ? 1 : 0;
+    const std::int64_t high = frames ? kMaxFrames : std::numeric_limits<std::uint32_t>::max();
+    if (!v.is_number_integer() || (v.is_number_unsigned() && v.get<std::uint64_t>() > std::uint64_t(high)) ||
+        v.get<std::int64_t>() < low || v.get<std::int64_t>() > high)
+        wrongType(file, key, v, ("a whole number from " + std::to_string(low) + " to " + std::to_string(high)).c_str());
     out = v.get<std::uint32_t>();
 }
 // A number that a float holds (1e39 would become infinity, and print back as null).

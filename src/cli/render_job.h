@@ -18,6 +18,9 @@ namespace CLI { class App; }
 
 namespace vkmorph::cli {
 
+// The most frames one render takes, on the command line and in a job file alike.
+constexpr std::uint32_t kMaxFrames = 1000000;
+
 struct RenderJob {
     std::vector<std::string> meshes;     // keyframes A B [C ...], or none for the built-in demo
     std::uint32_t frames = 30;           // in total, keyframes and holds included

@@ -287,14 +287,19 @@ TEST_CASE("hostile input: a size above the device's maxImageDimension2D", "[cli]
 TEST_CASE("hostile input: frame counts of 0 and 10^9", "[cli][hostile]") {
     expectInputError({"frames-zero", {}, "render --frames 0", {"--frames 0: must be 1..1000000"}});
     expectInputError({"frames-billion", {}, "render --frames 1000000000", {"--frames 1000000000: must be 1..1000000"}});
+    // A job file has the command line's range, and says so with the file and the key.
     expectInputError({"frames-job", {{"job.json", R"({"frames": 1000000000})"}}, "render --job job.json",
-                      {"--frames 1000000000: must be 1..1000000"}});
+                      {"job.json: 'frames' must be a whole number from 1 to 1000000, not 1000000000"}});
+    expectInputError({"frames-job-zero", {{"job.json", R"({"frames": 0})"}}, "render --job job.json",
+                      {"job.json: 'frames' must be a whole number from 1 to 1000000, not 0"}});
+    expectInputError({"frames-job-huge", {{"job.json", R"({"frames": 18446744073709551615})"}}, "render --job job.json",
+                      {"job.json: 'frames' must be a whole number from 1 to 1000000"}});
 }
 
 // Also: test_cli_job.cpp "bad job files are input errors naming the file and the key" (more types).
 TEST_CASE("hostile input: a job file with values of the wrong type", "[cli][hostile][job]") {
     expectInputError({"job-types", {{"job.json", R"({"frames": "many"})"}}, "render --job job.json",
-                      {"job.json: 'frames' must be a whole number from 0 to 4294967295, not \"many\""}});
+                      {"job.json: 'frames' must be a whole number from 1 to 1000000, not \"many\""}});
     expectInputError({"job-types-list", {{"job.json", R"({"meshes": "a.obj"})"}}, "render --job job.json",
                       {"job.json: 'meshes' must be a list of strings"}});
     // Too large for a float, and for a double (both found by the fuzzer: tests/data/fuzz-regressions/job/).
