@@ -215,13 +215,14 @@ TEST_CASE("frames of an earlier, longer run are warned of, and --clean removes t
 
 TEST_CASE("a stream is refused on a terminal, and an odd size is warned of", "[cli][gpu]") {
     const fs::path dir = test::testOutputDir("cli-usage-stream");
-    if (std::system("command -v script >/dev/null 2>&1") == 0) {
-        // script(1) gives the command a terminal for stdout.
+    // script(1) gives the command a terminal for stdout, where the system has pseudo-terminals (a container or
+    // chroot without /dev/pts has none; there the terminal case cannot be made, and is said to be left out).
+    if (std::system("command -v script >/dev/null 2>&1 && script -qec true /dev/null >/dev/null 2>&1") == 0) {
         const CliResult r = test::runScript("script -qec \"'$VKMORPH' render -o - -n 1 -s 16x16\" /dev/null", dir);
         CHECK(r.exitCode == 2);
         CHECK_THAT(r.output, Contains("stdout is a terminal") && Contains("-pix_fmt yuv420p"));
     } else {
-        WARN("no script(1): the terminal case is not tested");
+        WARN("no script(1) or no pseudo-terminal here: the terminal case is not tested");
     }
     const CliResult r = test::runScript("\"$VKMORPH\" render -o - -n 1 -s 15x16 > f.y4m", dir);
     CHECK(r.exitCode == 0);
