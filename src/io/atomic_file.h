@@ -37,6 +37,8 @@ public:
     // Closes, flushing, and renames the file into place; throws on failure (and the temporary file is removed).
     void commit();
     const std::filesystem::path& path() const { return path_; }
+    // The open temporary file, for a writer of its own (StreamSink); commit() still closes it.
+    std::FILE* stream() const { return file_; }
 
 private:
     [[noreturn]] void fail(const char* what, int error);

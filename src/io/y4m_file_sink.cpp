@@ -1,11 +1,6 @@
 #include "io/y4m_file_sink.h"
 
-#include <cerrno>
-#include <cstring>
-
-#include <unistd.h>
-
-#include "core/error.h"
+#include "io/atomic_file.h"
 #include "io/output_location.h"
 #include "io/stream_sink.h"
 
@@ -13,42 +8,25 @@ namespace vkmorph {
 
 Y4mFileSink::Y4mFileSink(std::filesystem::path path, std::uint32_t width, std::uint32_t height, FrameRate rate,
                          std::uint32_t frameCount)
-    : path_(std::move(path)), width_(width), height_(height), frameCount_(frameCount), rate_(rate) {
-    temporary_ = path_;
-    temporary_ += ".tmp-" + std::to_string(::getpid());
-}
+    : path_(std::move(path)), width_(width), height_(height), frameCount_(frameCount), rate_(rate) {}
 
-Y4mFileSink::~Y4mFileSink() {
-    stream_.reset();
-    if (file_) {
-        std::fclose(file_);
-        std::remove(temporary_.c_str());
-    }
-}
+Y4mFileSink::~Y4mFileSink() = default;
 
 void Y4mFileSink::write(std::uint32_t index, const RgbaImage& frame) {
     if (!file_) {
         createOutputDirectory(path_.parent_path());
-        file_ = std::fopen(temporary_.c_str(), "wb");
-        if (!file_)
-            throw Error(ErrorKind::Runtime, path_.string() + ": cannot create the file: " + std::strerror(errno));
-        stream_ = std::make_unique<StreamSink>(file_, path_.string(), StreamFormat::Y4m, width_, height_, rate_,
-                                               frameCount_);
+        file_ = std::make_unique<AtomicFile>(path_);
+        stream_ = std::make_unique<StreamSink>(file_->stream(), path_.string(), StreamFormat::Y4m, width_, height_,
+                                               rate_, frameCount_);
     }
     stream_->write(index, frame);
 }
 
 void Y4mFileSink::finish() {
     if (!file_) return;
-    stream_->finish();
     stream_.reset();
-    const bool closed = std::fclose(file_) == 0;
-    file_ = nullptr;
-    if (!closed || std::rename(temporary_.c_str(), path_.c_str()) != 0) {
-        const int error = errno;
-        std::remove(temporary_.c_str());
-        throw Error(ErrorKind::Runtime, path_.string() + ": cannot finish the file: " + std::strerror(error));
-    }
+    file_->commit(); // flushes, closes and renames; on failure the temporary file is removed
+    file_.reset();
 }
 
 std::string Y4mFileSink::describe() const {

@@ -13,23 +13,24 @@
 
 namespace vkmorph {
 
+class AtomicFile;
 class StreamSink;
 
 class Y4mFileSink : public FrameSink {
 public:
     Y4mFileSink(std::filesystem::path path, std::uint32_t width, std::uint32_t height, FrameRate rate,
                 std::uint32_t frameCount);
-    ~Y4mFileSink() override; // removes the temporary file unless finish() renamed it into place
+    ~Y4mFileSink() override; // the temporary file goes unless finish() renamed it into place
 
     void write(std::uint32_t index, const RgbaImage& frame) override;
     void finish() override;
     std::string describe() const override;
 
 private:
-    std::filesystem::path path_, temporary_;
+    std::filesystem::path path_;
     std::uint32_t width_, height_, frameCount_;
     FrameRate rate_;
-    std::FILE* file_ = nullptr; // opened with the first frame
+    std::unique_ptr<AtomicFile> file_; // opened with the first frame
     std::unique_ptr<StreamSink> stream_;
 };
 
