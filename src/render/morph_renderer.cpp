@@ -341,8 +341,11 @@ void MorphRenderer::recordMorph(VkCommandBuffer cmd, Segment& segment, const Mor
 
 CameraSetup MorphRenderer::camera(float sequenceFraction) const {
     const OffscreenTarget& target = passes_->target;
-    return setupCamera(bounds_, float(target.width()) / float(target.height()), settings_.camera, settings_.light,
-                       sequenceFraction);
+    // The camera holds the box as the scene's rotation turns it; the scene's scale and translation move the model
+    // within that view.
+    glm::mat3 turn(transformMatrix(Transform{.rotateDegrees = settings_.scene.rotateDegrees}, bounds_.center()));
+    return setupCamera(bounds_, turn, float(target.width()) / float(target.height()), int(target.height()),
+                       settings_.camera, settings_.light, sequenceFraction);
 }
 
 void MorphRenderer::recordCull(VkCommandBuffer cmd, Segment& segment, const glm::mat4& viewProjection) const {
@@ -369,9 +372,8 @@ void MorphRenderer::recordRaster(VkCommandBuffer cmd, Segment& segment, float se
         segment.surface->record(cmd, segment.morph.output(), s.vertexColors ? segment.morph.colors() : nullptr,
                                 params, width, height, segment.cull ? &*segment.cull : nullptr);
     }
-    // Enough depth bias for an edge to win over the surface it lies on across its own width, in a frame whose
-    // depth range is about 1.4 times its height in world units (see setupCamera).
-    float bias = (0.5f * s.edgeWidth + 1.5f) * 0.7f / float(std::min(width, height));
+    // Enough depth bias for an edge to win over the surface it lies on across its own width.
+    float bias = (0.5f * s.edgeWidth + 1.5f) * camera.depthPerPixel;
     glm::vec4 viewport{0.0f, 0.0f, float(width), float(height)};
     if (segment.edges) {
         float dash = s.edgeStyle == EdgeStyle::Dotted ? std::max(3.0f, 2.0f * s.edgeWidth) : 0.0f;

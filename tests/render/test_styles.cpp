@@ -257,6 +257,99 @@ TEST_CASE("perspective differs from orthographic, and an orbit turns the camera 
     REQUIRE(validation.messages() == 0);
 }
 
+namespace {
+
+// The box around the pixels that are not black.
+struct PixelBox {
+    int minX = 1 << 30, minY = 1 << 30, maxX = -1, maxY = -1;
+    int width() const { return maxX - minX + 1; }
+    int height() const { return maxY - minY + 1; }
+    bool inside(const RgbaImage& image, int border) const {
+        return minX >= border && minY >= border && maxX < int(image.width) - border &&
+               maxY < int(image.height) - border;
+    }
+};
+
+// A closed box, outward-facing triangles: its silhouette is the hull of its bounds' projected corners.
+MeshData boxMesh(glm::vec3 half) {
+    MeshData m;
+    m.source = "box";
+    for (int i = 0; i < 8; ++i)
+        m.positions.push_back({i & 1 ? half.x : -half.x, i & 2 ? half.y : -half.y, i & 4 ? half.z : -half.z});
+    m.triangles = {0, 2, 3, 0, 3, 1, 4, 5, 7, 4, 7, 6, 0, 1, 5, 0, 5, 4,
+                   2, 6, 7, 2, 7, 3, 0, 4, 6, 0, 6, 2, 1, 3, 7, 1, 7, 5};
+    m.normals = computeNormals(m.positions, m.triangles);
+    return m;
+}
+
+PixelBox litBox(const RgbaImage& image) {
+    PixelBox box;
+    for (std::uint32_t y = 0; y < image.height; ++y)
+        for (std::uint32_t x = 0; x < image.width; ++x) {
+            const std::uint8_t* p = image.pixel(x, y);
+            if (p[0] == 0 && p[1] == 0 && p[2] == 0) continue;
+            box.minX = std::min(box.minX, int(x));
+            box.maxX = std::max(box.maxX, int(x));
+            box.minY = std::min(box.minY, int(y));
+            box.maxY = std::max(box.maxY, int(y));
+        }
+    return box;
+}
+
+} // namespace
+
+TEST_CASE("the fitted camera fills the frame with the model, up to a small margin", "[gpu][render][styles]") {
+    test::ValidationScope validation(test::validatedContext());
+    gpu::Context& context = test::validatedContext();
+    // Head on, a square's box is the square: it spans the frame but for the margin (1/1.05 of 64 pixels).
+    RgbaImage headOnFrame = render(square(0.25f), headOn(64));
+    PixelBox flat = litBox(headOnFrame);
+    CHECK(flat.width() >= 58);
+    CHECK(flat.height() >= 58);
+    CHECK(flat.inside(headOnFrame, 1));
+
+    // From the default view, orthographic and perspective: the cube's projection reaches within a few pixels of
+    // two opposite sides of the frame and touches none.
+    for (Projection projection : {Projection::Orthographic, Projection::Perspective}) {
+        RenderSettings s;
+        s.width = s.height = 64;
+        s.background = {0.0f, 0.0f, 0.0f, 1.0f};
+        s.light.ambient = 0.3f;
+        s.camera.projection = projection;
+        RgbaImage frame = render(boxMesh({0.5f, 0.5f, 0.5f}), s);
+        PixelBox box = litBox(frame);
+        INFO("projection " << int(projection) << ": " << box.width() << " x " << box.height());
+        CHECK(box.inside(frame, 1));
+        CHECK(std::max(box.width(), box.height()) >= 56);
+
+        // A long bar turned by the scene's rotation is still held whole, and still fills the frame.
+        s.scene.rotateDegrees = {0.0f, 0.0f, 60.0f};
+        frame = render(boxMesh({2.0f, 0.5f, 0.5f}), s);
+        box = litBox(frame);
+        CHECK(box.inside(frame, 1));
+        CHECK(std::max(box.width(), box.height()) >= 56);
+    }
+
+    // A turntable: one fit for the whole turn, every frame held, and the model as large as the turn allows.
+    RenderSettings s;
+    s.width = s.height = 64;
+    s.background = {0.0f, 0.0f, 0.0f, 1.0f};
+    s.light.ambient = 0.3f;
+    s.camera.orbitDegrees = 360.0f;
+    MeshData bar = boxMesh({0.5f, 0.5f, 1.5f});
+    MorphRenderer renderer(context, bar, bar, s);
+    int widest = 0;
+    for (int i = 0; i < 8; ++i) {
+        RgbaImage frame = renderer.renderFrame(0.0f, float(i) / 8.0f);
+        PixelBox box = litBox(frame);
+        INFO("orbit frame " << i);
+        CHECK(box.inside(frame, 1));
+        widest = std::max(widest, box.width());
+    }
+    CHECK(widest >= 48);
+    REQUIRE(validation.messages() == 0);
+}
+
 TEST_CASE("settings the mesh cannot honour are clear errors", "[gpu][render][styles]") {
     MeshData cloud;
     cloud.source = "cloud.obj";
