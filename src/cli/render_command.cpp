@@ -91,7 +91,7 @@ int renderJob(const RenderJob& job, Engine* shared) {
     facts.timings.prepareMs = millisecondsSince(clock);
     if (!job.quiet)
         for (const std::string& w : warnings) std::fprintf(stderr, "vkmorph: warning: %s\n", w.c_str());
-    std::uint32_t frameCount = job.t ? 1 : job.frames;
+    const std::uint32_t frameCount = job.t ? 1 : framesToRender(job);
     std::vector<double> times = job.t ? std::vector<double>{*job.t} : sequenceTimes(morph, frameCount, job.hold);
     // Only a report: no frames of its own.
     std::optional<FrameWriter> writer;
@@ -214,7 +214,9 @@ void addRenderCommand(CLI::App& app, Action& run) {
             command->options->applyJobFile();
             if (command->options->printJobRequested()) {
                 toRenderSettings(command->job); // a job that cannot run is not printed either
-                std::fputs(toJson(command->job).c_str(), stdout);
+                RenderJob effective = command->job;
+                effective.frames = framesToRender(effective);
+                std::fputs(toJson(effective).c_str(), stdout);
                 return 0;
             }
             return renderJob(command->job, nullptr);

@@ -180,7 +180,7 @@ std::vector<Field> makeFields() {
             ->expected(0, 64);
     }));
     f.push_back(option("frames", "--frames,-n", &RenderJob::frames,
-                       "Frames in total; with two meshes and no hold, frame i is at t = i/(N-1)"));
+                       "Frames in total; with two meshes and no hold, frame i is at t = i/(N-1); one mesh without --orbit: 1"));
     f.push_back(flag("loop", "--loop", &RenderJob::loop, "Morph back from the last keyframe to the first"));
     f.push_back(option("hold", "--hold", &RenderJob::hold,
                        "Frames each keyframe is held (0: shown in one frame, as if 1)"));
@@ -365,12 +365,20 @@ RenderJobOptions::~RenderJobOptions() { delete fields_; }
 bool RenderJobOptions::printJobRequested() const { return printJob_; }
 
 void RenderJobOptions::applyJobFile() {
+    const std::vector<Field>& all = fields();
+    for (std::size_t i = 0; i < all.size(); ++i)
+        if (all[i].key == "frames" && fields_->options[i]->count() > 0) job_.framesGiven = true;
     if (jobFile_.empty()) return;
     RenderJob fromFile = jobFromJson(readTextInput(jobFile_, "job file", {kMaxJobBytes, kMaxJobBytes}), inputName(jobFile_));
     placeBeside(fromFile, jobFile_);
-    const std::vector<Field>& all = fields();
     for (std::size_t i = 0; i < all.size(); ++i)
         if (fields_->options[i]->count() == 0) all[i].copy(fromFile, job_);
+    job_.framesGiven = job_.framesGiven || fromFile.framesGiven;
+}
+
+std::uint32_t framesToRender(const RenderJob& job) {
+    const bool still = job.meshes.size() == 1 && job.orbit == 0.0f && !job.loop;
+    return still && !job.framesGiven ? 1 : job.frames;
 }
 
 std::string toJson(const RenderJob& job) {
@@ -420,6 +428,7 @@ RenderJob jobFromJson(const std::string& text, const std::string& name, std::siz
             throw Error(ErrorKind::Input, where + ": unknown key " + unknown + " (keys: " + known + ")");
         }
         match->read(value, job, where);
+        if (key == "frames") job.framesGiven = true;
     }
     return job;
 }

@@ -24,6 +24,7 @@ constexpr std::uint32_t kMaxFrames = 1000000;
 struct RenderJob {
     std::vector<std::string> meshes;     // keyframes A B [C ...], or none for the built-in demo
     std::uint32_t frames = 30;           // in total, keyframes and holds included
+    bool framesGiven = false;            // `frames` set on the command line or in the job file, not the default
     bool loop = false;                   // a last segment back to the first keyframe
     std::uint32_t hold = 0;              // frames each keyframe is shown (at least one)
     std::string easing = "linear";
@@ -109,6 +110,10 @@ RenderJob jobFromJson(const std::string& text, const std::string& name, std::siz
 // Makes the job's relative paths (meshes, weight map, output, sheet) relative to the job file's directory, as they
 // are written in it. Nothing for stdin ("-").
 void placeBeside(RenderJob& job, const std::string& jobFile);
+
+// The frames the job renders: one for a single mesh that does not orbit (a still) unless `frames` was given,
+// else `frames`.
+std::uint32_t framesToRender(const RenderJob& job);
 
 // The job's meshes: its files, or the built-in demo's two shapes when it names none. Warnings (a missing material
 // file) go to `warnings`.

@@ -76,6 +76,20 @@ TEST_CASE("one mesh renders as a still", "[cli][gpu]") {
     CHECK(r.exitCode == 0);
     CHECK(fs::exists(dir / "frames/frame_0001.png"));
     CHECK(test::readText(dir / "frames/frame_0000.png") != test::readText(dir / "frames/frame_0001.png"));
+
+    // Without an orbit every frame would be the same: one frame, into one file, unless frames are asked for.
+    r = runCli("render " + boxArg() + " -s 16x16 -o still.png", dir);
+    CHECK(r.exitCode == 0);
+    CHECK_THAT(r.output, Contains(": 1 frame of 16x16: still.png"));
+    r = runCli("render " + boxArg() + " -s 16x16 --print-job", dir);
+    CHECK_THAT(r.output, Contains("\"frames\": 1,"));
+    r = runCli("render " + boxArg() + " -s 16x16 -n 3 -q -o three/", dir);
+    CHECK(r.exitCode == 0);
+    CHECK(fs::exists(dir / "three/frame_0002.png"));
+    std::ofstream(dir / "three.json") << R"({"frames": 2, "size": "16x16", "out": "two/"})";
+    r = runCli("render " + boxArg() + " --job three.json -q", dir);
+    CHECK(r.exitCode == 0);
+    CHECK(fs::exists(dir / "two/frame_0001.png"));
 }
 
 TEST_CASE("outputs: a sheet over a frame, a cache in the way, a read-only directory, stale temporaries",
@@ -167,7 +181,9 @@ std::vector<std::string> readmeExamples() {
         if (command.starts_with("vkmorph render")) {
             std::string extra;
             if (command.find(" -s ") == std::string::npos) extra += " -s 16x16";
-            if (!std::regex_search(command, std::regex(R"((-n|--frames|--t) )"))) extra += " -n 4";
+            // A frame count where the example renders a sequence by default (one mesh alone is a still).
+            const bool still = std::regex_search(command, std::regex(R"(^vkmorph render [^ -][^ ]*\.obj( -[^-]| --[^o]|$))"));
+            if (!still && !std::regex_search(command, std::regex(R"((-n|--frames|--t) )"))) extra += " -n 4";
             command.insert(std::string("vkmorph render").size(), extra);
         }
         examples.push_back("\"$VKMORPH\"" + command.substr(std::string("vkmorph").size()));
