@@ -495,13 +495,25 @@ MorphSettings toMorphSettings(const RenderJob& job) {
 namespace {
 
 // A status line on a terminal while the morph is built (the correspondence of two large, different meshes takes
-// seconds): erased when it was quick, else replaced by how long it took and what was built.
+// seconds), rewritten at each stage of the build with the segment and the share done: erased when it was quick,
+// else replaced by how long it took and what was built.
 class MorphStatus {
 public:
     explicit MorphStatus(const RenderJob& job)
-        : shown_(!job.quiet && job.meshes.size() >= 2 && ::isatty(STDERR_FILENO)),
+        : shown_(!job.quiet && job.meshes.size() >= 2 && ::isatty(STDERR_FILENO)), meshes_(job.meshes.size()),
           start_(std::chrono::steady_clock::now()) {
-        if (shown_) std::fprintf(stderr, "vkmorph: building the morph of %zu meshes ...", job.meshes.size());
+        if (shown_) std::fprintf(stderr, "vkmorph: building the morph of %zu meshes ...", meshes_);
+    }
+    // What the library's progress hook is told, or nothing when the line is not shown.
+    MorphProgressFn hook() {
+        if (!shown_) return {};
+        return [this](const MorphProgress& p) {
+            std::string where = p.segments > 1 ? "segment " + std::to_string(p.segment + 1) + " of " +
+                                                     std::to_string(p.segments) + ", "
+                                               : "";
+            std::fprintf(stderr, "\r\033[Kvkmorph: building the morph of %zu meshes: %s%s (%.0f %%) ...", meshes_,
+                         where.c_str(), p.stage.c_str(), 100.0 * p.fraction);
+        };
     }
     ~MorphStatus() {
         if (shown_) std::fputs("\r\033[K", stderr);
@@ -517,6 +529,7 @@ public:
 
 private:
     bool shown_;
+    std::size_t meshes_;
     std::chrono::steady_clock::time_point start_;
 };
 
@@ -528,7 +541,7 @@ Morph prepareMorph(const RenderJob& job, std::vector<std::string>* warnings, std
     if (infos)
         for (const Mesh& mesh : keyframes) infos->push_back(mesh.info());
     MorphStatus status(job);
-    Morph morph(std::move(keyframes), settings);
+    Morph morph(std::move(keyframes), settings, status.hook());
     status.done(morph);
     return morph;
 }

@@ -4,6 +4,7 @@
 #define VKMORPH_CORE_REPORT_H
 
 #include <cstddef>
+#include <functional>
 #include <string>
 
 #include "core/settings.h"
@@ -20,6 +21,17 @@ struct CorrespondenceReport {
     std::size_t edgesLeftOff = 0; // edges left off the surface at the refinement limit
     double seconds = 0;           // how long building it took
 };
+
+// Where building a morph has got to, for a status line: segment `segment` (from 0) of `segments`, at `stage` (e.g.
+// "sphere map: embedding the start mesh"), with `fraction` of the whole build done before it (0..1, counting each
+// segment alike and each stage by its usual share of a segment's time).
+struct MorphProgress {
+    std::size_t segment = 0, segments = 1;
+    std::string stage;
+    double fraction = 0;
+};
+// Called on the building thread, at each stage; an exception thrown from it stops the build and is passed on.
+using MorphProgressFn = std::function<void(const MorphProgress&)>;
 
 // How faithful a segment's ends are to its keyframes: symmetric Hausdorff distance between the surfaces, each as a
 // fraction of the keyframe's bounding-box diagonal (sampled to within 0.06 % of the diagonal, never above).

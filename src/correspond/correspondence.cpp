@@ -60,7 +60,11 @@ CorrespondenceReport MorphTopology::report() const {
             .seconds = seconds};
 }
 
-MorphTopology buildCorrespondence(const MeshData& a, const MeshData& b, CorrespondenceMethod method) {
+MorphTopology buildCorrespondence(const MeshData& a, const MeshData& b, CorrespondenceMethod method,
+                                  const CorrespondenceStage& stage) {
+    auto reached = [&stage](std::string_view what, double done) {
+        if (stage) stage(what, done);
+    };
     const auto started = std::chrono::steady_clock::now();
     for (const MeshData* mesh : {&a, &b}) {
         if (mesh->positions.empty()) throw inputError(mesh->source, 0, "has no vertices: there is nothing to morph");
@@ -89,6 +93,7 @@ MorphTopology buildCorrespondence(const MeshData& a, const MeshData& b, Correspo
                                  "has no faces: morphing between meshes of different topology needs triangles on both");
         std::string whyNot;
         std::optional<MorphTopology> sphere;
+        reached("sphere map", 0.0);
         try {
             sphere = buildSphereMorph(a, b, {}, &whyNot);
         } catch (const std::bad_alloc&) {
@@ -104,6 +109,7 @@ MorphTopology buildCorrespondence(const MeshData& a, const MeshData& b, Correspo
         if (method == CorrespondenceMethod::Sphere)
             throw Error(ErrorKind::Input, a.source + " -> " + b.source + ": the sphere map cannot be used (" +
                                               whyNot + "); the auto method would use the two-way projection");
+        reached("two-way projection", 0.5);
         out = buildProjection(a, b);
         out.sphereRefusal = whyNot;
         const std::string twoWay = "two-way closest-point projection";
@@ -113,6 +119,7 @@ MorphTopology buildCorrespondence(const MeshData& a, const MeshData& b, Correspo
     } else {
         ProjectionOptions options;
         options.twoWay = method != CorrespondenceMethod::Project;
+        reached(options.twoWay ? "two-way projection" : "projection", 0.0);
         return buildProjection(a, b, options); // times itself
     }
     out.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();

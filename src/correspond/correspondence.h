@@ -7,6 +7,7 @@
 // onto. So at t=0 the shape is A (plus B's triangles lying on A) and at t=1 it is B (plus A's lying on B).
 #pragma once
 
+#include <functional>
 #include <optional>
 #include <string>
 #include <string_view>
@@ -19,6 +20,9 @@ namespace vkmorph {
 
 // "auto", "index", "project", "two-way", "sphere": for reports.
 std::string_view methodName(CorrespondenceMethod method);
+
+// Told the stage a build has reached and the share of its work done before it (0..1), for a status line.
+using CorrespondenceStage = std::function<void(std::string_view stage, double done)>;
 
 // What the GPU interpolates.
 struct MorphTopology {
@@ -44,6 +48,7 @@ struct MorphTopology {
 // when both meshes can be made closed genus-0 manifolds (a continuous map: no cracks between the ends), else
 // TwoWay, whose sphereRefusal then says why not ("teapot.obj: 4 pieces"). Sphere or VertexByVertex asked for by name
 // and impossible is an Input Error with the reason.
-MorphTopology buildCorrespondence(const MeshData& a, const MeshData& b, CorrespondenceMethod method = CorrespondenceMethod::Auto);
+MorphTopology buildCorrespondence(const MeshData& a, const MeshData& b, CorrespondenceMethod method = CorrespondenceMethod::Auto,
+                                  const CorrespondenceStage& stage = {});
 
 } // namespace vkmorph

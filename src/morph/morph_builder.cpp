@@ -29,7 +29,8 @@ std::vector<float> sweepPhase(const MeshData& start, SweepAxis axis) {
 
 } // namespace
 
-PreparedMorph buildMorph(std::vector<MeshData> keyframes, const MorphSettings& settings) {
+PreparedMorph buildMorph(std::vector<MeshData> keyframes, const MorphSettings& settings,
+                         const MorphProgressFn& progress) {
     if (keyframes.size() < 2) throw settingError("keyframes", "a morph takes two or more meshes");
     if (!(settings.sweepSoftness > 0.0f && settings.sweepSoftness <= 10.0f))
         throw settingError("sweepSoftness", "must be in (0, 10]");
@@ -52,7 +53,16 @@ PreparedMorph buildMorph(std::vector<MeshData> keyframes, const MorphSettings& s
     std::size_t segments = settings.loop ? count : count - 1;
     for (std::size_t s = 0; s < segments; ++s) {
         std::uint32_t a = std::uint32_t(s), b = std::uint32_t((s + 1) % count);
-        MorphTopology topology = buildCorrespondence(morph.keyframes[a], morph.keyframes[b], settings.correspondence);
+        CorrespondenceStage stage;
+        if (progress)
+            stage = [&progress, s, segments](std::string_view what, double done) {
+                progress(MorphProgress{.segment = s,
+                                       .segments = segments,
+                                       .stage = std::string(what),
+                                       .fraction = (double(s) + std::clamp(done, 0.0, 1.0)) / double(segments)});
+            };
+        MorphTopology topology =
+            buildCorrespondence(morph.keyframes[a], morph.keyframes[b], settings.correspondence, stage);
         morph.reports.push_back(topology.report());
         MorphSegment segment{.start = std::move(topology.start), .end = std::move(topology.end), .startKey = a,
                              .endKey = b};

@@ -20,6 +20,8 @@ struct PreparedMorph {
 
 // Validates the settings and builds the segments of the morph through `keyframes` (at least two). Throws a Usage
 // Error naming the setting for a bad value and an Input Error for meshes that cannot be morphed.
-PreparedMorph buildMorph(std::vector<MeshData> keyframes, const MorphSettings& settings);
+// `progress`, when set, is told each segment's stages as they begin.
+PreparedMorph buildMorph(std::vector<MeshData> keyframes, const MorphSettings& settings,
+                         const MorphProgressFn& progress = {});
 
 } // namespace vkmorph

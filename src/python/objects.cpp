@@ -350,8 +350,19 @@ void bindMorph(py::module_& m) {
                       "A morph through keyframes A -> B -> C ..., built once on the CPU: alignment and, between "
                       "meshes of different topology, the correspondence. One parameter t in 0..1 runs over all "
                       "segments, eased within each (MorphSettings.easing); t = k / segments is keyframe k exactly.")
-        .def(py::init<std::vector<Mesh>, const MorphSettings&>(), py::arg("keyframes"),
-             py::arg("settings") = MorphSettings{}, py::call_guard<py::gil_scoped_release>())
+        .def(py::init([](std::vector<Mesh> keyframes, const MorphSettings& settings, py::object progress) {
+                 MorphProgressFn report;
+                 if (!progress.is_none())
+                     report = [progress](const MorphProgress& p) {
+                         py::gil_scoped_acquire gil;
+                         progress(p.segment, p.segments, p.stage, p.fraction);
+                     };
+                 py::gil_scoped_release unlocked;
+                 return Morph(std::move(keyframes), settings, report);
+             }),
+             py::arg("keyframes"), py::arg("settings") = MorphSettings{}, py::arg("progress") = py::none(),
+             "progress, when given, is called as progress(segment, segments, stage, fraction) at each stage of the "
+             "build.")
         .def_static("blendShapes", &Morph::blendShapes, py::arg("base"), py::arg("targets"),
                     py::call_guard<py::gil_scoped_release>(),
                     "Blend shapes (the glTF model): a base and 1 to 7 targets of the same vertex count, rendered "

@@ -277,9 +277,10 @@ std::vector<MeshData> Morph::takeData(std::vector<Mesh>& meshes) {
     return out;
 }
 
-Morph::Morph(std::vector<Mesh> keyframes, const MorphSettings& settings) : impl_(new Impl) {
+Morph::Morph(std::vector<Mesh> keyframes, const MorphSettings& settings, const MorphProgressFn& progress)
+    : impl_(new Impl) {
     for (const Mesh& m : keyframes) impl_->sources.push_back(m.source());
-    impl_->prepared = buildMorph(takeData(keyframes), settings);
+    impl_->prepared = buildMorph(takeData(keyframes), settings, progress);
 }
 Morph::Morph(std::unique_ptr<Impl> impl) : impl_(std::move(impl)) {}
 

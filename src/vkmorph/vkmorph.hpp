@@ -175,7 +175,9 @@ private:
 // within each (MorphSettings::easing); t = k / segments is keyframe k exactly.
 class VKMORPH_API Morph {
 public:
-    explicit Morph(std::vector<Mesh> keyframes, const MorphSettings& settings = {});
+    // `progress`, when set, is told each stage of the build as it begins (segment, stage, share done).
+    explicit Morph(std::vector<Mesh> keyframes, const MorphSettings& settings = {},
+                   const MorphProgressFn& progress = {});
     // Blend shapes (the glTF model): a base and 1 to 7 targets of the same vertex count (their positions and
     // normals; the base's triangles, edges and points), rendered with Renderer::render(weights) as
     // p = base + sum_k weights[k] * (target_k - base); render(t) morphs from the base to the first target.

@@ -245,6 +245,24 @@ TEST_CASE("a stream is refused on a terminal, and an odd size is warned of", "[c
     CHECK_THAT(r.output, Contains("warning: 15x16 has an odd side") && Contains("--size 16x16"));
 }
 
+TEST_CASE("a status line on a terminal says what stage the morph's build is at", "[cli][gpu]") {
+    const fs::path dir = test::testOutputDir("cli-usage-status");
+    if (std::system("command -v script >/dev/null 2>&1 && script -qec true /dev/null >/dev/null 2>&1") != 0) {
+        WARN("no script(1) or no pseudo-terminal here: the status line is not tested");
+        return;
+    }
+    const CliResult r = test::runScript("script -qec \"'$VKMORPH' render " + boxArg() + " " +
+                                            test::quotedTestData("obj/regr01.obj") + " -n 1 -s 16x16 -o f.png\" /dev/null",
+                                        dir);
+    INFO(r.output);
+    CHECK(r.exitCode == 0);
+    CHECK_THAT(r.output, Contains("building the morph of 2 meshes: sphere map (0 %)"));
+    // Not on a pipe: the output of a script stays clean.
+    const CliResult piped = runCli("render " + boxArg() + " " + test::quotedTestData("obj/regr01.obj") +
+                                       " -n 1 -s 16x16 -o g.png", dir);
+    CHECK_THAT(piped.output, !Contains("building"));
+}
+
 TEST_CASE("render -o FILE.y4m writes the stream as a file, whole or not at all", "[cli][gpu]") {
     const fs::path dir = test::testOutputDir("cli-usage-y4m-file");
     fs::remove_all(dir / "video");

@@ -130,3 +130,21 @@ def test_a_numpy_mesh_morphs_and_renders(engine):
     frame = vkmorph.Renderer(engine, morph, vkmorph.RenderSettings(width=32, height=32)).render(0.0)
     background = frame[0, 0]
     assert (frame != background).any(axis=2).sum() > 50  # the tetrahedron covers pixels
+
+
+def test_the_morph_build_reports_its_stages_and_a_raising_hook_stops_it():
+    tetra = vkmorph.Mesh.fromArrays(POSITIONS, TRIANGLES)
+    suzanne = vkmorph.loadMesh(MODELS / "suzanne.obj")
+    told = []
+    vkmorph.Morph([tetra, suzanne], progress=lambda *args: told.append(args))
+    assert told, "the hook was never called"
+    segment, segments, stage, fraction = told[0]
+    assert (segment, segments) == (0, 1)
+    assert stage == "sphere map" and fraction == 0.0
+    assert all(0.0 <= f < 1.0 for *_, f in told)
+
+    def stop(*args):
+        raise KeyError("stop")
+
+    with pytest.raises(KeyError):
+        vkmorph.Morph([tetra, suzanne], progress=stop)

@@ -95,6 +95,36 @@ TEST_CASE("API: a t outside 0..1, or NaN, is a usage error naming t", "[gpu][api
     CHECK(engine.validationMessages() == 0);
 }
 
+TEST_CASE("API: the progress hook is told every segment's stages in order, and can stop the build", "[api]") {
+    // A square of two triangles and one of four (a centre vertex): different topologies, so each segment is built.
+    const std::vector<float> fan = {-0.5f, -0.5f, 0, 0.5f, -0.5f, 0, 0.5f, 0.5f, 0, -0.5f, 0.5f, 0, 0, 0, 0};
+    const std::vector<std::uint32_t> fanTriangles = {0, 1, 4, 1, 2, 4, 2, 3, 4, 3, 0, 4};
+    auto keyframes = [&] {
+        return std::vector<vkmorph::Mesh>{vkmorph::meshFromArrays(kSquare, kTriangles),
+                                          vkmorph::meshFromArrays(fan, fanTriangles),
+                                          vkmorph::meshFromArrays(shifted(0.5f), kTriangles)};
+    };
+    std::vector<vkmorph::MorphProgress> told;
+    vkmorph::Morph morph(keyframes(), {}, [&](const vkmorph::MorphProgress& p) { told.push_back(p); });
+    REQUIRE(told.size() >= 2);
+    CHECK(told.front().segment == 0);
+    CHECK(told.back().segment == 1);
+    for (std::size_t i = 0; i < told.size(); ++i) {
+        INFO(i << ": segment " << told[i].segment << " " << told[i].stage << " " << told[i].fraction);
+        CHECK(told[i].segments == 2);
+        CHECK_FALSE(told[i].stage.empty());
+        CHECK(told[i].fraction >= 0.0);
+        CHECK(told[i].fraction < 1.0);
+        if (i > 0) CHECK(told[i].fraction >= told[i - 1].fraction);
+        if (i > 0) CHECK(told[i].segment >= told[i - 1].segment);
+    }
+    CHECK(told.back().fraction >= 0.5); // the second of two segments
+
+    // The hook's exception ends the build and reaches the caller.
+    struct Stop {};
+    CHECK_THROWS_AS(vkmorph::Morph(keyframes(), {}, [](const vkmorph::MorphProgress&) { throw Stop{}; }), Stop);
+}
+
 TEST_CASE("API: a mesh without a name is called so in messages", "[api]") {
     CHECK_THROWS_WITH(vkmorph::Morph({vkmorph::Mesh(), vkmorph::meshFromArrays(kSquare, kTriangles)}),
                       Catch::StartsWith("a mesh without a name: "));
