@@ -63,7 +63,10 @@ set(SHADER_SOURCES
   shaders/overlay.vert
   shaders/overlay.frag
   shaders/line.vert
-  shaders/line.frag)
+  shaders/line.frag
+  shaders/crast_raster.comp
+  shaders/crast_resolve.vert
+  shaders/crast_resolve.frag)
 set(SHADER_HEADERS)
 file(MAKE_DIRECTORY ${CMAKE_BINARY_DIR}/generated/shaders)
 foreach(src IN LISTS SHADER_SOURCES)

@@ -126,6 +126,40 @@ struct OverlayParams {
 #define OVERLAY_EDGES 0  // two vertex indices per edge
 #define OVERLAY_POINTS 1 // one vertex index per marker
 
+// The compute raster pass (shaders/crast_raster.comp, src/render/compute_raster_pass.h): 1-pixel solid edges and
+// vertex markers rasterised by a compute shader into a coverage buffer of one uint per pixel, tested against the
+// depth the graphics pipeline wrote, then composited over the colour image by a full-screen draw
+// (shaders/crast_resolve.*). Edges and markers write no depth and each has one colour, so a pixel needs only to
+// know which of them covers it: markers are rasterised after edges and overwrite them, as their draws do.
+#define CRAST_WORKGROUP_SIZE 64
+#define SPEC_CRAST_KIND 0       // CRAST_EDGES or CRAST_POINTS
+#define SPEC_CRAST_TEXELS 1     // 1: vertices and elements read as texels (set 0, bindings 0 and 1), 0: by address
+#define SPEC_CRAST_DEPTH_TEST 2 // 1: tested against the depth image (set 0, binding 2); 0: nothing drew depth
+#define CRAST_EDGES 0
+#define CRAST_POINTS 1
+#define CRAST_COVER_EDGE 1u     // coverage values; 0 is empty
+#define CRAST_COVER_POINT 2u
+
+// Compute raster push constants (124 bytes).
+struct ComputeRasterParams {
+    mat4 viewProjection;
+    vec4 sizing;         // x = marker size in pixels, y = 1 for round markers, zw = target width and height
+    vec4 depth;          // x = depth bias toward the camera (clip space, times w), y = 2^bits - 1 of a UNORM depth
+                         // image (the depth is rounded to it as the attachment stores it), 0 for a float one
+    address morphed;     // MORPHED_VERTEX_FLOATS floats per vertex
+    address elements;    // two vertex indices per edge, or one per marker
+    address coverage;    // width * height uint, row by row
+    uint count;          // edges or markers
+};
+
+// Push constants of the full-screen draw that composites the coverage buffer.
+struct CoverageResolveParams {
+    vec4 edgeColor;
+    vec4 pointColor;
+    address coverage;
+    uint width;
+};
+
 #ifdef __cplusplus
 } // namespace vkmorph::shader
 #endif

@@ -189,6 +189,7 @@ std::string flagFor(const std::string& setting) {
         {"keyframes", "meshes"},
         {"sweepSoftness", "--sweep-softness"},
         {"weightMap", "--weight-map"},
+        {"raster.path", "--raster"},
     };
     auto found = flags.find(setting);
     if (found != flags.end()) return found->second;

@@ -246,6 +246,9 @@ std::vector<Field> makeFields() {
     f.push_back(option("vertex-shape", "--vertex-shape", &RenderJob::vertexShape, "none, circle or square"));
     f.push_back(option("vertex-size", "--vertex-size", &RenderJob::vertexSize, "Vertex marker size in pixels"));
     f.push_back(option("vertex-color", "--vertex-color", &RenderJob::vertexColor, "Vertex marker colour"));
+    f.push_back(option("raster", "--raster", &RenderJob::raster,
+                       "auto, graphics or compute: what rasterises edges and vertex markers (compute: 1-pixel solid "
+                       "edges and markers up to 16 px in compute shaders; auto: by device and density)"));
     f.push_back(option("msaa", "--msaa", &RenderJob::msaa, "Samples per pixel, a count the device has (lavapipe: 1 or 4; another names those it has)"));
     f.push_back(option("background", "--background", &RenderJob::background,
                        "Background colour: #rrggbb, #rrggbbaa, r,g,b[,a], or transparent"));
@@ -574,6 +577,7 @@ RenderSettings toRenderSettings(const RenderJob& job) {
     s.light.intensity = job.lightIntensity;
     s.light.ambient = job.ambient;
     s.raster = rasterSettings();
+    s.raster.path = RasterPath(parseChoice("raster", job.raster, {"auto", "graphics", "compute"}));
     return s;
 }
 

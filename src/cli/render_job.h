@@ -58,6 +58,7 @@ struct RenderJob {
     std::string vertexColor = "#f25933";
     std::uint32_t msaa = 1;
     std::string background = "#1f2129";
+    std::string raster = "auto";       // what rasterises edges and markers: auto, graphics or compute
 
     std::vector<float> translate{0.0f, 0.0f, 0.0f}; // the whole scene
     std::vector<float> rotate{0.0f, 0.0f, 0.0f};

@@ -123,8 +123,19 @@ struct LightSettings {
 // A choice the renderer makes by itself unless told.
 enum class Switch { Auto, Off, On };
 
+// What rasterises the edges and vertex markers (the surface is always drawn by the graphics pipeline).
+enum class RasterPath {
+    Auto,     // by the device and the primitives per pixel (docs/performance.md)
+    Graphics, // the graphics pipeline
+    // Compute shaders, for what they draw pixel for pixel as the graphics pipeline does: 1-pixel solid edges and
+    // markers up to 16 pixels, single-sampled, on a device that can sample its depth format; the graphics
+    // pipeline for the rest.
+    Compute,
+};
+
 // How the device does the work. Every choice draws the same picture; these are for measurements and tests.
 struct RasterSettings {
+    RasterPath path = RasterPath::Auto;
     // The compute pass that drops surface triangles which cannot cover a pixel centre before the draw. Auto: on
     // above 2 triangles per pixel where the device can run it.
     Switch computeCull = Switch::Auto;

@@ -1,5 +1,8 @@
 #include "gpu/shaders.h"
 
+#include "shaders/crast_raster.comp.spv.h"
+#include "shaders/crast_resolve.frag.spv.h"
+#include "shaders/crast_resolve.vert.spv.h"
 #include "shaders/cull.comp.spv.h"
 #include "shaders/gouraud.frag.spv.h"
 #include "shaders/gouraud.vert.spv.h"
@@ -25,5 +28,8 @@ std::span<const std::uint32_t> lineVertex() { return spv_line_vert; }
 std::span<const std::uint32_t> lineFragment() { return spv_line_frag; }
 std::span<const std::uint32_t> overlayVertex() { return spv_overlay_vert; }
 std::span<const std::uint32_t> overlayFragment() { return spv_overlay_frag; }
+std::span<const std::uint32_t> computeRaster() { return spv_crast_raster_comp; }
+std::span<const std::uint32_t> coverageResolveVertex() { return spv_crast_resolve_vert; }
+std::span<const std::uint32_t> coverageResolveFragment() { return spv_crast_resolve_frag; }
 
 } // namespace vkmorph::gpu::shaders

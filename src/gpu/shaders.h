@@ -17,5 +17,8 @@ std::span<const std::uint32_t> overlayVertex();
 std::span<const std::uint32_t> overlayFragment();
 std::span<const std::uint32_t> lineVertex();   // edges and markers as Vulkan lines and points
 std::span<const std::uint32_t> lineFragment();
+std::span<const std::uint32_t> computeRaster(); // edges and markers in compute, and their resolve
+std::span<const std::uint32_t> coverageResolveVertex();
+std::span<const std::uint32_t> coverageResolveFragment();
 
 } // namespace vkmorph::gpu::shaders

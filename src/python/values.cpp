@@ -194,6 +194,11 @@ void bindEnums(py::module_& m) {
         .value("Off", Switch::Off)
         .value("On", Switch::On)
         .finish();
+    Enum<RasterPath>(m, "RasterPath", "What rasterises the edges and vertex markers.")
+        .value("Auto", RasterPath::Auto)
+        .value("Graphics", RasterPath::Graphics)
+        .value("Compute", RasterPath::Compute)
+        .finish();
 }
 
 void bindGeometryValues(py::module_& m) {
@@ -292,7 +297,10 @@ void bindSettings(py::module_& m) {
 
     Struct<RasterSettings> raster(m, "RasterSettings",
                                   "How the device does the work. Every choice draws the same picture.");
-    raster.field("computeCull", &RasterSettings::computeCull,
+    raster.field("path", &RasterSettings::path,
+                 "Edges and markers by the graphics pipeline or compute shaders (1-pixel solid edges, markers up to "
+                 "16 px, no MSAA); Auto: by device and density.")
+        .field("computeCull", &RasterSettings::computeCull,
                  "The compute pass that drops triangles which cannot cover a pixel centre. Auto: on above 2 "
                  "triangles per pixel.")
         .field("cullCapacity", &RasterSettings::cullCapacity, "Triangles the cull pass's list holds; 0: default.")

@@ -12,6 +12,7 @@
 #include "gpu/timestamps.h"
 #include "mesh/transform.h"
 #include "mesh/vertex_cache.h"
+#include "render/compute_raster_pass.h"
 #include "render/cull_pass.h"
 #include "render/offscreen_target.h"
 #include "render/overlay_pass.h"
@@ -65,6 +66,18 @@ void releaseVertices(MeshData& mesh) {
     std::vector<glm::vec2>().swap(mesh.texcoords);
 }
 
+// The compute raster pass's share (see chooseComputeRaster), by the largest segment's edges and markers.
+ComputeRasterChoice chooseRaster(gpu::Context& context, const RenderSettings& s,
+                                 const std::vector<MorphSegment>& segments) {
+    std::uint64_t edges = 0, markers = 0;
+    for (const MorphSegment& segment : segments) {
+        const MeshData& mesh = segment.start;
+        edges = std::max<std::uint64_t>(edges, mesh.edges.size());
+        markers = std::max<std::uint64_t>(markers, mesh.points.empty() ? mesh.vertexCount() : mesh.points.size());
+    }
+    return chooseComputeRaster(context, s, edges, markers);
+}
+
 const Transform& modelTransform(const RenderSettings& s, std::uint32_t key) {
     static const Transform identity;
     return key < s.models.size() ? s.models[key] : identity;
@@ -78,6 +91,7 @@ struct MorphRenderer::Segment {
     std::optional<CullPass> cull; // for dense surfaces (see CullPass::wanted)
     std::optional<OverlayPass> edges;
     std::optional<OverlayPass> points;
+    std::optional<ComputeRasterPass> compute; // edges, markers or both, where they are drawn in compute
 };
 
 // Frames in flight in the pipelined path: enough for the host to read and encode one frame while the device
@@ -127,8 +141,10 @@ MorphRenderer::MorphRenderer(gpu::Context& context, std::vector<MorphSegment> se
         for (MeshData& extra : segment.moreShapes) applyTransform(extra, settings.scene, bounds_.center());
     }
 
+    ComputeRasterChoice computeRaster = chooseRaster(context, settings, segments);
     passes_.reset(new Passes{
-        .target = OffscreenTarget(context, settings.width, settings.height, settings.samples, kFramesInFlight),
+        .target = OffscreenTarget(context, settings.width, settings.height, settings.samples, kFramesInFlight,
+                                  computeRaster.any()),
         .slots = {},
         .pending = {},
         .nextSlot = 0,
@@ -173,15 +189,21 @@ MorphRenderer::MorphRenderer(gpu::Context& context, std::vector<MorphSegment> se
             segment->cull.emplace(context, segment->surface->indices(), segment->surface->triangleCount(),
                                   segment->morph.output(), closed, samples, settings.raster.cullCapacity);
         std::vector<std::uint32_t>().swap(s.start.triangles);
+        std::vector<std::uint32_t> edges;
         if (modes.wire || modes.hiddenLine) {
-            std::vector<std::uint32_t> edges = edgeElements(s.start);
+            edges = edgeElements(s.start);
             std::vector<Edge>().swap(s.start.edges);
-            segment->edges.emplace(context, OverlayKind::Edges, edges, segment->morph.output(), color, depth, samples,
-                                   nativeEdges(settings));
+            if (!computeRaster.edges)
+                segment->edges.emplace(context, OverlayKind::Edges, edges, segment->morph.output(), color, depth,
+                                       samples, nativeEdges(settings));
         }
-        if (modes.points)
+        if (modes.points && !computeRaster.points)
             segment->points.emplace(context, OverlayKind::Points, points, segment->morph.output(), color, depth,
                                     samples);
+        if (computeRaster.any())
+            segment->compute.emplace(context, segment->morph.output(), computeRaster.edges ? &edges : nullptr,
+                                     computeRaster.points ? &points : nullptr, settings, passes_->target.depthView(),
+                                     depth, modes.surface || modes.hiddenLine, color);
         passes_->segments.push_back(std::move(segment));
     }
 }
@@ -391,6 +413,17 @@ void MorphRenderer::recordRaster(VkCommandBuffer cmd, Segment& segment, float se
             .options = glm::vec4(2.0f * bias, s.vertexShape == VertexShape::Circle ? 1.0f : 0.0f, 0.0f, 0.0f),
         };
         segment.points->record(cmd, params, width, height);
+    }
+    if (segment.compute) {
+        ComputeRasterFrame frame{.viewProjection = camera.viewProjection,
+                                 .edgeBias = bias,
+                                 .pointBias = 2.0f * bias,
+                                 .edgeColor = effectiveEdgeColor(s),
+                                 .pointColor = toGlm(s.vertexColor)};
+        p.target.endRenderingForCompute(cmd);
+        segment.compute->record(cmd, frame);
+        p.target.resumeColorRendering(cmd, external);
+        segment.compute->recordResolve(cmd, frame);
     }
 }
 

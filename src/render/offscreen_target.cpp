@@ -19,7 +19,8 @@ VkImageAspectFlags depthAspect(VkFormat format) {
 } // namespace
 
 OffscreenTarget::OffscreenTarget(gpu::Context& context, std::uint32_t width, std::uint32_t height,
-                                 std::uint32_t samples, std::uint32_t readbackSlots) {
+                                 std::uint32_t samples, std::uint32_t readbackSlots, bool sampledDepth)
+    : sampledDepth_(sampledDepth && samples == 1) {
     std::string supported;
     if (!gpu::supportsSampleCount(context, samples, &supported))
         throw settingError("samples", std::to_string(samples) + " samples per pixel: " + context.info().name +
@@ -33,7 +34,9 @@ OffscreenTarget::OffscreenTarget(gpu::Context& context, std::uint32_t width, std
                                    VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT | VK_IMAGE_USAGE_TRANSIENT_ATTACHMENT_BIT,
                                    VK_IMAGE_ASPECT_COLOR_BIT, samples_);
     VkFormat depthFormat = gpu::chooseDepthFormat(context);
-    depth_ = gpu::Image(context, width, height, depthFormat, VK_IMAGE_USAGE_DEPTH_STENCIL_ATTACHMENT_BIT,
+    depth_ = gpu::Image(context, width, height, depthFormat,
+                        VK_IMAGE_USAGE_DEPTH_STENCIL_ATTACHMENT_BIT |
+                            (sampledDepth_ ? VkImageUsageFlags(VK_IMAGE_USAGE_SAMPLED_BIT) : 0u),
                         depthAspect(depthFormat), samples_);
     for (std::uint32_t i = 0; i < std::max(readbackSlots, 1u); ++i)
         readback_.emplace_back(context, VkDeviceSize(width) * height * 4, VK_BUFFER_USAGE_TRANSFER_DST_BIT,
@@ -60,8 +63,11 @@ void OffscreenTarget::beginRendering(VkCommandBuffer cmd, const glm::vec4& backg
                           VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL, VK_PIPELINE_STAGE_2_COLOR_ATTACHMENT_OUTPUT_BIT,
                           VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT, VK_PIPELINE_STAGE_2_COLOR_ATTACHMENT_OUTPUT_BIT,
                           VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT);
+    // After the previous frame's depth tests, and its compute shaders' reads where they read it.
     gpu::imageBarrier(cmd, depth_.handle(), depth_.aspect(), VK_IMAGE_LAYOUT_UNDEFINED,
-                      VK_IMAGE_LAYOUT_DEPTH_ATTACHMENT_OPTIMAL, VK_PIPELINE_STAGE_2_LATE_FRAGMENT_TESTS_BIT,
+                      VK_IMAGE_LAYOUT_DEPTH_ATTACHMENT_OPTIMAL,
+                      VK_PIPELINE_STAGE_2_LATE_FRAGMENT_TESTS_BIT |
+                          (sampledDepth_ ? VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT : VkPipelineStageFlags2(0)),
                       VK_ACCESS_2_DEPTH_STENCIL_ATTACHMENT_WRITE_BIT,
                       VK_PIPELINE_STAGE_2_EARLY_FRAGMENT_TESTS_BIT | VK_PIPELINE_STAGE_2_LATE_FRAGMENT_TESTS_BIT,
                       VK_ACCESS_2_DEPTH_STENCIL_ATTACHMENT_READ_BIT | VK_ACCESS_2_DEPTH_STENCIL_ATTACHMENT_WRITE_BIT);
@@ -84,7 +90,7 @@ void OffscreenTarget::beginRendering(VkCommandBuffer cmd, const glm::vec4& backg
         .imageView = depth_.view(),
         .imageLayout = VK_IMAGE_LAYOUT_DEPTH_ATTACHMENT_OPTIMAL,
         .loadOp = VK_ATTACHMENT_LOAD_OP_CLEAR,
-        .storeOp = VK_ATTACHMENT_STORE_OP_DONT_CARE,
+        .storeOp = sampledDepth_ ? VK_ATTACHMENT_STORE_OP_STORE : VK_ATTACHMENT_STORE_OP_DONT_CARE,
         .clearValue = {.depthStencil = {1.0f, 0}},
     };
     VkRenderingInfo info{
@@ -94,6 +100,47 @@ void OffscreenTarget::beginRendering(VkCommandBuffer cmd, const glm::vec4& backg
         .colorAttachmentCount = 1,
         .pColorAttachments = &colorAttachment,
         .pDepthAttachment = &depthAttachment,
+    };
+    vkCmdBeginRendering(cmd, &info);
+}
+
+bool OffscreenTarget::canSampleDepth(gpu::Context& context) {
+    VkFormat format = gpu::chooseDepthFormat(context);
+    if (depthAspect(format) != VK_IMAGE_ASPECT_DEPTH_BIT) return false;
+    VkFormatProperties props;
+    vkGetPhysicalDeviceFormatProperties(context.physicalDevice(), format, &props);
+    return (props.optimalTilingFeatures & VK_FORMAT_FEATURE_SAMPLED_IMAGE_BIT) != 0;
+}
+
+void OffscreenTarget::endRenderingForCompute(VkCommandBuffer cmd) const {
+    if (!sampledDepth_) throw Error(ErrorKind::Usage, "the target's depth is not kept for compute shaders");
+    vkCmdEndRendering(cmd);
+    gpu::imageBarrier(cmd, depth_.handle(), depth_.aspect(), VK_IMAGE_LAYOUT_DEPTH_ATTACHMENT_OPTIMAL,
+                      VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL,
+                      VK_PIPELINE_STAGE_2_EARLY_FRAGMENT_TESTS_BIT | VK_PIPELINE_STAGE_2_LATE_FRAGMENT_TESTS_BIT,
+                      VK_ACCESS_2_DEPTH_STENCIL_ATTACHMENT_WRITE_BIT, VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT,
+                      VK_ACCESS_2_SHADER_SAMPLED_READ_BIT);
+}
+
+void OffscreenTarget::resumeColorRendering(VkCommandBuffer cmd, const ExternalColorTarget* external) const {
+    VkImage image = external ? external->image : color_.handle();
+    gpu::imageBarrier(cmd, image, VK_IMAGE_ASPECT_COLOR_BIT, VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL,
+                      VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL, VK_PIPELINE_STAGE_2_COLOR_ATTACHMENT_OUTPUT_BIT,
+                      VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT, VK_PIPELINE_STAGE_2_COLOR_ATTACHMENT_OUTPUT_BIT,
+                      VK_ACCESS_2_COLOR_ATTACHMENT_READ_BIT | VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT);
+    VkRenderingAttachmentInfo colorAttachment{
+        .sType = VK_STRUCTURE_TYPE_RENDERING_ATTACHMENT_INFO,
+        .imageView = external ? external->view : color_.view(),
+        .imageLayout = VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL,
+        .loadOp = VK_ATTACHMENT_LOAD_OP_LOAD,
+        .storeOp = VK_ATTACHMENT_STORE_OP_STORE,
+    };
+    VkRenderingInfo info{
+        .sType = VK_STRUCTURE_TYPE_RENDERING_INFO,
+        .renderArea = {{0, 0}, {width(), height()}},
+        .layerCount = 1,
+        .colorAttachmentCount = 1,
+        .pColorAttachments = &colorAttachment,
     };
     vkCmdBeginRendering(cmd, &info);
 }

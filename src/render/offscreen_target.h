@@ -32,9 +32,13 @@ class OffscreenTarget {
 public:
     static constexpr VkFormat kColorFormat = VK_FORMAT_R8G8B8A8_UNORM;
 
-    // Throws a Usage Error when the device cannot render with `samples` samples per pixel.
+    // Throws a Usage Error when the device cannot render with `samples` samples per pixel. `sampledDepth`: the
+    // depth is kept after rendering for compute shaders to read (see endRenderingForCompute); single-sampled only.
     OffscreenTarget(gpu::Context& context, std::uint32_t width, std::uint32_t height, std::uint32_t samples = 1,
-                    std::uint32_t readbackSlots = 1);
+                    std::uint32_t readbackSlots = 1, bool sampledDepth = false);
+
+    // Whether the device's depth format can be read by compute shaders (sampled, one aspect).
+    static bool canSampleDepth(gpu::Context& context);
 
     // Transitions both attachments, clears them (colour to `background`, depth to 1) and begins rendering, into
     // the target's own colour image or into `external`.
@@ -45,6 +49,11 @@ public:
         endRendering(cmd);
         copyToReadback(cmd, slot);
     }
+    // Ends rendering and makes the depth readable by compute shaders (SHADER_READ_ONLY_OPTIMAL, depthView) for
+    // the rest of the frame; needs `sampledDepth`.
+    void endRenderingForCompute(VkCommandBuffer cmd) const;
+    // Begins a second rendering scope of the frame over what it drew: the colour image only, loaded.
+    void resumeColorRendering(VkCommandBuffer cmd, const ExternalColorTarget* external = nullptr) const;
     // Ends rendering (into an external image, see ExternalColorTarget, nothing more is needed).
     void endRendering(VkCommandBuffer cmd) const { vkCmdEndRendering(cmd); }
     // Copies the rendered colour image into readback buffer `slot`.
@@ -55,6 +64,7 @@ public:
     std::uint32_t width() const { return color_.width(); }
     std::uint32_t height() const { return color_.height(); }
     VkFormat depthFormat() const { return depth_.format(); }
+    VkImageView depthView() const { return depth_.view(); }
     VkSampleCountFlagBits samples() const { return samples_; }
 
 private:
@@ -63,6 +73,7 @@ private:
     gpu::Image color_;        // single-sampled: rendered into, or resolved into with MSAA
     gpu::Image depth_;
     std::vector<gpu::Buffer> readback_;
+    bool sampledDepth_ = false;
 };
 
 } // namespace vkmorph

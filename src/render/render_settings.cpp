@@ -54,6 +54,9 @@ void checkRenderSettings(const RenderSettings& s) {
         throw settingError("light.intensity", "must be a number >= 0");
     if (!(s.light.ambient >= 0.0f && std::isfinite(s.light.ambient)))
         throw settingError("light.ambient", "must be a number >= 0");
+    if (s.raster.path != RasterPath::Auto && s.raster.path != RasterPath::Graphics &&
+        s.raster.path != RasterPath::Compute)
+        throw settingError("raster.path", "must be auto, graphics or compute");
 }
 
 } // namespace vkmorph

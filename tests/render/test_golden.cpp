@@ -48,8 +48,11 @@ TEST_CASE("every mode and shading of the demo at t = 0.5 matches its golden imag
         {"hidden-line", "hidden-line", Shading::Gouraud, 1, EdgeStyle::Solid},
         {"dotted-msaa4", "surface+wire", Shading::Gouraud, 4, EdgeStyle::Dotted},
     };
+    // On both raster paths (the compute one draws the edges and markers of the single-sampled solid styles).
+    for (RasterPath path : {RasterPath::Graphics, RasterPath::Compute})
     for (const Style& style : styles) {
         RenderSettings settings;
+        settings.raster.path = path;
         settings.width = settings.height = 128;
         settings.modes = parseModes(style.mode);
         settings.shading = style.shading;
@@ -60,7 +63,7 @@ TEST_CASE("every mode and shading of the demo at t = 0.5 matches its golden imag
         RgbaImage frame = renderer.renderFrame(0.5f);
         test::GoldenResult result = test::compareWithGolden(frame, std::string("demo_") + style.name + "_t0.50_128x128.png",
                                                             kChannelTolerance, kMaxFailingFraction);
-        INFO(result.report);
+        INFO((path == RasterPath::Compute ? "compute: " : "graphics: ") << result.report);
         CHECK(result.matches);
     }
     REQUIRE(validation.messages() == 0);

@@ -1,0 +1,222 @@
+#include "render/compute_raster_pass.h"
+
+#include <array>
+
+#include "gpu/barriers.h"
+#include "gpu/check.h"
+#include "gpu/context.h"
+#include "gpu/shaders.h"
+#include "render/offscreen_target.h"
+#include "shared.h"
+
+namespace vkmorph {
+namespace {
+
+// Auto (docs/performance.md): on a CPU device the compute pass wins from a few thousand primitives on; on a GPU the
+// graphics pipeline's fixed-function rasteriser is kept until primitives are denser than pixels.
+constexpr double kCpuMinPerPixel = 1.0 / 64.0;
+constexpr double kGpuMinPerPixel = 1.0;
+
+bool denseEnough(gpu::Context& context, std::uint64_t primitives, std::uint64_t pixels) {
+    double perPixel = double(primitives) / double(pixels);
+    return perPixel >= (context.info().type == "cpu" ? kCpuMinPerPixel : kGpuMinPerPixel);
+}
+
+constexpr std::uint32_t kBindings = 3; // vertex texels, element texels, depth
+
+} // namespace
+
+ComputeRasterChoice chooseComputeRaster(gpu::Context& context, const RenderSettings& s, std::uint64_t edges,
+                                        std::uint64_t markers) {
+    if (s.raster.path == RasterPath::Graphics || s.samples != 1) return {};
+    const RenderModes& m = s.modes;
+    bool pointsFit = m.points && s.vertexSize <= kComputeMarkerMaxSize;
+    bool edgesFit = (m.wire || m.hiddenLine) && s.edgeWidth == 1.0f && s.edgeStyle == EdgeStyle::Solid &&
+                    s.raster.lineEdges;
+    // Markers are drawn over edges: edges in compute only with the markers after them.
+    if (m.points && !pointsFit) edgesFit = false;
+    if (!pointsFit && !edgesFit) return {};
+    if (!OffscreenTarget::canSampleDepth(context)) return {};
+    if (s.raster.path == RasterPath::Auto) {
+        std::uint64_t pixels = std::uint64_t(s.width) * s.height;
+        pointsFit = pointsFit && denseEnough(context, markers, pixels);
+        edgesFit = edgesFit && denseEnough(context, edges, pixels) && (!m.points || pointsFit);
+    }
+    return {.edges = edgesFit, .points = pointsFit};
+}
+
+ComputeRasterPass::ComputeRasterPass(gpu::Context& context, const gpu::Buffer& morphed,
+                                     const std::vector<std::uint32_t>* edges, const std::vector<std::uint32_t>* points,
+                                     const RenderSettings& settings, VkImageView depthView, VkFormat depthFormat,
+                                     bool depthTested, VkFormat colorFormat)
+    : context_(&context), width_(settings.width), height_(settings.height), markerSize_(settings.vertexSize),
+      roundMarkers_(settings.vertexShape == VertexShape::Circle), morphed_(morphed.address()) {
+    VkDevice device = context.device();
+    depthLevels_ = depthFormat == VK_FORMAT_D16_UNORM ? 65535.0f : 0.0f;
+    coverage_ = gpu::Buffer(context, VkDeviceSize(width_) * height_ * sizeof(std::uint32_t),
+                            VK_BUFFER_USAGE_STORAGE_BUFFER_BIT | VK_BUFFER_USAGE_SHADER_DEVICE_ADDRESS_BIT |
+                                VK_BUFFER_USAGE_TRANSFER_DST_BIT,
+                            gpu::MemoryUse::DeviceLocal);
+    constexpr VkBufferUsageFlags kUsage = VK_BUFFER_USAGE_STORAGE_BUFFER_BIT |
+                                          VK_BUFFER_USAGE_SHADER_DEVICE_ADDRESS_BIT |
+                                          VK_BUFFER_USAGE_UNIFORM_TEXEL_BUFFER_BIT;
+    std::uint32_t zero[4] = {};
+    placeholder_ = gpu::uploadBuffer(context, zero, sizeof zero, kUsage);
+
+    VkSamplerCreateInfo samplerInfo{
+        .sType = VK_STRUCTURE_TYPE_SAMPLER_CREATE_INFO,
+        .magFilter = VK_FILTER_NEAREST,
+        .minFilter = VK_FILTER_NEAREST,
+        .mipmapMode = VK_SAMPLER_MIPMAP_MODE_NEAREST,
+        .addressModeU = VK_SAMPLER_ADDRESS_MODE_CLAMP_TO_EDGE,
+        .addressModeV = VK_SAMPLER_ADDRESS_MODE_CLAMP_TO_EDGE,
+        .addressModeW = VK_SAMPLER_ADDRESS_MODE_CLAMP_TO_EDGE,
+        .maxLod = 0.0f,
+    };
+    gpu::check(vkCreateSampler(device, &samplerInfo, nullptr, sampler_.replace(device)), "vkCreateSampler");
+
+    std::array<VkDescriptorSetLayoutBinding, kBindings> bindings{{
+        {.binding = 0, .descriptorType = VK_DESCRIPTOR_TYPE_UNIFORM_TEXEL_BUFFER, .descriptorCount = 1,
+         .stageFlags = VK_SHADER_STAGE_COMPUTE_BIT},
+        {.binding = 1, .descriptorType = VK_DESCRIPTOR_TYPE_UNIFORM_TEXEL_BUFFER, .descriptorCount = 1,
+         .stageFlags = VK_SHADER_STAGE_COMPUTE_BIT},
+        {.binding = 2, .descriptorType = VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, .descriptorCount = 1,
+         .stageFlags = VK_SHADER_STAGE_COMPUTE_BIT},
+    }};
+    VkDescriptorSetLayoutCreateInfo layoutInfo{
+        .sType = VK_STRUCTURE_TYPE_DESCRIPTOR_SET_LAYOUT_CREATE_INFO,
+        .bindingCount = kBindings,
+        .pBindings = bindings.data(),
+    };
+    gpu::check(vkCreateDescriptorSetLayout(device, &layoutInfo, nullptr, setLayout_.replace(device)),
+               "vkCreateDescriptorSetLayout");
+    std::array<VkDescriptorPoolSize, 2> sizes{{{VK_DESCRIPTOR_TYPE_UNIFORM_TEXEL_BUFFER, 4},
+                                               {VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, 2}}};
+    VkDescriptorPoolCreateInfo poolInfo{
+        .sType = VK_STRUCTURE_TYPE_DESCRIPTOR_POOL_CREATE_INFO,
+        .maxSets = 2,
+        .poolSizeCount = std::uint32_t(sizes.size()),
+        .pPoolSizes = sizes.data(),
+    };
+    gpu::check(vkCreateDescriptorPool(device, &poolInfo, nullptr, pool_.replace(device)), "vkCreateDescriptorPool");
+
+    // Texel fetches where both fit in maxTexelBufferElements (the morphed vertices are two texels each).
+    std::uint64_t limit = context.limits().maxTexelBufferElements;
+    auto texelView = [&](const gpu::Buffer& buffer, VkFormat format) {
+        VkBufferViewCreateInfo info{
+            .sType = VK_STRUCTURE_TYPE_BUFFER_VIEW_CREATE_INFO,
+            .buffer = buffer.handle(),
+            .format = format,
+            .offset = 0,
+            .range = VK_WHOLE_SIZE,
+        };
+        gpu::check(vkCreateBufferView(device, &info, nullptr, views_.emplace_back().replace(device)),
+                   "vkCreateBufferView");
+        return VkBufferView(views_.back());
+    };
+    auto makeKind = [&](const std::vector<std::uint32_t>& elements, std::uint32_t perElement, std::uint32_t kind) {
+        Kind k;
+        k.count = std::uint32_t(elements.size() / perElement);
+        // An empty buffer is not allowed; a single unused element stands in.
+        std::vector<std::uint32_t> data = elements.empty() ? std::vector<std::uint32_t>{0, 0} : elements;
+        k.elements = gpu::uploadBuffer(context, data.data(), data.size() * sizeof(std::uint32_t), kUsage);
+        bool texels = morphed.size() / 16 <= limit && data.size() <= limit;
+        VkDescriptorSetLayout layout = setLayout_;
+        VkDescriptorSetAllocateInfo allocInfo{
+            .sType = VK_STRUCTURE_TYPE_DESCRIPTOR_SET_ALLOCATE_INFO,
+            .descriptorPool = pool_,
+            .descriptorSetCount = 1,
+            .pSetLayouts = &layout,
+        };
+        gpu::check(vkAllocateDescriptorSets(device, &allocInfo, &k.set), "vkAllocateDescriptorSets");
+        VkBufferView vertexView = texelView(texels ? morphed : placeholder_, VK_FORMAT_R32G32B32A32_SFLOAT);
+        VkBufferView elementView = texelView(texels ? k.elements : placeholder_, VK_FORMAT_R32_UINT);
+        VkDescriptorImageInfo depth{.sampler = sampler_, .imageView = depthView,
+                                    .imageLayout = VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL};
+        std::array<VkWriteDescriptorSet, kBindings> writes{{
+            {.sType = VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET, .dstSet = k.set, .dstBinding = 0, .descriptorCount = 1,
+             .descriptorType = VK_DESCRIPTOR_TYPE_UNIFORM_TEXEL_BUFFER, .pTexelBufferView = &vertexView},
+            {.sType = VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET, .dstSet = k.set, .dstBinding = 1, .descriptorCount = 1,
+             .descriptorType = VK_DESCRIPTOR_TYPE_UNIFORM_TEXEL_BUFFER, .pTexelBufferView = &elementView},
+            {.sType = VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET, .dstSet = k.set, .dstBinding = 2, .descriptorCount = 1,
+             .descriptorType = VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, .pImageInfo = &depth},
+        }};
+        vkUpdateDescriptorSets(device, kBindings, writes.data(), 0, nullptr);
+        k.pipeline = gpu::createComputePipeline(context, gpu::shaders::computeRaster(), setLayout_,
+                                                sizeof(shader::ComputeRasterParams),
+                                                {{SPEC_CRAST_KIND, kind},
+                                                 {SPEC_CRAST_TEXELS, texels ? 1u : 0u},
+                                                 {SPEC_CRAST_DEPTH_TEST, depthTested ? 1u : 0u}});
+        return k;
+    };
+    if (edges) edges_.emplace(makeKind(*edges, 2, CRAST_EDGES));
+    if (points) points_.emplace(makeKind(*points, 1, CRAST_POINTS));
+
+    resolve_ = gpu::createGraphicsPipeline(context, {
+                                                        .vertexShader = gpu::shaders::coverageResolveVertex(),
+                                                        .fragmentShader = gpu::shaders::coverageResolveFragment(),
+                                                        .colorFormat = colorFormat,
+                                                        .depthFormat = VK_FORMAT_UNDEFINED,
+                                                        .depthTest = false,
+                                                        .depthWrite = false,
+                                                        .pushConstantSize = sizeof(shader::CoverageResolveParams),
+                                                    });
+}
+
+void ComputeRasterPass::recordKind(VkCommandBuffer cmd, const Kind& kind, const ComputeRasterFrame& frame,
+                                   bool points) const {
+    if (kind.count == 0) return;
+    shader::ComputeRasterParams params{
+        .viewProjection = frame.viewProjection,
+        .sizing = glm::vec4(markerSize_, roundMarkers_ ? 1.0f : 0.0f, float(width_), float(height_)),
+        .depth = glm::vec4(points ? frame.pointBias : frame.edgeBias, depthLevels_, 0.0f, 0.0f),
+        .morphed = morphed_,
+        .elements = kind.elements.address(),
+        .coverage = coverage_.address(),
+        .count = kind.count,
+    };
+    vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, kind.pipeline.handle());
+    vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, kind.pipeline.layout(), 0, 1, &kind.set, 0,
+                            nullptr);
+    vkCmdPushConstants(cmd, kind.pipeline.layout(), VK_SHADER_STAGE_COMPUTE_BIT, 0, sizeof(params), &params);
+    gpu::dispatchLinear(cmd, context_->limits(), kind.count, CRAST_WORKGROUP_SIZE);
+}
+
+void ComputeRasterPass::record(VkCommandBuffer cmd, const ComputeRasterFrame& frame) const {
+    // The previous frame's rasterisation and resolve are done with the coverage before it is cleared.
+    gpu::bufferBarrier(cmd, coverage_.handle(),
+                       VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT | VK_PIPELINE_STAGE_2_FRAGMENT_SHADER_BIT,
+                       VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT, VK_PIPELINE_STAGE_2_CLEAR_BIT,
+                       VK_ACCESS_2_TRANSFER_WRITE_BIT);
+    vkCmdFillBuffer(cmd, coverage_.handle(), 0, VK_WHOLE_SIZE, 0);
+    gpu::bufferBarrier(cmd, coverage_.handle(), VK_PIPELINE_STAGE_2_CLEAR_BIT, VK_ACCESS_2_TRANSFER_WRITE_BIT,
+                       VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT, VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT);
+    if (edges_) recordKind(cmd, *edges_, frame, false);
+    if (edges_ && points_)
+        gpu::bufferBarrier(cmd, coverage_.handle(), VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT,
+                           VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT, VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT,
+                           VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT);
+    if (points_) recordKind(cmd, *points_, frame, true);
+    gpu::bufferBarrier(cmd, coverage_.handle(), VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT,
+                       VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT, VK_PIPELINE_STAGE_2_FRAGMENT_SHADER_BIT,
+                       VK_ACCESS_2_SHADER_STORAGE_READ_BIT);
+}
+
+void ComputeRasterPass::recordResolve(VkCommandBuffer cmd, const ComputeRasterFrame& frame) const {
+    shader::CoverageResolveParams params{
+        .edgeColor = frame.edgeColor,
+        .pointColor = frame.pointColor,
+        .coverage = coverage_.address(),
+        .width = width_,
+    };
+    VkViewport viewport{0.0f, 0.0f, float(width_), float(height_), 0.0f, 1.0f};
+    VkRect2D scissor{{0, 0}, {width_, height_}};
+    vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, resolve_.handle());
+    vkCmdSetViewport(cmd, 0, 1, &viewport);
+    vkCmdSetScissor(cmd, 0, 1, &scissor);
+    vkCmdPushConstants(cmd, resolve_.layout(), VK_SHADER_STAGE_VERTEX_BIT | VK_SHADER_STAGE_FRAGMENT_BIT, 0,
+                       sizeof(params), &params);
+    vkCmdDraw(cmd, 3, 1, 0, 0);
+}
+
+} // namespace vkmorph

@@ -1,0 +1,96 @@
+// Edges and vertex markers rasterised by compute shaders instead of the graphics pipeline (RasterPath): lavapipe
+// runs its graphics front end on one thread, its compute shaders on every core, and a marker or a 1-pixel edge is
+// little work for a rasteriser but as much front-end work as a large triangle (docs/performance.md).
+//
+// A frame: the graphics pipeline draws the surface (and what this pass does not draw) into the colour and depth
+// images; after that rendering scope, record() clears a coverage buffer of one uint per pixel and rasterises the
+// edges, then the markers, into it, each pixel tested against the depth image as the overlay pipelines test it;
+// in a second rendering scope over the colour image, recordResolve() writes the edge or marker colour where a pixel
+// is covered. The pixels are those of the graphics pipeline's 1-pixel lines and marker quads (overlay_pass.h).
+#pragma once
+
+#include <cstdint>
+#include <optional>
+#include <vector>
+
+#include <glm/mat4x4.hpp>
+#include <glm/vec4.hpp>
+#include <vulkan/vulkan.h>
+
+#include "core/settings.h"
+#include "gpu/buffer.h"
+#include "gpu/owned.h"
+#include "gpu/pipeline.h"
+
+namespace vkmorph {
+
+namespace gpu { class Context; }
+
+// What a frame's edges and markers are drawn with: which of them the compute pass takes.
+struct ComputeRasterChoice {
+    bool edges = false;
+    bool points = false;
+    bool any() const { return edges || points; }
+};
+
+// Markers up to this size (pixels across) are rasterised in compute; larger ones are few pixels of work per
+// primitive for the graphics pipeline and many for an invocation that loops over them.
+constexpr float kComputeMarkerMaxSize = 16.0f;
+
+// Decides, for a morph of `vertices` vertices, `edges` edges and `markers` markers per segment (the largest
+// segment's) in a frame of width x height on `context`'s device, which of the two overlays the compute pass draws
+// (RasterSettings::path; docs/performance.md states the Auto rule). The graphics pipeline keeps what the compute
+// pass cannot match: MSAA, edges wider than a pixel or dotted; markers larger than kComputeMarkerMaxSize; and
+// markers under graphics edges' would-be order (edges in compute need the markers in compute too).
+ComputeRasterChoice chooseComputeRaster(gpu::Context& context, const RenderSettings& settings, std::uint64_t edges,
+                                        std::uint64_t markers);
+
+// The per-frame values of the pass.
+struct ComputeRasterFrame {
+    glm::mat4 viewProjection{1.0f};
+    float edgeBias = 0.0f;  // depth bias toward the camera, clip space times w (the overlay passes' bias)
+    float pointBias = 0.0f;
+    glm::vec4 edgeColor{0.0f};
+    glm::vec4 pointColor{0.0f};
+};
+
+class ComputeRasterPass {
+public:
+    // `edges`: two vertex indices per edge (none: the graphics pipeline draws them); `points`: one per marker.
+    // `morphed` is read as texels where it fits, else by address. `depthView`: the target's depth
+    // (OffscreenTarget::endRenderingForCompute); `depthTested` false where nothing draws depth (no surface).
+    ComputeRasterPass(gpu::Context& context, const gpu::Buffer& morphed, const std::vector<std::uint32_t>* edges,
+                      const std::vector<std::uint32_t>* points, const RenderSettings& settings, VkImageView depthView,
+                      VkFormat depthFormat, bool depthTested, VkFormat colorFormat);
+
+    // Outside a rendering scope, with the depth readable by compute shaders.
+    void record(VkCommandBuffer cmd, const ComputeRasterFrame& frame) const;
+    // Inside the rendering scope that follows (colour only).
+    void recordResolve(VkCommandBuffer cmd, const ComputeRasterFrame& frame) const;
+
+private:
+    struct Kind {
+        std::uint32_t count = 0;
+        gpu::Buffer elements;
+        gpu::Pipeline pipeline;
+        VkDescriptorSet set = VK_NULL_HANDLE;
+    };
+    void recordKind(VkCommandBuffer cmd, const Kind& kind, const ComputeRasterFrame& frame, bool points) const;
+
+    gpu::Context* context_ = nullptr;
+    std::uint32_t width_ = 0, height_ = 0;
+    float markerSize_ = 0.0f;
+    bool roundMarkers_ = true;
+    float depthLevels_ = 0.0f; // 2^bits - 1 of a UNORM depth format, 0 for a float one
+    VkDeviceAddress morphed_ = 0;
+    gpu::Buffer coverage_;
+    gpu::Buffer placeholder_;
+    gpu::OwnedSampler sampler_;
+    std::vector<gpu::OwnedBufferView> views_;
+    gpu::OwnedSetLayout setLayout_;
+    gpu::OwnedDescriptorPool pool_; // destroying it frees the sets
+    std::optional<Kind> edges_, points_;
+    gpu::Pipeline resolve_;
+};
+
+} // namespace vkmorph

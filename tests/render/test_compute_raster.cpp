@@ -1,0 +1,97 @@
+#include <catch2/catch.hpp>
+
+#include "support/modes.h"
+
+#include "core/error.h"
+#include "mesh/demo_shapes.h"
+#include "render/morph_renderer.h"
+#include "support/image_compare.h"
+#include "support/validated_context.h"
+
+using namespace vkmorph;
+
+namespace {
+
+RgbaImage renderWith(gpu::Context& context, RenderSettings settings, RasterPath path, std::uint32_t divisions) {
+    settings.raster.path = path;
+    MorphRenderer renderer(context, demoSphere(divisions), demoCube(divisions), settings);
+    return renderer.renderFrame(0.5f);
+}
+
+} // namespace
+
+// The compute raster pass draws the pixels the graphics pipeline draws: a lost edge or marker, or a lost depth
+// test (edges behind the surface showing through), changes many of them.
+TEST_CASE("compute-rasterised edges and markers match the graphics pipeline's", "[gpu][render][crast]") {
+    gpu::Context& context = test::validatedContext();
+    test::ValidationScope validation(context);
+    struct Case {
+        const char* mode;
+        VertexShape shape;
+        float size;
+    };
+    const Case cases[] = {
+        {"wire", VertexShape::Circle, 5.0f},         {"points", VertexShape::Circle, 5.0f},
+        {"points", VertexShape::Square, 4.0f},       {"wire+points", VertexShape::Circle, 3.0f},
+        {"surface+wire", VertexShape::Circle, 5.0f}, {"hidden-line", VertexShape::Circle, 5.0f},
+        {"surface+wire+points", VertexShape::Square, 1.0f},
+    };
+    for (Projection projection : {Projection::Orthographic, Projection::Perspective}) {
+        for (std::uint32_t divisions : {4u, 40u}) { // sparse (150 vertices) and dense (about 1 per 2 pixels)
+            for (const Case& c : cases) {
+                RenderSettings settings;
+                settings.width = 96;
+                settings.height = 80;
+                settings.modes = parseModes(c.mode);
+                settings.vertexShape = c.shape;
+                settings.vertexSize = c.size;
+                settings.camera.projection = projection;
+                RgbaImage graphics = renderWith(context, settings, RasterPath::Graphics, divisions);
+                RgbaImage compute = renderWith(context, settings, RasterPath::Compute, divisions);
+                test::ImageDifference d = test::compareImages(compute, graphics, 0);
+                const std::uint8_t background[3] = {31, 33, 41};
+                std::size_t drawn = test::pixelsDifferentFrom(graphics, background, 0);
+                INFO(c.mode << " " << divisions << " divisions, "
+                            << (projection == Projection::Perspective ? "perspective" : "orthographic") << ": "
+                            << d.failingPixels << " of " << drawn << " drawn pixels differ");
+                CHECK(drawn > 300);
+                CHECK(d.failingPixels <= 2 + drawn / 1000);
+            }
+        }
+    }
+    REQUIRE(validation.messages() == 0);
+}
+
+// The near plane cuts edges and markers in the compute pass as it cuts the graphics pipeline's: a camera inside
+// the model sees the edges that cross the plane from their cut on.
+TEST_CASE("compute-rasterised edges are clipped at the near plane as lines are", "[gpu][render][crast]") {
+    gpu::Context& context = test::validatedContext();
+    test::ValidationScope validation(context);
+    RenderSettings settings;
+    settings.width = 96;
+    settings.height = 80;
+    settings.modes = parseModes("wire+points");
+    settings.vertexSize = 3.0f;
+    settings.camera.projection = Projection::Perspective;
+    settings.camera.eye = Vec3{0.2f, 0.1f, 0.3f}; // inside the demo's bounds
+    RgbaImage graphics = renderWith(context, settings, RasterPath::Graphics, 12);
+    RgbaImage compute = renderWith(context, settings, RasterPath::Compute, 12);
+    test::ImageDifference d = test::compareImages(compute, graphics, 0);
+    const std::uint8_t background[3] = {31, 33, 41};
+    std::size_t drawn = test::pixelsDifferentFrom(graphics, background, 0);
+    INFO(d.failingPixels << " of " << drawn << " drawn pixels differ");
+    CHECK(drawn > 300);
+    CHECK(d.failingPixels <= 2 + drawn / 1000);
+    REQUIRE(validation.messages() == 0);
+}
+
+TEST_CASE("the raster path refuses a value outside its enumeration", "[render][crast]") {
+    RenderSettings settings;
+    settings.raster.path = RasterPath(7);
+    try {
+        checkRenderSettings(settings);
+        FAIL("no error");
+    } catch (const Error& e) {
+        CHECK(e.setting() == "raster.path");
+    }
+}
