@@ -29,6 +29,7 @@ struct BenchCommand {
     bool countsGiven = false;
     std::string model, modelEnd;
     std::string modes = "surface,wire,wire+points";
+    std::string raster;            // comma-separated raster paths, each row in each; empty: auto, unlabelled
     std::string size = "512x512";
     std::uint32_t frames = 5;
     float vertexSize = 5.0f;
@@ -118,6 +119,11 @@ int runBench(const BenchCommand& c) {
     options.vertexSize = c.vertexSize;
     options.encoderThreads = c.encoderThreads >= 0 ? std::uint32_t(c.encoderThreads) : encoderThreads();
     options.raster = rasterSettings();
+    std::vector<std::string> paths = split(c.raster);
+    const std::vector<std::string> pathNames = {"auto", "graphics", "compute"};
+    for (const std::string& p : paths) parseChoice("raster", p, pathNames);
+    bool labelled = !paths.empty();
+    if (paths.empty()) paths.push_back("auto");
     std::vector<RenderModes> modes;
     for (const std::string& m : split(c.modes)) modes.push_back(parseModes("modes", m));
     if (modes.empty()) throw Error(ErrorKind::Usage, "--modes: no mode given");
@@ -156,10 +162,16 @@ int runBench(const BenchCommand& c) {
     bool header = true;
     auto run = [&](const std::string& model, auto make) {
         for (const RenderModes& m : modes) {
-            auto [morph, edges] = make(m);
-            report.rows.push_back(bench::measureRow(engine, model, std::move(morph), edges, m, options));
-            printRow(stdout, report, report.rows.back(), header);
-            header = false;
+            // Each path in turn on the same morph, so that they are compared in the same run.
+            for (const std::string& path : paths) {
+                auto [morph, edges] = make(m);
+                bench::BenchOptions rowOptions = options;
+                rowOptions.raster.path = RasterPath(parseChoice("raster", path, pathNames));
+                report.rows.push_back(bench::measureRow(engine, model, std::move(morph), edges, m, rowOptions));
+                if (labelled) report.rows.back().mode += "/" + path;
+                printRow(stdout, report, report.rows.back(), header);
+                header = false;
+            }
         }
     };
     for (std::size_t n : counts) run("generated", [&](const RenderModes& m) { return generatedMorph(n, m); });
@@ -192,6 +204,9 @@ void addBenchCommand(CLI::App& app, Action& run) {
                                          "scaled by 1.5 (then only the model, unless --counts is given)");
     cmd->add_option("--model-end", c->modelEnd, "The model --model morphs into");
     cmd->add_option("--modes", c->modes, "Comma-separated render modes (default surface,wire,wire+points)");
+    cmd->add_option("--raster", c->raster,
+                    "Comma-separated raster paths, each row measured on each in turn and labelled MODE/PATH: auto, "
+                    "graphics, compute (default: auto, unlabelled)");
     cmd->add_option("-s,--size", c->size, "Frame size WxH (default 512x512)");
     cmd->add_option("--vertex-size", c->vertexSize, "Marker size in pixels in point modes (default 5, as render)");
     cmd->add_option("--frames", c->frames, "Measured frames per row, at least (default 5)");

@@ -8,7 +8,8 @@
 
 namespace vkmorph::gpu {
 
-TexelBufferSet::TexelBufferSet(Context& context, const std::vector<TexelView>& views, VkShaderStageFlags stages) {
+TexelBufferSet::TexelBufferSet(Context& context, const std::vector<TexelView>& views, VkShaderStageFlags stages,
+                               const SampledImage* image) {
     VkDevice device = context.device();
     std::vector<VkDescriptorSetLayoutBinding> bindings;
     for (std::uint32_t i = 0; i < views.size(); ++i) {
@@ -26,6 +27,12 @@ TexelBufferSet::TexelBufferSet(Context& context, const std::vector<TexelView>& v
                             .descriptorCount = 1,
                             .stageFlags = stages});
     }
+    auto imageBinding = std::uint32_t(views.size());
+    if (image)
+        bindings.push_back({.binding = imageBinding,
+                            .descriptorType = VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER,
+                            .descriptorCount = 1,
+                            .stageFlags = stages});
     VkDescriptorSetLayoutCreateInfo layoutInfo{
         .sType = VK_STRUCTURE_TYPE_DESCRIPTOR_SET_LAYOUT_CREATE_INFO,
         .bindingCount = std::uint32_t(bindings.size()),
@@ -33,13 +40,15 @@ TexelBufferSet::TexelBufferSet(Context& context, const std::vector<TexelView>& v
     };
     check(vkCreateDescriptorSetLayout(device, &layoutInfo, nullptr, layout_.replace(device)),
           "vkCreateDescriptorSetLayout");
-    VkDescriptorPoolSize size{.type = VK_DESCRIPTOR_TYPE_UNIFORM_TEXEL_BUFFER,
-                              .descriptorCount = std::uint32_t(views.size())};
+    VkDescriptorPoolSize sizes[] = {
+        {.type = VK_DESCRIPTOR_TYPE_UNIFORM_TEXEL_BUFFER, .descriptorCount = std::uint32_t(views.size())},
+        {.type = VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, .descriptorCount = 1},
+    };
     VkDescriptorPoolCreateInfo poolInfo{
         .sType = VK_STRUCTURE_TYPE_DESCRIPTOR_POOL_CREATE_INFO,
         .maxSets = 1,
-        .poolSizeCount = 1,
-        .pPoolSizes = &size,
+        .poolSizeCount = image ? 2u : 1u,
+        .pPoolSizes = sizes,
     };
     check(vkCreateDescriptorPool(device, &poolInfo, nullptr, pool_.replace(device)), "vkCreateDescriptorPool");
     VkDescriptorSetLayout setLayout = layout_;
@@ -59,6 +68,17 @@ TexelBufferSet::TexelBufferSet(Context& context, const std::vector<TexelView>& v
                           .descriptorCount = 1,
                           .descriptorType = VK_DESCRIPTOR_TYPE_UNIFORM_TEXEL_BUFFER,
                           .pTexelBufferView = &handles[i]});
+    VkDescriptorImageInfo imageInfo{};
+    if (image) {
+        imageInfo = {.sampler = image->sampler, .imageView = image->view,
+                     .imageLayout = VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL};
+        writes.push_back({.sType = VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET,
+                          .dstSet = set_,
+                          .dstBinding = imageBinding,
+                          .descriptorCount = 1,
+                          .descriptorType = VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER,
+                          .pImageInfo = &imageInfo});
+    }
     vkUpdateDescriptorSets(device, std::uint32_t(writes.size()), writes.data(), 0, nullptr);
 }
 

@@ -19,11 +19,19 @@ struct TexelView {
     VkFormat format;
 };
 
+// An image read through a sampler, in SHADER_READ_ONLY_OPTIMAL when the shaders run.
+struct SampledImage {
+    VkImageView view;
+    VkSampler sampler;
+};
+
 class TexelBufferSet {
 public:
     TexelBufferSet() = default;
     // The buffers must have VK_BUFFER_USAGE_UNIFORM_TEXEL_BUFFER_BIT and hold at most maxTexelBufferElements texels.
-    TexelBufferSet(Context& context, const std::vector<TexelView>& views, VkShaderStageFlags stages);
+    // `image`, where given, is one more binding (after the views): a combined image sampler.
+    TexelBufferSet(Context& context, const std::vector<TexelView>& views, VkShaderStageFlags stages,
+                   const SampledImage* image = nullptr);
 
     VkDescriptorSetLayout layout() const { return layout_; }
     VkDescriptorSet set() const { return set_; }

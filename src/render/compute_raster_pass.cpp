@@ -1,7 +1,5 @@
 #include "render/compute_raster_pass.h"
 
-#include <array>
-
 #include "gpu/barriers.h"
 #include "gpu/check.h"
 #include "gpu/context.h"
@@ -12,17 +10,16 @@
 namespace vkmorph {
 namespace {
 
-// Auto (docs/performance.md): on a CPU device the compute pass wins from a few thousand primitives on; on a GPU the
-// graphics pipeline's fixed-function rasteriser is kept until primitives are denser than pixels.
-constexpr double kCpuMinPerPixel = 1.0 / 64.0;
+// Auto (docs/performance.md): on a CPU device the compute pass wins from about 1/16 edge or marker per pixel on
+// (below, its fixed cost outweighs the front-end work it saves); on a GPU the graphics pipeline's fixed-function
+// rasteriser is kept until primitives are denser than pixels.
+constexpr double kCpuMinPerPixel = 1.0 / 16.0;
 constexpr double kGpuMinPerPixel = 1.0;
 
 bool denseEnough(gpu::Context& context, std::uint64_t primitives, std::uint64_t pixels) {
     double perPixel = double(primitives) / double(pixels);
     return perPixel >= (context.info().type == "cpu" ? kCpuMinPerPixel : kGpuMinPerPixel);
 }
-
-constexpr std::uint32_t kBindings = 3; // vertex texels, element texels, depth
 
 } // namespace
 
@@ -38,9 +35,8 @@ ComputeRasterChoice chooseComputeRaster(gpu::Context& context, const RenderSetti
     if (!pointsFit && !edgesFit) return {};
     if (!OffscreenTarget::canSampleDepth(context)) return {};
     if (s.raster.path == RasterPath::Auto) {
-        std::uint64_t pixels = std::uint64_t(s.width) * s.height;
-        pointsFit = pointsFit && denseEnough(context, markers, pixels);
-        edgesFit = edgesFit && denseEnough(context, edges, pixels) && (!m.points || pointsFit);
+        std::uint64_t primitives = (pointsFit ? markers : 0) + (edgesFit ? edges : 0);
+        if (!denseEnough(context, primitives, std::uint64_t(s.width) * s.height)) return {};
     }
     return {.edges = edgesFit, .points = pointsFit};
 }
@@ -51,7 +47,6 @@ ComputeRasterPass::ComputeRasterPass(gpu::Context& context, const gpu::Buffer& m
                                      bool depthTested, VkFormat colorFormat)
     : context_(&context), width_(settings.width), height_(settings.height), markerSize_(settings.vertexSize),
       roundMarkers_(settings.vertexShape == VertexShape::Circle), morphed_(morphed.address()) {
-    VkDevice device = context.device();
     depthLevels_ = depthFormat == VK_FORMAT_D16_UNORM ? 65535.0f : 0.0f;
     coverage_ = gpu::Buffer(context, VkDeviceSize(width_) * height_ * sizeof(std::uint32_t),
                             VK_BUFFER_USAGE_STORAGE_BUFFER_BIT | VK_BUFFER_USAGE_SHADER_DEVICE_ADDRESS_BIT |
@@ -73,47 +68,12 @@ ComputeRasterPass::ComputeRasterPass(gpu::Context& context, const gpu::Buffer& m
         .addressModeW = VK_SAMPLER_ADDRESS_MODE_CLAMP_TO_EDGE,
         .maxLod = 0.0f,
     };
+    VkDevice device = context.device();
     gpu::check(vkCreateSampler(device, &samplerInfo, nullptr, sampler_.replace(device)), "vkCreateSampler");
-
-    std::array<VkDescriptorSetLayoutBinding, kBindings> bindings{{
-        {.binding = 0, .descriptorType = VK_DESCRIPTOR_TYPE_UNIFORM_TEXEL_BUFFER, .descriptorCount = 1,
-         .stageFlags = VK_SHADER_STAGE_COMPUTE_BIT},
-        {.binding = 1, .descriptorType = VK_DESCRIPTOR_TYPE_UNIFORM_TEXEL_BUFFER, .descriptorCount = 1,
-         .stageFlags = VK_SHADER_STAGE_COMPUTE_BIT},
-        {.binding = 2, .descriptorType = VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, .descriptorCount = 1,
-         .stageFlags = VK_SHADER_STAGE_COMPUTE_BIT},
-    }};
-    VkDescriptorSetLayoutCreateInfo layoutInfo{
-        .sType = VK_STRUCTURE_TYPE_DESCRIPTOR_SET_LAYOUT_CREATE_INFO,
-        .bindingCount = kBindings,
-        .pBindings = bindings.data(),
-    };
-    gpu::check(vkCreateDescriptorSetLayout(device, &layoutInfo, nullptr, setLayout_.replace(device)),
-               "vkCreateDescriptorSetLayout");
-    std::array<VkDescriptorPoolSize, 2> sizes{{{VK_DESCRIPTOR_TYPE_UNIFORM_TEXEL_BUFFER, 4},
-                                               {VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, 2}}};
-    VkDescriptorPoolCreateInfo poolInfo{
-        .sType = VK_STRUCTURE_TYPE_DESCRIPTOR_POOL_CREATE_INFO,
-        .maxSets = 2,
-        .poolSizeCount = std::uint32_t(sizes.size()),
-        .pPoolSizes = sizes.data(),
-    };
-    gpu::check(vkCreateDescriptorPool(device, &poolInfo, nullptr, pool_.replace(device)), "vkCreateDescriptorPool");
 
     // Texel fetches where both fit in maxTexelBufferElements (the morphed vertices are two texels each).
     std::uint64_t limit = context.limits().maxTexelBufferElements;
-    auto texelView = [&](const gpu::Buffer& buffer, VkFormat format) {
-        VkBufferViewCreateInfo info{
-            .sType = VK_STRUCTURE_TYPE_BUFFER_VIEW_CREATE_INFO,
-            .buffer = buffer.handle(),
-            .format = format,
-            .offset = 0,
-            .range = VK_WHOLE_SIZE,
-        };
-        gpu::check(vkCreateBufferView(device, &info, nullptr, views_.emplace_back().replace(device)),
-                   "vkCreateBufferView");
-        return VkBufferView(views_.back());
-    };
+    gpu::SampledImage depth{.view = depthView, .sampler = sampler_};
     auto makeKind = [&](const std::vector<std::uint32_t>& elements, std::uint32_t perElement, std::uint32_t kind) {
         Kind k;
         k.count = std::uint32_t(elements.size() / perElement);
@@ -121,28 +81,11 @@ ComputeRasterPass::ComputeRasterPass(gpu::Context& context, const gpu::Buffer& m
         std::vector<std::uint32_t> data = elements.empty() ? std::vector<std::uint32_t>{0, 0} : elements;
         k.elements = gpu::uploadBuffer(context, data.data(), data.size() * sizeof(std::uint32_t), kUsage);
         bool texels = morphed.size() / 16 <= limit && data.size() <= limit;
-        VkDescriptorSetLayout layout = setLayout_;
-        VkDescriptorSetAllocateInfo allocInfo{
-            .sType = VK_STRUCTURE_TYPE_DESCRIPTOR_SET_ALLOCATE_INFO,
-            .descriptorPool = pool_,
-            .descriptorSetCount = 1,
-            .pSetLayouts = &layout,
-        };
-        gpu::check(vkAllocateDescriptorSets(device, &allocInfo, &k.set), "vkAllocateDescriptorSets");
-        VkBufferView vertexView = texelView(texels ? morphed : placeholder_, VK_FORMAT_R32G32B32A32_SFLOAT);
-        VkBufferView elementView = texelView(texels ? k.elements : placeholder_, VK_FORMAT_R32_UINT);
-        VkDescriptorImageInfo depth{.sampler = sampler_, .imageView = depthView,
-                                    .imageLayout = VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL};
-        std::array<VkWriteDescriptorSet, kBindings> writes{{
-            {.sType = VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET, .dstSet = k.set, .dstBinding = 0, .descriptorCount = 1,
-             .descriptorType = VK_DESCRIPTOR_TYPE_UNIFORM_TEXEL_BUFFER, .pTexelBufferView = &vertexView},
-            {.sType = VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET, .dstSet = k.set, .dstBinding = 1, .descriptorCount = 1,
-             .descriptorType = VK_DESCRIPTOR_TYPE_UNIFORM_TEXEL_BUFFER, .pTexelBufferView = &elementView},
-            {.sType = VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET, .dstSet = k.set, .dstBinding = 2, .descriptorCount = 1,
-             .descriptorType = VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, .pImageInfo = &depth},
-        }};
-        vkUpdateDescriptorSets(device, kBindings, writes.data(), 0, nullptr);
-        k.pipeline = gpu::createComputePipeline(context, gpu::shaders::computeRaster(), setLayout_,
+        k.set = gpu::TexelBufferSet(context,
+                                    {{texels ? &morphed : &placeholder_, VK_FORMAT_R32G32B32A32_SFLOAT},
+                                     {texels ? &k.elements : &placeholder_, VK_FORMAT_R32_UINT}},
+                                    VK_SHADER_STAGE_COMPUTE_BIT, &depth);
+        k.pipeline = gpu::createComputePipeline(context, gpu::shaders::computeRaster(), k.set.layout(),
                                                 sizeof(shader::ComputeRasterParams),
                                                 {{SPEC_CRAST_KIND, kind},
                                                  {SPEC_CRAST_TEXELS, texels ? 1u : 0u},
@@ -176,8 +119,8 @@ void ComputeRasterPass::recordKind(VkCommandBuffer cmd, const Kind& kind, const 
         .count = kind.count,
     };
     vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, kind.pipeline.handle());
-    vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, kind.pipeline.layout(), 0, 1, &kind.set, 0,
-                            nullptr);
+    VkDescriptorSet set = kind.set.set();
+    vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, kind.pipeline.layout(), 0, 1, &set, 0, nullptr);
     vkCmdPushConstants(cmd, kind.pipeline.layout(), VK_SHADER_STAGE_COMPUTE_BIT, 0, sizeof(params), &params);
     gpu::dispatchLinear(cmd, context_->limits(), kind.count, CRAST_WORKGROUP_SIZE);
 }

@@ -21,6 +21,7 @@
 #include "gpu/buffer.h"
 #include "gpu/owned.h"
 #include "gpu/pipeline.h"
+#include "gpu/texel_buffers.h"
 
 namespace vkmorph {
 
@@ -39,9 +40,9 @@ constexpr float kComputeMarkerMaxSize = 16.0f;
 
 // Decides, for a morph of `vertices` vertices, `edges` edges and `markers` markers per segment (the largest
 // segment's) in a frame of width x height on `context`'s device, which of the two overlays the compute pass draws
-// (RasterSettings::path; docs/performance.md states the Auto rule). The graphics pipeline keeps what the compute
-// pass cannot match: MSAA, edges wider than a pixel or dotted; markers larger than kComputeMarkerMaxSize; and
-// markers under graphics edges' would-be order (edges in compute need the markers in compute too).
+// (RasterSettings::path; Auto: by the density of what it could take, docs/performance.md). The graphics pipeline
+// keeps what the compute pass cannot match: MSAA, edges wider than a pixel or dotted, quad edges, markers larger
+// than kComputeMarkerMaxSize; and edges where the markers stay on it (markers are drawn over edges).
 ComputeRasterChoice chooseComputeRaster(gpu::Context& context, const RenderSettings& settings, std::uint64_t edges,
                                         std::uint64_t markers);
 
@@ -73,7 +74,7 @@ private:
         std::uint32_t count = 0;
         gpu::Buffer elements;
         gpu::Pipeline pipeline;
-        VkDescriptorSet set = VK_NULL_HANDLE;
+        gpu::TexelBufferSet set; // vertices, elements, depth
     };
     void recordKind(VkCommandBuffer cmd, const Kind& kind, const ComputeRasterFrame& frame, bool points) const;
 
@@ -86,9 +87,6 @@ private:
     gpu::Buffer coverage_;
     gpu::Buffer placeholder_;
     gpu::OwnedSampler sampler_;
-    std::vector<gpu::OwnedBufferView> views_;
-    gpu::OwnedSetLayout setLayout_;
-    gpu::OwnedDescriptorPool pool_; // destroying it frees the sets
     std::optional<Kind> edges_, points_;
     gpu::Pipeline resolve_;
 };

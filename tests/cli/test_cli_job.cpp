@@ -23,12 +23,13 @@ TEST_CASE("a printed job read back prints the same bytes and renders the same fr
     fs::path dir = test::testOutputDir("cli-job-roundtrip");
     std::string options = "--frames 2 --size 48x40 --mode surface+wire --shading phong --edge-style dotted "
                           "--rotate 0,30,0 --model-scale 1:1,1.5,1 --projection perspective --orbit 40 "
-                          "--background '#102030' --light 1,2,3 --no-vertex-colors";
+                          "--background '#102030' --light 1,2,3 --no-vertex-colors --raster compute";
     CliResult printed = runCli("render " + options + " --out from-flags --print-job", dir);
     INFO(printed.output);
     REQUIRE(printed.exitCode == 0);
     CHECK_FALSE(fs::exists(dir / "from-flags")); // printing a job renders nothing
-    CHECK_THAT(printed.output, Catch::Contains("\"mode\": \"surface+wire\"") && Catch::Contains("\"orbit\": 40"));
+    CHECK_THAT(printed.output, Catch::Contains("\"mode\": \"surface+wire\"") && Catch::Contains("\"orbit\": 40") &&
+                                     Catch::Contains("\"raster\": \"compute\""));
     writeText(dir / "job.json", printed.output);
 
     CliResult again = runCli("render --job job.json --print-job", dir);
@@ -90,6 +91,7 @@ TEST_CASE("bad style options are usage errors naming the option", "[cli]") {
         {"--shading toon", "--shading toon"},
         {"--color '#12345'", "--color"},
         {"--edge-style dashed", "--edge-style"},
+        {"--raster gpu", "--raster"},
         {"--vertex-shape star", "--vertex-shape"},
         {"--msaa 3", "--msaa: 3 samples per pixel"},
         {"--projection fisheye", "--projection"},

@@ -4,6 +4,7 @@
 
 #include "core/error.h"
 #include "mesh/demo_shapes.h"
+#include "render/compute_raster_pass.h"
 #include "render/morph_renderer.h"
 #include "support/image_compare.h"
 #include "support/validated_context.h"
@@ -94,4 +95,32 @@ TEST_CASE("the raster path refuses a value outside its enumeration", "[render][c
     } catch (const Error& e) {
         CHECK(e.setting() == "raster.path");
     }
+}
+
+TEST_CASE("auto leaves sparse overlays to the graphics pipeline and draws dense ones in compute",
+          "[gpu][render][crast]") {
+    gpu::Context& context = test::validatedContext();
+    RenderSettings s; // 512 x 512
+    s.modes = parseModes("wire+points");
+    // 0.004 and 1.1 primitives per pixel: below and above the rule on any device.
+    ComputeRasterChoice sparse = chooseComputeRaster(context, s, 700, 300);
+    ComputeRasterChoice dense = chooseComputeRaster(context, s, 200'000, 100'000);
+    CHECK_FALSE(sparse.any());
+    CHECK((dense.edges && dense.points));
+    s.raster.path = RasterPath::Compute;
+    CHECK(chooseComputeRaster(context, s, 700, 300).edges);
+    s.raster.path = RasterPath::Graphics;
+    CHECK_FALSE(chooseComputeRaster(context, s, 200'000, 100'000).any());
+    // What the compute pass does not match stays on the graphics pipeline.
+    s.raster.path = RasterPath::Compute;
+    RenderSettings dotted = s;
+    dotted.edgeStyle = EdgeStyle::Dotted;
+    ComputeRasterChoice d = chooseComputeRaster(context, dotted, 700, 300);
+    CHECK((!d.edges && d.points));
+    RenderSettings large = s;
+    large.vertexSize = 20.0f; // markers over 16 px stay quads, and the edges under them too
+    CHECK_FALSE(chooseComputeRaster(context, large, 700, 300).any());
+    RenderSettings msaa = s;
+    msaa.samples = 4;
+    CHECK_FALSE(chooseComputeRaster(context, msaa, 700, 300).any());
 }

@@ -85,6 +85,11 @@ class Switch(enum.Enum):
     Off: int
     On: int
 
+class RasterPath(enum.Enum):
+    Auto: int
+    Graphics: int
+    Compute: int
+
 Vec3Like = Union[Vec3, Sequence[float]]
 ColorLike = Union[Color, Sequence[float]]
 
@@ -151,6 +156,7 @@ class LightSettings:
     def __init__(self, **fields: Any) -> None: ...
 
 class RasterSettings:
+    path: RasterPath
     computeCull: Switch
     cullCapacity: int
     backFaceCulling: bool
