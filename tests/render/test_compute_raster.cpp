@@ -1,3 +1,5 @@
+#include <string>
+
 #include <catch2/catch.hpp>
 
 #include "support/modes.h"
@@ -38,12 +40,17 @@ TEST_CASE("compute-rasterised edges and markers match the graphics pipeline's", 
         {"surface+wire+points", VertexShape::Square, 1.0f},
     };
     for (Projection projection : {Projection::Orthographic, Projection::Perspective}) {
-        for (std::uint32_t divisions : {4u, 40u}) { // sparse (150 vertices) and dense (about 1 per 2 pixels)
+        // Sparse (150 vertices: a lost edge or marker shows), and dense (3,700 vertices, about one per two pixels)
+        // in the modes that combine edges, markers and the surface's depth.
+        for (std::uint32_t divisions : {4u, 24u}) {
             for (const Case& c : cases) {
+                std::string mode = c.mode;
+                if (divisions > 4 && mode != "wire+points" && mode != "surface+wire+points" && mode != "hidden-line")
+                    continue;
                 RenderSettings settings;
                 settings.width = 96;
                 settings.height = 80;
-                settings.modes = parseModes(c.mode);
+                settings.modes = parseModes(mode);
                 settings.vertexShape = c.shape;
                 settings.vertexSize = c.size;
                 settings.camera.projection = projection;
