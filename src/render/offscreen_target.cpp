@@ -16,6 +16,20 @@ VkImageAspectFlags depthAspect(VkFormat format) {
                                                  : VK_IMAGE_ASPECT_DEPTH_BIT;
 }
 
+// A rendering scope over the whole target: one colour attachment, and the depth one where given.
+void beginScope(VkCommandBuffer cmd, std::uint32_t width, std::uint32_t height,
+                const VkRenderingAttachmentInfo& color, const VkRenderingAttachmentInfo* depth) {
+    VkRenderingInfo info{
+        .sType = VK_STRUCTURE_TYPE_RENDERING_INFO,
+        .renderArea = {{0, 0}, {width, height}},
+        .layerCount = 1,
+        .colorAttachmentCount = 1,
+        .pColorAttachments = &color,
+        .pDepthAttachment = depth,
+    };
+    vkCmdBeginRendering(cmd, &info);
+}
+
 } // namespace
 
 OffscreenTarget::OffscreenTarget(gpu::Context& context, std::uint32_t width, std::uint32_t height,
@@ -93,15 +107,7 @@ void OffscreenTarget::beginRendering(VkCommandBuffer cmd, const glm::vec4& backg
         .storeOp = sampledDepth_ ? VK_ATTACHMENT_STORE_OP_STORE : VK_ATTACHMENT_STORE_OP_DONT_CARE,
         .clearValue = {.depthStencil = {1.0f, 0}},
     };
-    VkRenderingInfo info{
-        .sType = VK_STRUCTURE_TYPE_RENDERING_INFO,
-        .renderArea = {{0, 0}, {width(), height()}},
-        .layerCount = 1,
-        .colorAttachmentCount = 1,
-        .pColorAttachments = &colorAttachment,
-        .pDepthAttachment = &depthAttachment,
-    };
-    vkCmdBeginRendering(cmd, &info);
+    beginScope(cmd, width(), height(), colorAttachment, &depthAttachment);
 }
 
 bool OffscreenTarget::canSampleDepth(gpu::Context& context) {
@@ -135,14 +141,7 @@ void OffscreenTarget::resumeColorRendering(VkCommandBuffer cmd, const ExternalCo
         .loadOp = VK_ATTACHMENT_LOAD_OP_LOAD,
         .storeOp = VK_ATTACHMENT_STORE_OP_STORE,
     };
-    VkRenderingInfo info{
-        .sType = VK_STRUCTURE_TYPE_RENDERING_INFO,
-        .renderArea = {{0, 0}, {width(), height()}},
-        .layerCount = 1,
-        .colorAttachmentCount = 1,
-        .pColorAttachments = &colorAttachment,
-    };
-    vkCmdBeginRendering(cmd, &info);
+    beginScope(cmd, width(), height(), colorAttachment, nullptr);
 }
 
 void OffscreenTarget::copyToReadback(VkCommandBuffer cmd, std::uint32_t slot) const {
