@@ -31,6 +31,7 @@ endif()
 find_package(Vulkan REQUIRED)
 find_package(glm REQUIRED)
 find_package(tinyobjloader REQUIRED)
+find_package(TinyGLTF REQUIRED)
 find_package(meshoptimizer REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(nlohmann_json REQUIRED)
@@ -88,9 +89,11 @@ add_custom_target(vkmorph_shaders DEPENDS ${SHADER_HEADERS})
 # Meshes and correspondence: an object library of its own so that their tests build without the GPU code.
 file(GLOB VKMORPH_MESH_SOURCES CONFIGURE_DEPENDS src/core/*.cpp src/mesh/*.cpp src/correspond/*.cpp)
 add_library(vkmorph_mesh OBJECT ${VKMORPH_MESH_SOURCES})
+# tinygltf's header (8,000 lines) is compiled in this one file, alone rather than in a unity batch.
+set_source_files_properties(src/mesh/gltf_loader.cpp PROPERTIES SKIP_UNITY_BUILD_INCLUSION ON)
 target_include_directories(vkmorph_mesh PUBLIC ${CMAKE_SOURCE_DIR}/src)
 target_link_libraries(vkmorph_mesh PUBLIC glm::glm
-                                   PRIVATE tinyobjloader::tinyobjloader meshoptimizer::meshoptimizer Eigen3::Eigen)
+                                   PRIVATE tinyobjloader::tinyobjloader TinyGLTF::TinyGLTF meshoptimizer::meshoptimizer Eigen3::Eigen)
 # Vulkan clip space (depth in [0, 1]) inside the library only: nothing of it reaches an application.
 target_compile_definitions(vkmorph_mesh PUBLIC GLM_FORCE_DEPTH_ZERO_TO_ONE)
 set_target_properties(vkmorph_mesh PROPERTIES POSITION_INDEPENDENT_CODE ON CXX_VISIBILITY_PRESET hidden
@@ -134,7 +137,7 @@ set_target_properties(vkmorph PROPERTIES VERSION ${PROJECT_VERSION} SOVERSION ${
                                          POSITION_INDEPENDENT_CODE ON)
 target_link_libraries(vkmorph
   PUBLIC Vulkan::Vulkan
-  PRIVATE glm::glm tinyobjloader::tinyobjloader meshoptimizer::meshoptimizer PkgConfig::SPNG PkgConfig::WEBP GIF::GIF)
+  PRIVATE glm::glm tinyobjloader::tinyobjloader TinyGLTF::TinyGLTF meshoptimizer::meshoptimizer PkgConfig::SPNG PkgConfig::WEBP GIF::GIF)
 
 # The library with every layer's headers, for the tests of its internals (not installed).
 add_library(vkmorph_internal INTERFACE)
@@ -190,7 +193,7 @@ if(BUILD_SHARED_LIBS)
   set(PC_LIBS_EXTRA "")
   set(PC_REQUIRES_PRIVATE "spng libwebpmux libwebp")
 else()
-  set(PC_LIBS_EXTRA "-lspng -lwebpmux -lwebp -lgif -ltinyobjloader -lmeshoptimizer")
+  set(PC_LIBS_EXTRA "-lspng -lwebpmux -lwebp -lgif -ltinyobjloader -ltinygltf -lmeshoptimizer")
   set(PC_REQUIRES_PRIVATE "")
 endif()
 configure_file(cmake/vkmorph.pc.in ${CMAKE_BINARY_DIR}/vkmorph.pc @ONLY)

@@ -11,7 +11,7 @@ set -euo pipefail
 packages=(
   cmake g++ make pkg-config ccache
   libvulkan-dev mesa-vulkan-drivers glslang-tools
-  libglm-dev libtinyobjloader-dev libcli11-dev nlohmann-json3-dev libspng-dev libmeshoptimizer-dev libeigen3-dev
+  libglm-dev libtinyobjloader-dev libtinygltf-dev libcli11-dev nlohmann-json3-dev libspng-dev libmeshoptimizer-dev libeigen3-dev
   libwebp-dev libgif-dev
 )
 case "${1:-}" in

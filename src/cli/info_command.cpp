@@ -46,7 +46,7 @@ void addInfoCommand(CLI::App& app, Action& run) {
         "info", "Describe meshes (counts, bounds, components, boundaries, genus) and, for two or more, the "
                 "correspondence a morph between them would use and its measured fidelity");
     auto job = std::make_shared<RenderJob>();
-    cmd->add_option("meshes", job->meshes, "OBJ files")->required();
+    cmd->add_option("meshes", job->meshes, "Mesh files (OBJ, PLY, STL, OFF, glTF)")->required();
     addMorphOptions(*cmd, *job);
     cmd->callback([&run, job] { run = [job] { return info(*job); }; });
 }

@@ -48,7 +48,7 @@ vertical-align:top}th{background:#eee;font-weight:600}td.n{text-align:right;font
 } // namespace
 
 std::string meshText(const MeshInfo& m) {
-    std::string t = m.source + "\n";
+    std::string t = m.source + (m.format.empty() || m.format == "OBJ" ? "" : " (" + m.format + ")") + "\n";
     t += format("  vertices   %zu\n  triangles  %zu\n  edges      %zu\n", m.vertices, m.triangles, m.edges);
     if (m.points > 0) t += format("  points     %zu\n", m.points);
     t += format("  normals    %s\n", m.normalsFromFile ? "from the file" : "computed (area-weighted)");
@@ -61,6 +61,21 @@ std::string meshText(const MeshInfo& m) {
     t += format("  Euler characteristic %ld, genus %s\n", m.eulerCharacteristic,
                 m.genus >= 0 ? std::to_string(m.genus).c_str()
                              : "undefined (not a closed, consistently wound manifold)");
+    for (const SceneMeshInfo& s : m.sceneMeshes)
+        t += format("  mesh       %s: %zu primitive%s, %zu morph target%s, placed %zu time%s\n", s.name.c_str(),
+                    s.primitives, s.primitives == 1 ? "" : "s", s.targets, s.targets == 1 ? "" : "s", s.instances,
+                    s.instances == 1 ? "" : "s");
+    for (std::size_t k = 0; k < m.targets.size(); ++k)
+        t += format("  target %zu   %s (default weight %g)\n", k, m.targets[k].name.c_str(), m.targets[k].defaultWeight);
+    for (std::size_t a = 0; a < m.animations.size(); ++a) {
+        const AnimationInfo& anim = m.animations[a];
+        if (anim.movesWeights)
+            t += format("  animation %zu %s: weights, %s, %zu keyframes over %g s\n", a, anim.name.c_str(),
+                        anim.interpolation.c_str(), anim.keyframes, anim.duration);
+        else
+            t += format("  animation %zu %s: %zu channel%s, none of the morph's weights\n", a, anim.name.c_str(),
+                        anim.channels, anim.channels == 1 ? "" : "s");
+    }
     for (const std::string& w : m.warnings) t += "  warning    " + w + "\n";
     return t;
 }

@@ -3,6 +3,7 @@
 
 #include <array>
 #include <cstdint>
+#include <memory>
 #include <optional>
 #include <string>
 #include <vector>
@@ -11,6 +12,8 @@
 #include <glm/vec3.hpp>
 
 namespace vkmorph {
+
+struct SceneContents; // mesh/scene.h
 
 using Edge = std::array<std::uint32_t, 2>; // always edge[0] < edge[1]
 
@@ -39,6 +42,9 @@ struct MeshData {
     // (its positions would lose their precision as floats), and this is the centre taken off. (0, 0, 0) otherwise.
     glm::dvec3 origin{0.0};
     std::vector<std::string> warnings;  // from loading (a missing material file, ...)
+    std::string format;                 // the file format it was read from ("OBJ", "PLY", ...; empty for none)
+    // A glTF scene's meshes, morph targets and animations; null for other formats.
+    std::shared_ptr<const SceneContents> scene;
 
     std::size_t vertexCount() const { return positions.size(); }
     std::size_t triangleCount() const { return triangles.size() / 3; }

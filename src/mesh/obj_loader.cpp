@@ -13,6 +13,7 @@
 #include <tiny_obj_loader.h>
 
 #include "core/error.h"
+#include "mesh/mesh_file.h"
 #include "mesh/obj_build.h"
 #include "mesh/obj_scan.h"
 #include "mesh/obj_text.h"
@@ -110,6 +111,7 @@ MeshData parse(std::string_view bytes, const std::string& source, std::optional<
         keepWarnings(tinyobjWarnings, source, warnings);
 
         mesh = buildObjMesh(attrib, shapes, scan, source);
+        mesh.format = "OBJ";
     } catch (const Error&) {
         throw;
     } catch (const std::bad_alloc&) {
@@ -121,46 +123,22 @@ MeshData parse(std::string_view bytes, const std::string& source, std::optional<
     return mesh;
 }
 
-std::string readFile(const fs::path& path, const std::string& name) {
-    std::error_code ec;
-    const fs::file_status status = fs::status(path, ec);
-    if (status.type() == fs::file_type::not_found) throw inputError(name, 0, "no such file");
-    if (ec) throw inputError(name, 0, "cannot be read: " + ec.message());
-    if (fs::is_directory(status)) throw inputError(name, 0, "is a directory, not an OBJ file");
-    // A FIFO is fine; a device such as /dev/zero would never end.
-    if (!fs::is_regular_file(status) && status.type() != fs::file_type::fifo)
-        throw inputError(name, 0, "is not a regular file");
-
-    if (fs::is_regular_file(status) && fs::file_size(path, ec) > kMaxObjFileBytes && !ec)
-        throw inputError(name, 0, kObjFileTooLarge);
-
-    errno = 0;
-    std::ifstream in(path, std::ios::binary);
-    if (!in) throw inputError(name, 0, std::string("cannot be read: ") + (errno ? std::strerror(errno) : "open failed"));
-    std::string bytes;
-    char chunk[1 << 16];
-    ObjLineLimit lineLimit; // checked as the bytes come: a file of one endless line stops here, not in the memory
-    while (in.read(chunk, sizeof chunk) || in.gcount() > 0) {
-        const std::string_view piece(chunk, static_cast<std::size_t>(in.gcount()));
-        lineLimit.add(piece, name);
-        if (bytes.size() + piece.size() > kMaxObjFileBytes) throw inputError(name, 0, kObjFileTooLarge);
-        bytes.append(piece);
-    }
-    if (in.bad()) throw inputError(name, 0, std::string("cannot be read: ") + (errno ? std::strerror(errno) : "read failed"));
-    return bytes;
-}
-
 } // namespace
 
 MeshData loadObj(const fs::path& path, std::vector<std::string>* warnings) {
     const std::string name = path.string();
     std::string bytes;
     try {
-        bytes = readFile(path, name);
+        MeshFormat format = MeshFormat::Obj;
+        bytes = readMeshBytes(path, name, format);
     } catch (const std::bad_alloc&) {
         throw Error(ErrorKind::Runtime, name + ": out of memory while reading");
     }
-    return parse(bytes, name, path.parent_path().empty() ? fs::path(".") : path.parent_path(), warnings);
+    return loadObjBytes(bytes, path, warnings);
+}
+
+MeshData loadObjBytes(std::string_view bytes, const fs::path& path, std::vector<std::string>* warnings) {
+    return parse(bytes, path.string(), path.parent_path().empty() ? fs::path(".") : path.parent_path(), warnings);
 }
 
 MeshData parseObj(std::string_view bytes, const std::string& sourceName, std::vector<std::string>* warnings) {

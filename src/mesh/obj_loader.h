@@ -15,6 +15,10 @@ namespace vkmorph {
 // Harmless oddities (a material library that is not there) are appended to `warnings`, each naming the file.
 MeshData loadObj(const std::filesystem::path& path, std::vector<std::string>* warnings = nullptr);
 
+// The OBJ file at `path` whose bytes have been read already (material libraries are looked for beside it).
+MeshData loadObjBytes(std::string_view bytes, const std::filesystem::path& path,
+                      std::vector<std::string>* warnings = nullptr);
+
 // Parses OBJ text held in memory; `sourceName` is what messages call it. Material libraries are not read (there
 // is no directory to read them from). Throws an Input Error "sourceName:line: problem" for the first thing wrong:
 // no vertices, binary data, a line longer than 16 MiB (kMaxObjLineBytes), a coordinate that is not a finite number,

@@ -6,6 +6,8 @@
 #include <cstring>
 #include <sstream>
 
+#include <glm/geometric.hpp>
+
 #include "correspond/fidelity.h"
 #include "correspond/mesh_stats.h"
 #include "correspond/obj_writer.h"
@@ -15,7 +17,8 @@
 #include "io/frame_sink.h"
 #include "io/png.h"
 #include "mesh/demo_shapes.h"
-#include "mesh/obj_loader.h"
+#include "mesh/mesh_file.h"
+#include "mesh/scene.h"
 #include "mesh/sphere_pair.h"
 #include "morph/morph_builder.h"
 #include "morph/timeline.h"
@@ -106,9 +109,49 @@ const MeshData& Mesh::data() const { return *data_; }
 
 Mesh Mesh::load(const std::filesystem::path& path) {
     std::vector<std::string> warnings;
-    MeshData data = loadObj(path, &warnings);
+    MeshData data = loadMeshFile(path, &warnings);
     data.warnings = std::move(warnings);
     return wrap(std::move(data));
+}
+
+Mesh Mesh::parse(std::span<const std::uint8_t> bytes, const std::string& name) {
+    std::vector<std::string> warnings;
+    MeshData data = parseMeshBytes({reinterpret_cast<const char*>(bytes.data()), bytes.size()}, name, &warnings);
+    data.warnings = std::move(warnings);
+    return wrap(std::move(data));
+}
+
+std::size_t Mesh::targetCount() const { return data_->scene ? data_->scene->targets.size() : 0; }
+
+Mesh Mesh::target(std::size_t k) const {
+    if (k >= targetCount())
+        throw settingError("target", std::to_string(k) + " is not one of the mesh's " + std::to_string(targetCount()) +
+                                         " morph targets");
+    const MorphTarget& t = data_->scene->targets[k];
+    MeshData m = *data_;
+    m.scene = nullptr;
+    m.source = data_->source + " (" + t.name + ")";
+    for (std::size_t i = 0; i < m.positions.size(); ++i) m.positions[i] += t.positions[i];
+    if (t.normals.empty()) {
+        m.normals = computeNormals(m.positions, m.triangles);
+    } else {
+        for (std::size_t i = 0; i < m.normals.size(); ++i) {
+            const glm::vec3 n = m.normals[i] + t.normals[i];
+            const float len = glm::length(n);
+            m.normals[i] = len > 1e-6f && std::isfinite(len) ? n / len : data_->normals[i];
+        }
+    }
+    return wrap(std::move(m));
+}
+
+std::vector<float> Mesh::defaultWeights() const {
+    return data_->scene ? data_->scene->weights : std::vector<float>{};
+}
+
+std::vector<float> Mesh::animationWeights(std::size_t animation, double seconds) const {
+    if (!data_->scene || animation >= data_->scene->animations.size())
+        throw settingError("animation", std::to_string(animation) + " is not one of the mesh's animations");
+    return sampleWeights(data_->scene->animations[animation], targetCount(), seconds);
 }
 
 Mesh Mesh::fromArrays(std::span<const float> positions, std::span<const std::uint32_t> triangles,
@@ -168,7 +211,8 @@ MeshInfo Mesh::info() const {
     const MeshData& m = *data_;
     Bounds b = computeBounds(m);
     MeshStats stats = analyse(m);
-    return MeshInfo{.source = m.source,
+    MeshInfo info{.source = m.source,
+                    .format = m.format,
                     .vertices = m.vertexCount(),
                     .triangles = m.triangleCount(),
                     .edges = m.edges.size(),
@@ -187,6 +231,23 @@ MeshInfo Mesh::info() const {
                     .eulerCharacteristic = stats.eulerCharacteristic,
                     .genus = stats.genus.value_or(-1),
                     .warnings = m.warnings};
+    if (m.scene) {
+        const SceneContents& scene = *m.scene;
+        for (const SceneMeshSummary& s : scene.meshes)
+            info.sceneMeshes.push_back({.name = s.name, .instances = s.instances, .primitives = s.primitives, .targets = s.targets});
+        for (std::size_t k = 0; k < scene.targets.size(); ++k)
+            info.targets.push_back({.name = scene.targets[k].name,
+                                    .defaultWeight = k < scene.weights.size() ? scene.weights[k] : 0.0f});
+        static constexpr const char* kInterpolation[] = {"LINEAR", "STEP", "CUBICSPLINE"};
+        for (const WeightsAnimation& a : scene.animations)
+            info.animations.push_back({.name = a.name,
+                                       .channels = a.channels,
+                                       .movesWeights = !a.times.empty(),
+                                       .interpolation = a.times.empty() ? "" : kInterpolation[int(a.interpolation)],
+                                       .duration = a.duration(),
+                                       .keyframes = a.times.size()});
+    }
+    return info;
 }
 
 Mesh loadMesh(const std::filesystem::path& path) { return Mesh::load(path); }

@@ -42,9 +42,28 @@ VKMORPH_API const char* version();
 
 // --- Meshes ------------------------------------------------------------------------------------------------------
 
+// A glTF file's morph targets and animations (Mesh::targets, MeshInfo).
+struct MorphTargetInfo {
+    std::string name;       // from the mesh's extras.targetNames, else "target K"
+    float defaultWeight = 0; // the node's weights, else the mesh's, else 0
+};
+struct AnimationInfo {
+    std::string name;       // the file's, else "animation K"
+    std::size_t channels = 0;
+    bool movesWeights = false; // has a weights channel for the morphed mesh
+    std::string interpolation; // of that channel: "LINEAR", "STEP", "CUBICSPLINE"
+    double duration = 0;    // seconds, its last keyframe
+    std::size_t keyframes = 0;
+};
+struct SceneMeshInfo {
+    std::string name;
+    std::size_t instances = 0, primitives = 0, targets = 0;
+};
+
 // Counts and topology of a mesh, as `vkmorph info` prints them.
 struct MeshInfo {
     std::string source;
+    std::string format; // "OBJ", "PLY", "STL", "OFF", "glTF", "glTF binary (GLB)"; empty for meshes not from a file
     std::size_t vertices = 0, triangles = 0, edges = 0, points = 0;
     bool normalsFromFile = false, texcoords = false, colors = false;
     Box bounds;
@@ -54,14 +73,23 @@ struct MeshInfo {
     long eulerCharacteristic = 0;
     int genus = -1; // -1: undefined (not a closed, consistently wound manifold)
     std::vector<std::string> warnings; // from loading, e.g. a missing material file
+    // glTF only: the file's meshes, the morph targets of the morphed one, and its animations.
+    std::vector<SceneMeshInfo> sceneMeshes;
+    std::vector<MorphTargetInfo> targets;
+    std::vector<AnimationInfo> animations;
 };
 
 // A triangle mesh: vertices (positions, unit normals, optional colours and texture coordinates) and triangles,
 // plus the edges and points to draw. Immutable and cheap to copy (copies share the data).
 class VKMORPH_API Mesh {
 public:
-    // A Wavefront OBJ file, validated (errors name the file and line).
+    // A mesh file, validated (errors name the file and line): OBJ, PLY (ASCII or binary), STL (ASCII or binary),
+    // OFF, glTF 2.0 (.gltf, .glb: every primitive of the default scene, placed by its nodes). The format is found
+    // from the content where it says, else from the extension; a file of none of these is an Input error.
     static Mesh load(const std::filesystem::path& path);
+    // The same from bytes in memory; `name` (its extension too) is what detection and messages use. A glTF must
+    // hold its buffers (a .glb, or data: URIs).
+    static Mesh parse(std::span<const std::uint8_t> bytes, const std::string& name);
     // From memory: `positions` x y z per vertex, `triangles` three vertex indices each (counter-clockwise seen from
     // outside), `normals` x y z per vertex or nothing (then computed, area-weighted). An Input Error for sizes that
     // do not match, indices out of range or coordinates that are not finite.
@@ -84,6 +112,12 @@ public:
     std::span<const std::uint32_t> triangles() const;  // 3 per triangle
     // Counts, bounds, components, boundaries and genus (sorts the edges: linear-logarithmic in the size).
     MeshInfo info() const;
+    // glTF morph targets (0 for other formats): the mesh with target k's deltas added in full, and the weights
+    // of `animation` (index) at `seconds` as its sampler interpolates them (clamped to its keyframes).
+    std::size_t targetCount() const;
+    Mesh target(std::size_t k) const;
+    std::vector<float> defaultWeights() const;
+    std::vector<float> animationWeights(std::size_t animation, double seconds) const;
 
     explicit Mesh(std::shared_ptr<MeshData> data);
     const MeshData& data() const;

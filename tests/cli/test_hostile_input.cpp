@@ -227,7 +227,7 @@ TEST_CASE("hostile input: a directory", "[cli][hostile]") {
     const fs::path dir = test::testOutputDir("hostile-directory-inputs");
     fs::create_directories(dir / "meshes.obj");
     expectInputError({"directory", {}, "render '" + (dir / "meshes.obj").string() + "' " + box(),
-                      {(dir / "meshes.obj").string() + ": is a directory, not an OBJ file"}});
+                      {(dir / "meshes.obj").string() + ": is a directory, not a mesh file"}});
     expectInputError({"directory-job", {}, "render --job '" + dir.string() + "'",
                       {dir.string() + ": is a directory, not a job file"}});
 }

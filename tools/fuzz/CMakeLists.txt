@@ -24,8 +24,8 @@ file(GLOB VKMORPH_FUZZ_MESH_SOURCES CONFIGURE_DEPENDS ${src}/core/*.cpp ${src}/m
 add_executable(vkmorph_fuzz_obj fuzz_obj.cpp ${VKMORPH_FUZZ_MESH_SOURCES})
 target_include_directories(vkmorph_fuzz_obj PRIVATE ${src})
 target_compile_options(vkmorph_fuzz_obj PRIVATE ${VKMORPH_FUZZ_COMPILE_OPTIONS})
-target_link_libraries(vkmorph_fuzz_obj PRIVATE glm::glm tinyobjloader::tinyobjloader meshoptimizer::meshoptimizer
-                                               Eigen3::Eigen)
+target_link_libraries(vkmorph_fuzz_obj PRIVATE glm::glm tinyobjloader::tinyobjloader TinyGLTF::TinyGLTF
+                                               meshoptimizer::meshoptimizer Eigen3::Eigen)
 target_link_options(vkmorph_fuzz_obj PRIVATE -fsanitize=fuzzer,${VKMORPH_FUZZ_SANITIZERS})
 
 foreach(target job weight_map)
