@@ -2,9 +2,10 @@
 # Builds the libFuzzer targets (tools/fuzz/: clang, AddressSanitizer + UndefinedBehaviorSanitizer) into build-fuzz/
 # (or $FUZZ_BUILD_DIR) and runs each, one after the other, for SECONDS (default 30), or only the targets named:
 #
-#   tools/fuzz.sh [SECONDS] [obj] [job] [weight-map]
+#   tools/fuzz.sh [SECONDS] [obj] [ply] [gltf] [job] [weight-map]
 #
-# Seeds: tests/data/obj/*.obj and data/models/suzanne.obj for obj, tools/fuzz/corpus/job/ for job,
+# Seeds: tests/data/obj/*.obj and data/models/suzanne.obj for obj, tools/fuzz/corpus/ply/ and gltf/ for ply and
+# gltf, tools/fuzz/corpus/job/ for job,
 # tools/fuzz/corpus/weight-map/ for weight-map; what the fuzzer
 # finds beyond them stays in build-fuzz/corpus/TARGET/ for the next run. A crash, a leak, a hang (over -timeout
 # seconds for one input) or a blow-up in memory stops the script with the input saved under
@@ -18,7 +19,7 @@ if [[ ${1:-} =~ ^[0-9]+$ ]]; then
   shift
 fi
 targets=("$@")
-[ ${#targets[@]} -gt 0 ] || targets=(obj job weight-map)
+[ ${#targets[@]} -gt 0 ] || targets=(obj ply gltf job weight-map)
 build=${FUZZ_BUILD_DIR:-$root/build-fuzz}
 jobs=${FUZZ_JOBS:-1}
 
@@ -31,9 +32,11 @@ cmake --build "$build" -j "$(nproc)" --target "${names[@]/#/vkmorph_fuzz_}"
 for target in "${targets[@]}"; do
   case $target in
     obj) seeds=("$root/tests/data/obj" "$root/data/models/suzanne.obj") ;;
+    ply) seeds=("$root/tools/fuzz/corpus/ply") ;;
+    gltf) seeds=("$root/tools/fuzz/corpus/gltf") ;;
     job) seeds=("$root/tools/fuzz/corpus/job") ;;
     weight-map) seeds=("$root/tools/fuzz/corpus/weight-map") ;;
-    *) echo "fuzz: unknown target '$target' (obj, job, weight-map)" >&2; exit 2 ;;
+    *) echo "fuzz: unknown target '$target' (obj, ply, gltf, job, weight-map)" >&2; exit 2 ;;
   esac
   corpus=$build/corpus/$target
   artifacts=$build/artifacts/$target
@@ -43,7 +46,7 @@ for target in "${targets[@]}"; do
   # (the .mtl files, the CREDITS) and write what it finds into the first one.
   for seed in "${seeds[@]}"; do
     if [ -d "$seed" ]; then
-      find "$seed" -maxdepth 1 -type f \( -name '*.obj' -o -name '*.json' -o -name '*.txt' \) -exec cp -f {} "$corpus/" \;
+      find "$seed" -maxdepth 1 -type f \( -name '*.obj' -o -name '*.json' -o -name '*.txt' -o -name '*.ply' -o -name '*.gltf' -o -name '*.glb' \) -exec cp -f {} "$corpus/" \;
     else
       cp -f "$seed" "$corpus/"
     fi

@@ -1,5 +1,6 @@
 #include <algorithm>
 #include <charconv>
+#include <cmath>
 #include <chrono>
 #include <cstdio>
 #include <filesystem>
@@ -62,6 +63,84 @@ std::vector<std::uint32_t> selectFrames(const RenderJob& job, std::uint32_t fram
     return frames;
 }
 
+// A glTF's own morph: its base and targets as blend shapes, and the weights of each frame.
+struct SceneMorph {
+    std::optional<Morph> morph;
+    std::vector<std::vector<float>> weights; // per frame
+    std::string what;                        // for the summary line
+};
+
+std::string weightsText(const std::vector<float>& w) {
+    std::string s;
+    for (float x : w) s += (s.empty() ? "" : ",") + formatNumber(x);
+    return s;
+}
+
+// The job plays a mesh's morph targets when it names one mesh that has them; --weights and --animation need one.
+std::optional<SceneMorph> sceneMorph(const RenderJob& job, std::vector<std::string>& warnings) {
+    const bool asked = !job.weights.empty() || !job.animation.empty();
+    if (job.meshes.size() != 1) {
+        if (asked)
+            throw Error(ErrorKind::Usage, std::string(job.weights.empty() ? "--animation" : "--weights") +
+                                              ": plays the morph targets of one glTF mesh, not a morph between files");
+        return std::nullopt;
+    }
+    Mesh base = Mesh::load(job.meshes.front());
+    const std::size_t targets = base.targetCount();
+    if (targets == 0) {
+        if (asked)
+            throw Error(ErrorKind::Usage, std::string(job.weights.empty() ? "--animation" : "--weights") + ": " +
+                                              job.meshes.front() + " has no morph targets");
+        return std::nullopt;
+    }
+    if (job.t) throw Error(ErrorKind::Usage, "--t: a glTF's morph is played by --weights or --animation");
+    if (!job.report.empty()) throw Error(ErrorKind::Usage, "--report: not for a glTF's own morph");
+    if (!job.weights.empty() && !job.animation.empty())
+        throw Error(ErrorKind::Usage, "--weights and --animation both set: choose one");
+    const MeshInfo info = base.info();
+    warnings.insert(warnings.end(), info.warnings.begin(), info.warnings.end());
+    SceneMorph scene;
+    if (!job.weights.empty()) {
+        if (job.weights.size() != targets)
+            throw Error(ErrorKind::Usage, "--weights " + weightsText(job.weights) + ": " + job.meshes.front() +
+                                              " has " + std::to_string(targets) + " morph targets, one weight each");
+        scene.weights = {job.weights};
+        scene.what = "weights " + weightsText(job.weights);
+    } else {
+        // The animation asked for (index or name), else the first that moves the weights, else the default weights.
+        std::optional<std::size_t> chosen;
+        for (std::size_t a = 0; a < info.animations.size(); ++a) {
+            const bool named = !job.animation.empty() &&
+                               (info.animations[a].name == job.animation || std::to_string(a) == job.animation);
+            if (named || (job.animation.empty() && info.animations[a].movesWeights && !chosen)) chosen = a;
+            if (named) break;
+        }
+        if (!job.animation.empty() && !chosen)
+            throw Error(ErrorKind::Usage, "--animation " + job.animation + ": " + job.meshes.front() +
+                                              " has no animation of that index or name (vkmorph info lists them)");
+        if (chosen && !info.animations[*chosen].movesWeights)
+            throw Error(ErrorKind::Usage, "--animation " + job.animation + ": it does not move the morph's weights");
+        if (chosen) {
+            const AnimationInfo& a = info.animations[*chosen];
+            const double frames = std::floor(a.duration * job.fps + 1e-6) + 1.0;
+            if (!(frames <= double(kMaxFrames)))
+                throw Error(ErrorKind::Usage, "--fps " + formatNumber(job.fps) + ": " + formatNumber(a.duration) +
+                                                  " s at this rate is more than " + std::to_string(kMaxFrames) + " frames");
+            for (std::uint32_t i = 0; i < std::uint32_t(frames); ++i)
+                scene.weights.push_back(base.animationWeights(*chosen, std::min(i / job.fps, a.duration)));
+            const bool unnamed = a.name == "animation " + std::to_string(*chosen);
+            scene.what = (unnamed ? a.name : "animation '" + a.name + "'") + " (" + formatNumber(a.duration) + " s at " + formatNumber(job.fps) + " fps)";
+        } else {
+            scene.weights = {base.defaultWeights()};
+            scene.what = "default weights " + weightsText(scene.weights.front());
+        }
+    }
+    std::vector<Mesh> shapes;
+    for (std::size_t k = 0; k < targets; ++k) shapes.push_back(base.target(k));
+    scene.morph = Morph::blendShapes(std::move(base), std::move(shapes));
+    return scene;
+}
+
 } // namespace
 
 int renderJob(const RenderJob& job, Engine* shared) {
@@ -87,12 +166,16 @@ int renderJob(const RenderJob& job, Engine* shared) {
     std::vector<std::string> warnings;
     auto clock = std::chrono::steady_clock::now();
     ReportFacts facts;
-    Morph morph = prepareMorph(job, &warnings, job.report.empty() ? nullptr : &facts.meshes);
+    std::optional<SceneMorph> scene = sceneMorph(job, warnings);
+    Morph morph = scene ? std::move(*scene->morph)
+                        : prepareMorph(job, &warnings, job.report.empty() ? nullptr : &facts.meshes);
     facts.timings.prepareMs = millisecondsSince(clock);
     if (!job.quiet)
         for (const std::string& w : warnings) std::fprintf(stderr, "vkmorph: warning: %s\n", w.c_str());
-    std::uint32_t frameCount = job.t ? 1 : job.frames;
-    std::vector<double> times = job.t ? std::vector<double>{*job.t} : sequenceTimes(morph, frameCount, job.hold);
+    std::uint32_t frameCount = scene ? std::uint32_t(scene->weights.size()) : job.t ? 1 : job.frames;
+    std::vector<double> times = scene    ? std::vector<double>(frameCount, 0.0)
+                                : job.t ? std::vector<double>{*job.t}
+                                        : sequenceTimes(morph, frameCount, job.hold);
     // Only a report: no frames of its own.
     std::optional<FrameWriter> writer;
     if (!job.out.empty() || !job.sheet.empty() || job.report.empty())
@@ -130,6 +213,7 @@ int renderJob(const RenderJob& job, Engine* shared) {
     for (std::size_t k = 0; k < morph.keyframeCount(); ++k) names += (names.empty() ? "" : " -> ") + morph.keyframeSource(k);
     if (job.loop) names += " -> " + morph.keyframeSource(0);
     if (job.meshes.size() == 1) names = job.meshes.front();
+    if (scene) names += ", " + scene->what;
 
     if (report) {
         clock = std::chrono::steady_clock::now();
@@ -160,7 +244,7 @@ int renderJob(const RenderJob& job, Engine* shared) {
     // Pipelined: frames are submitted ahead, so the device draws the next frames while this thread writes out
     // the oldest one.
     clock = std::chrono::steady_clock::now();
-    renderer.renderFrames(selectedTimes, [&](std::size_t n, const RgbaImage& frame) {
+    const auto take = [&](std::size_t n, const RgbaImage& frame) {
         if (writer) writer->write(selected[n], frame);
         if (report) report->write(selected[n], frame);
         progress.update(std::uint32_t(n + 1));
@@ -168,7 +252,13 @@ int renderJob(const RenderJob& job, Engine* shared) {
             throw Error(ErrorKind::Runtime, "interrupted by signal " + std::to_string(signal) + " after " +
                                                 std::to_string(n + 1) + " of " + std::to_string(selected.size()) +
                                                 " frames; the frames written are complete");
-    });
+    };
+    if (scene) {
+        // Blend shapes: the compute pass forms base + sum_k w_k * delta_k for each frame's weights.
+        for (std::size_t n = 0; n < selected.size(); ++n) take(n, renderer.render(std::span(scene->weights[selected[n]])));
+    } else {
+        renderer.renderFrames(selectedTimes, take);
+    }
     if (std::uint32_t messages = engine.validationMessages() - messagesBefore) {
         std::fprintf(stderr, "vkmorph: error: %u validation messages\n", messages);
         return 1;

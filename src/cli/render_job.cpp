@@ -205,6 +205,16 @@ std::vector<Field> makeFields() {
         return app.add_option_function<double>("--t", [&value](const double& t) { value = t; },
                                                "Render the single frame at this t (0..1) instead of a sequence");
     }));
+    f.push_back(option("animation", "--animation", &RenderJob::animation,
+                       "glTF with morph targets: play this animation of its weights (index or name; default: the "
+                       "first that moves them), over its duration at --fps"));
+    f.push_back(field<std::vector<float>>("weights", &RenderJob::weights, [](CLI::App& app, std::vector<float>& value) {
+        return app.add_option("--weights", value,
+                              "glTF with morph targets: render the single frame of these weights, one per target "
+                              "(e.g. 0.3,0.7)")
+            ->delimiter(',')
+            ->allow_extra_args(false);
+    }));
     f.push_back(option("shard", "--shard", &RenderJob::shard,
                        "I/N: render only frames I, I+N, I+2N, ... (0 <= I < N), to split a render across processes"));
     f.push_back(option("frames-range", "--frames-range", &RenderJob::framesRange,

@@ -34,6 +34,8 @@ struct RenderJob {
     float sweepSoftness = 0.3f;
     std::string weightMap;
     std::optional<double> t;             // render one frame at this t instead of a sequence
+    std::string animation;               // glTF: the weights animation to play (index or name); empty: the first
+    std::vector<float> weights;          // glTF: one frame of these morph-target weights
     std::string shard;                   // "I/N": only frames I, I + N, I + 2N, ...
     std::string framesRange;             // "A:B": only frames A .. B - 1
     std::string size = "512x512";

@@ -4,10 +4,12 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <cstring>
 #include <fstream>
 #include <limits>
 #include <optional>
+#include <sstream>
 
 #include <glm/geometric.hpp>
 #include <glm/gtc/matrix_inverse.hpp>
@@ -459,11 +461,23 @@ bool skipImage(tinygltf::Image*, const int, std::string*, std::string*, int, int
     return true;
 }
 
-// tinygltf's error text, first line, without its trailing newline.
+// tinygltf's error text, first line, without its trailing newline, and cut short (it may quote a whole data: URI).
 std::string firstLine(const std::string& text) {
     std::string line = text.substr(0, text.find('\n'));
     while (!line.empty() && (line.back() == '\r' || line.back() == ' ')) line.pop_back();
+    if (line.size() > 160) line = line.substr(0, 150) + "...";
     return line;
+}
+
+// nlohmann-json's "[json.exception.parse_error.101] parse error at line L, column C: what" as "source:L: what".
+Error loadError(const std::string& source, const std::string& message) {
+    std::string text = message;
+    if (text.starts_with("[json.exception.")) text = text.substr(std::min(text.size(), text.find("] ") + 2));
+    unsigned line = 0, column = 0;
+    int used = 0;
+    if (std::sscanf(text.c_str(), "parse error at line %u, column %u: %n", &line, &column, &used) == 2 && used > 0)
+        return inputError(source, line, "not valid JSON at column " + std::to_string(column) + ": " + text.substr(std::size_t(used)));
+    return inputError(source, 0, "not a valid glTF file: " + text);
 }
 
 tinygltf::Model parseModel(std::string_view bytes, const std::string& source, const fs::path* file,
@@ -490,7 +504,10 @@ tinygltf::Model parseModel(std::string_view bytes, const std::string& source, co
     } catch (const std::exception& e) {
         throw inputError(source, 0, std::string("not a valid glTF file (") + e.what() + ")");
     }
-    if (!ok || !err.empty()) throw inputError(source, 0, "not a valid glTF file: " + firstLine(err.empty() ? warn : err));
+    if (!ok || !err.empty()) throw loadError(source, firstLine(err.empty() ? warn : err));
+    if (!model.asset.version.starts_with("2."))
+        throw inputError(source, 0, "glTF " + (model.asset.version.empty() ? std::string("without a version") : model.asset.version) +
+                                        ": vkmorph reads glTF 2.0");
     if (!warn.empty()) warnings.push_back(source + ": " + firstLine(warn));
     return model;
 }
@@ -583,6 +600,129 @@ MeshData loadGltf(std::string_view bytes, const std::string& source, const fs::p
     mesh.warnings = warnings;
     if (warningsOut) warningsOut->insert(warningsOut->end(), warnings.begin(), warnings.end());
     return mesh;
+}
+
+} // namespace vkmorph
+
+namespace vkmorph {
+namespace {
+
+// Appends `values` to the buffer as a view and an accessor of `type` (float components, or unsigned ints for
+// indices); min and max where glTF wants them (positions, animation times).
+struct GltfOut {
+    tinygltf::Model model;
+
+    int add(const void* data, std::size_t bytes, int componentType, int type, std::size_t count, int target,
+            bool bounds, std::size_t components) {
+        std::vector<unsigned char>& buffer = model.buffers[0].data;
+        while (buffer.size() % 4 != 0) buffer.push_back(0);
+        tinygltf::BufferView view;
+        view.buffer = 0;
+        view.byteOffset = buffer.size();
+        view.byteLength = bytes;
+        view.target = target;
+        const auto* p = static_cast<const unsigned char*>(data);
+        buffer.insert(buffer.end(), p, p + bytes);
+        model.bufferViews.push_back(view);
+        tinygltf::Accessor a;
+        a.bufferView = int(model.bufferViews.size()) - 1;
+        a.componentType = componentType;
+        a.type = type;
+        a.count = count;
+        if (bounds && componentType == TINYGLTF_COMPONENT_TYPE_FLOAT) {
+            const float* f = static_cast<const float*>(data);
+            a.minValues.assign(components, INFINITY);
+            a.maxValues.assign(components, -INFINITY);
+            for (std::size_t i = 0; i < count; ++i)
+                for (std::size_t c = 0; c < components; ++c) {
+                    a.minValues[c] = std::min(a.minValues[c], double(f[i * components + c]));
+                    a.maxValues[c] = std::max(a.maxValues[c], double(f[i * components + c]));
+                }
+        }
+        model.accessors.push_back(a);
+        return int(model.accessors.size()) - 1;
+    }
+    int vec3(const std::vector<glm::vec3>& v, bool bounds) {
+        return add(v.data(), v.size() * sizeof(glm::vec3), TINYGLTF_COMPONENT_TYPE_FLOAT, TINYGLTF_TYPE_VEC3, v.size(),
+                   TINYGLTF_TARGET_ARRAY_BUFFER, bounds, 3);
+    }
+};
+
+} // namespace
+
+std::vector<std::uint8_t> encodeGltf(const GltfMorphOut& m, bool binary) {
+    GltfOut out;
+    tinygltf::Model& model = out.model;
+    model.asset.version = "2.0";
+    model.asset.generator = "vkmorph";
+    model.buffers.emplace_back();
+    const std::size_t n = m.positions.size();
+
+    tinygltf::Primitive prim;
+    prim.mode = TINYGLTF_MODE_TRIANGLES;
+    prim.attributes["POSITION"] = out.vec3(m.positions, true);
+    prim.attributes["NORMAL"] = out.vec3(m.normals, false);
+    if (m.colors.size() == n && n > 0) prim.attributes["COLOR_0"] = out.vec3(m.colors, false);
+    if (m.texcoords.size() == n && n > 0) {
+        std::vector<glm::vec2> uv(m.texcoords);
+        for (glm::vec2& t : uv) t.y = 1.0f - t.y; // glTF's V runs down
+        prim.attributes["TEXCOORD_0"] = out.add(uv.data(), uv.size() * sizeof(glm::vec2), TINYGLTF_COMPONENT_TYPE_FLOAT,
+                                                TINYGLTF_TYPE_VEC2, n, TINYGLTF_TARGET_ARRAY_BUFFER, false, 2);
+    }
+    prim.indices = out.add(m.triangles.data(), m.triangles.size() * 4, TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT,
+                           TINYGLTF_TYPE_SCALAR, m.triangles.size(), TINYGLTF_TARGET_ELEMENT_ARRAY_BUFFER, false, 1);
+    tinygltf::Mesh mesh;
+    mesh.name = "morph";
+    std::vector<tinygltf::Value> names;
+    for (std::size_t k = 0; k < m.targetPositions.size(); ++k) {
+        std::vector<glm::vec3> dp(n), dn(n);
+        for (std::size_t i = 0; i < n; ++i) {
+            dp[i] = m.targetPositions[k][i] - m.positions[i];
+            dn[i] = m.targetNormals[k][i] - m.normals[i];
+        }
+        prim.targets.push_back({{"POSITION", out.vec3(dp, true)}, {"NORMAL", out.vec3(dn, false)}});
+        names.emplace_back(k < m.targetNames.size() ? m.targetNames[k] : "target " + std::to_string(k));
+        mesh.weights.push_back(0.0);
+    }
+    mesh.primitives.push_back(prim);
+    if (!names.empty()) mesh.extras = tinygltf::Value(tinygltf::Value::Object{{"targetNames", tinygltf::Value(names)}});
+    model.meshes.push_back(mesh);
+    tinygltf::Node node;
+    node.mesh = 0;
+    node.name = "morph";
+    model.nodes.push_back(node);
+    tinygltf::Scene scene;
+    scene.nodes = {0};
+    model.scenes.push_back(scene);
+    model.defaultScene = 0;
+
+    if (!m.times.empty() && !m.targetPositions.empty()) {
+        tinygltf::AnimationSampler sampler;
+        sampler.input = out.add(m.times.data(), m.times.size() * 4, TINYGLTF_COMPONENT_TYPE_FLOAT, TINYGLTF_TYPE_SCALAR,
+                                m.times.size(), 0, true, 1);
+        sampler.output = out.add(m.weights.data(), m.weights.size() * 4, TINYGLTF_COMPONENT_TYPE_FLOAT,
+                                 TINYGLTF_TYPE_SCALAR, m.weights.size(), 0, false, 1);
+        sampler.interpolation = "LINEAR";
+        // Animation data is not a vertex or index buffer: its views name no target.
+        model.bufferViews[std::size_t(model.accessors[std::size_t(sampler.input)].bufferView)].target = 0;
+        model.bufferViews[std::size_t(model.accessors[std::size_t(sampler.output)].bufferView)].target = 0;
+        tinygltf::AnimationChannel channel;
+        channel.sampler = 0;
+        channel.target_node = 0;
+        channel.target_path = "weights";
+        tinygltf::Animation animation;
+        animation.name = "morph";
+        animation.samplers.push_back(sampler);
+        animation.channels.push_back(channel);
+        model.animations.push_back(animation);
+    }
+
+    std::ostringstream stream;
+    tinygltf::TinyGLTF writer;
+    if (!writer.WriteGltfSceneToStream(&model, stream, /*prettyPrint=*/!binary, binary))
+        throw Error(ErrorKind::Runtime, "tinygltf could not write the glTF");
+    const std::string bytes = stream.str();
+    return {bytes.begin(), bytes.end()};
 }
 
 } // namespace vkmorph

@@ -2,10 +2,14 @@
 // includes tinygltf's header.
 #pragma once
 
+#include <cstdint>
 #include <filesystem>
 #include <string>
 #include <string_view>
 #include <vector>
+
+#include <glm/vec2.hpp>
+#include <glm/vec3.hpp>
 
 #include "mesh/mesh.h"
 #include "mesh/scene.h"
@@ -21,5 +25,24 @@ namespace vkmorph {
 // must hold their buffers (GLB or data: URIs). Throws an Input error naming `sourceName` and the problem.
 MeshData loadGltf(std::string_view bytes, const std::string& sourceName, const std::filesystem::path* file,
                       std::vector<std::string>* warnings);
+
+} // namespace vkmorph
+
+namespace vkmorph {
+
+// A morph as glTF blend shapes: one mesh (the base) whose targets reach other shapes of the same vertices, and a
+// LINEAR weights animation.
+struct GltfMorphOut {
+    std::vector<glm::vec3> positions, normals, colors; // colors empty or one per vertex
+    std::vector<glm::vec2> texcoords;                  // empty or one per vertex (OBJ's V upward)
+    std::vector<std::uint32_t> triangles;
+    std::vector<std::vector<glm::vec3>> targetPositions, targetNormals; // absolute shapes, one per vertex each
+    std::vector<std::string> targetNames;
+    std::vector<float> times;   // seconds; empty: no animation
+    std::vector<float> weights; // targets per time
+};
+
+// The file's bytes: GLB when `binary`, else glTF JSON with its buffer in a data: URI.
+std::vector<std::uint8_t> encodeGltf(const GltfMorphOut& morph, bool binary);
 
 } // namespace vkmorph

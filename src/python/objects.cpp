@@ -226,7 +226,8 @@ void bindMesh(py::module_& m) {
                      "the data); its arrays are read-only views of it.")
         .def(py::init<>(), "An empty mesh.")
         .def_static("load", &Mesh::load, py::arg("path"), py::call_guard<py::gil_scoped_release>(),
-                    "A Wavefront OBJ file, validated (errors name the file and line).")
+                    "A mesh file (OBJ, PLY, STL, OFF, glTF 2.0 .gltf/.glb), validated (errors name the file and "
+                    "line); the format comes from the content where it says, else from the extension.")
         .def_static("fromArrays", &meshFromNumpy, py::arg("positions"), py::arg("triangles"),
                     py::arg("normals") = py::none(), py::arg("name") = "mesh from memory",
                     "From arrays: positions N x 3 (float32 or float64), triangles M x 3 vertex indices (any "

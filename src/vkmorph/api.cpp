@@ -17,6 +17,7 @@
 #include "io/frame_sink.h"
 #include "io/png.h"
 #include "mesh/demo_shapes.h"
+#include "mesh/gltf_loader.h"
 #include "mesh/mesh_file.h"
 #include "mesh/scene.h"
 #include "mesh/sphere_pair.h"
@@ -255,6 +256,70 @@ Mesh loadMesh(const std::filesystem::path& path) { return Mesh::load(path); }
 Mesh meshFromArrays(std::span<const float> positions, std::span<const std::uint32_t> triangles,
                     std::span<const float> normals, const std::string& name) {
     return Mesh::fromArrays(positions, triangles, normals, name);
+}
+
+namespace {
+
+template <class Vec> std::vector<Vec> vectors(const std::vector<float>& v) {
+    std::vector<Vec> out(v.size() / std::size_t(Vec::length()));
+    std::memcpy(out.data(), v.data(), out.size() * sizeof(Vec));
+    return out;
+}
+
+// The geometry checked (sizes, indices) as the base of a glTF mesh.
+GltfMorphOut gltfBase(const Geometry& g) {
+    MeshData m = fromGeometry(g);
+    GltfMorphOut out;
+    out.positions = std::move(m.positions);
+    out.normals = std::move(m.normals);
+    out.colors = std::move(m.colors);
+    out.texcoords = std::move(m.texcoords);
+    out.triangles = std::move(m.triangles);
+    return out;
+}
+
+bool isBinaryGltf(const std::filesystem::path& path) {
+    std::string ext = path.extension().string();
+    std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return char(std::tolower(c)); });
+    return ext == ".glb";
+}
+
+} // namespace
+
+void saveGltf(const std::filesystem::path& path, const Geometry& geometry) {
+    saveFile(path, encodeGltf(gltfBase(geometry), isBinaryGltf(path)));
+}
+
+void saveGltf(const std::filesystem::path& path, const Morph& morph, std::span<const double> times, double fps) {
+    if (!(fps > 0.0 && std::isfinite(fps))) throw settingError("fps", "must be a positive number");
+    const std::size_t segments = morph.segmentCount(), keyframes = morph.keyframeCount();
+    if (keyframes < 2) throw Error(ErrorKind::Usage, "a glTF morph needs two keyframes or more");
+    const Geometry base = morph.segmentStart(0);
+    GltfMorphOut out = gltfBase(base);
+    for (std::size_t s = 0; s < segments; ++s) {
+        const Geometry start = morph.segmentStart(s), end = morph.segmentEnd(s);
+        if (start.positions.size() != base.positions.size() || start.triangles != base.triangles)
+            throw Error(ErrorKind::Input,
+                        morph.keyframeSource(s) + " -> " + morph.keyframeSource((s + 1) % keyframes) +
+                            ": its shared mesh is not the first segment's, so the keyframes cannot be targets of one "
+                            "glTF mesh (a glTF morph of more than two keyframes needs meshes of one topology)");
+        if (s + 1 < keyframes) {
+            out.targetPositions.push_back(vectors<glm::vec3>(end.positions));
+            out.targetNormals.push_back(vectors<glm::vec3>(end.normals));
+            out.targetNames.push_back(std::filesystem::path(morph.keyframeSource(s + 1)).stem().string());
+        }
+    }
+    // Each frame a keyframe of the animation: the segment's two ends weighted by where in it the frame is.
+    for (std::size_t i = 0; i < times.size(); ++i) {
+        const MorphPosition at = locate(morph, times[i]);
+        std::vector<float> w(keyframes - 1, 0.0f);
+        const std::size_t from = at.segment, to = (at.segment + 1) % keyframes;
+        if (from >= 1) w[from - 1] += 1.0f - at.local;
+        if (to >= 1) w[to - 1] += at.local;
+        out.times.push_back(float(double(i) / fps));
+        out.weights.insert(out.weights.end(), w.begin(), w.end());
+    }
+    saveFile(path, encodeGltf(out, isBinaryGltf(path)));
 }
 
 void saveObj(const std::filesystem::path& path, const Geometry& geometry) {

@@ -144,6 +144,9 @@ struct Geometry {
 
 // Writes geometry as a Wavefront OBJ file, atomically.
 VKMORPH_API void saveObj(const std::filesystem::path& path, const Geometry& geometry);
+// Writes geometry as a glTF 2.0 file, atomically: binary (GLB) when the name ends in .glb, else JSON with the
+// buffer inside (a data: URI).
+VKMORPH_API void saveGltf(const std::filesystem::path& path, const Geometry& geometry);
 // Bytes as a file, atomically (a temporary name beside it, then a rename): it is whole or not there.
 VKMORPH_API void saveFile(const std::filesystem::path& path, std::span<const std::uint8_t> bytes);
 // A frame as a PNG file, atomically (a temporary name, then a rename); or as PNG bytes in memory.
@@ -242,6 +245,14 @@ private:
     static std::vector<MeshData> takeData(std::vector<Mesh>& meshes);
     std::unique_ptr<Impl> impl_;
 };
+
+// Writes the morph as one glTF 2.0 mesh with morph targets (GLB for .glb, else JSON with the buffer inside),
+// atomically: the base is the first keyframe's shape, target k reaches keyframe k + 1 (positions and normals), so
+// any correspondence becomes a plain blend-shape mesh. `times` (the t of each frame, e.g. sequenceTimes) played at
+// `fps` become a LINEAR weights animation that reproduces the sequence, holds and easing included; none when empty.
+// Every segment must morph one shared mesh (two keyframes, or keyframes of one topology): an Input error otherwise.
+VKMORPH_API void saveGltf(const std::filesystem::path& path, const Morph& morph, std::span<const double> times = {},
+                          double fps = 30.0);
 
 // Which segment t falls in and where in it (eased): the one mapping every frame uses.
 struct MorphPosition {

@@ -149,6 +149,30 @@ TEST_CASE("hostile input: NaN and infinite coordinates", "[cli][hostile]") {
                       "render vn.obj " + box(), {"vn.obj:4: normal coordinate 'NaN' is not a finite number"}});
 }
 
+// Also: tests/mesh/test_mesh_formats.cpp and test_gltf.cpp (each reader's errors, in memory).
+TEST_CASE("hostile input: PLY, STL, OFF and glTF files that are wrong, and files of no format", "[cli][hostile]") {
+    const std::string plyHead = "ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\nproperty float y\n"
+                                "property float z\nelement face 1\nproperty list uchar int vertex_indices\nend_header\n";
+    expectInputError({"ply-range", {{"range.ply", plyHead + "0 0 0\n1 0 0\n0 1 0\n3 0 1 9\n"}}, "render range.ply " + box(),
+                      {"range.ply:13: vertex index 9 is out of range (3 vertices)"}});
+    expectInputError({"ply-declared", {{"huge.ply", "ply\nformat binary_little_endian 1.0\nelement vertex 4000000000\n"
+                                                    "property float x\nproperty float y\nproperty float z\nend_header\n"}},
+                      "render huge.ply " + box(), {"huge.ply:3: declares 4000000000 vertex entries, more than the rest of the file can hold"}});
+    expectInputError({"stl-cut", {{"cut.stl", std::string(80, ' ') + std::string("\x05\0\0\0", 4) + std::string(60, '\0')}},
+                      "render cut.stl " + box(), {"cut.stl: a binary STL file that declares 5 triangles (334 bytes) but has 144 bytes"}});
+    expectInputError({"off-nan", {{"nan.off", "OFF\n3 1 0\n0 0 0\nnan 0 0\n0 1 0\n3 0 1 2\n"}}, "render nan.off " + box(),
+                      {"nan.off:4: 'nan' is not a finite number"}});
+    expectInputError({"gltf-json", {{"bad.gltf", "{\"asset\": {\"version\": \"2.0\"},\n \"nodes\": [1, }"}},
+                      "render bad.gltf " + box(), {"bad.gltf:2: not valid JSON at column"}});
+    expectInputError({"gltf-buffer", {{"lost.gltf", "{\"asset\": {\"version\": \"2.0\"}, \"buffers\": [{\"uri\": "
+                                                    "\"lost.bin\", \"byteLength\": 36}]}"}},
+                      "render lost.gltf " + box(), {"lost.gltf: not a valid glTF file: File not found : lost.bin"}});
+    std::string garbage = "\x01\x02\x03";
+    for (int i = 0; i < 300; ++i) garbage += char(i * 37);
+    expectInputError({"no-format", {{"blob.dat", garbage}}, "render blob.dat " + box(),
+                      {"blob.dat: not a mesh file vkmorph reads: it reads OBJ, PLY, STL, OFF, glTF (.gltf, .glb)"}});
+}
+
 // Also: test_obj_loader.cpp "index 0 is an error" (in memory).
 TEST_CASE("hostile input: face index 0", "[cli][hostile]") {
     expectInputError({"zero", {{"zero.obj", kTriangle + "f 0 1 2\n"}}, "render zero.obj " + box(),

@@ -3,6 +3,8 @@
 # each for a bounded time.
 #
 #   vkmorph_fuzz_obj  bytes -> parseObj -> mesh checks -> correspondence with a small mesh
+#   vkmorph_fuzz_ply  bytes -> readPly -> buildPolygonMesh -> mesh checks
+#   vkmorph_fuzz_gltf bytes -> loadGltf (from memory) -> mesh checks, morph targets, animation weights
 #   vkmorph_fuzz_job         bytes -> jobFromJson (a job file, a batch line) -> toJson round trip -> toRenderSettings
 #   vkmorph_fuzz_weight_map  bytes -> weightMapFromText
 #
@@ -27,6 +29,19 @@ target_compile_options(vkmorph_fuzz_obj PRIVATE ${VKMORPH_FUZZ_COMPILE_OPTIONS})
 target_link_libraries(vkmorph_fuzz_obj PRIVATE glm::glm tinyobjloader::tinyobjloader TinyGLTF::TinyGLTF
                                                meshoptimizer::meshoptimizer Eigen3::Eigen)
 target_link_options(vkmorph_fuzz_obj PRIVATE -fsanitize=fuzzer,${VKMORPH_FUZZ_SANITIZERS})
+
+# The PLY and glTF readers: one source, two targets.
+foreach(target ply gltf)
+  add_executable(vkmorph_fuzz_${target} fuzz_formats.cpp ${VKMORPH_FUZZ_MESH_SOURCES})
+  target_include_directories(vkmorph_fuzz_${target} PRIVATE ${src})
+  target_compile_options(vkmorph_fuzz_${target} PRIVATE ${VKMORPH_FUZZ_COMPILE_OPTIONS})
+  if(target STREQUAL "gltf")
+    target_compile_definitions(vkmorph_fuzz_${target} PRIVATE VKMORPH_FUZZ_GLTF)
+  endif()
+  target_link_libraries(vkmorph_fuzz_${target} PRIVATE glm::glm tinyobjloader::tinyobjloader TinyGLTF::TinyGLTF
+                                                      meshoptimizer::meshoptimizer Eigen3::Eigen)
+  target_link_options(vkmorph_fuzz_${target} PRIVATE -fsanitize=fuzzer,${VKMORPH_FUZZ_SANITIZERS})
+endforeach()
 
 foreach(target job weight_map)
   add_executable(vkmorph_fuzz_${target} fuzz_${target}.cpp ${src}/cli/render_job.cpp ${src}/cli/option_values.cpp
