@@ -1,6 +1,7 @@
 #include "mesh/mesh_file.h"
 
 #include <algorithm>
+#include <cctype>
 #include <cerrno>
 #include <cstring>
 #include <fstream>

@@ -8,7 +8,6 @@
 
 #include "core/error.h"
 #include "mesh/polygon_mesh.h"
-#include "mesh/edge_key.h"
 
 namespace vkmorph {
 namespace {
@@ -90,26 +89,7 @@ MeshData buildObjMesh(const tinyobj::attrib_t& attrib, const std::vector<tinyobj
 
     std::vector<std::uint32_t> cornerVertices(corners.size());
     for (std::size_t k = 0; k < corners.size(); ++k) cornerVertices[k] = static_cast<std::uint32_t>(corners[k].vertex_index);
-    std::vector<std::uint64_t> edgeKeys;
-    addPolygons(mesh, scan.faceSizes, cornerVertices, edgeKeys);
-    std::size_t offset = 0;
-    for (std::uint32_t size : scan.lineSizes) {
-        for (std::size_t k = 0; k + 1 < size; ++k) {
-            const std::uint32_t a = scan.lineVertices[offset + k], b = scan.lineVertices[offset + k + 1];
-            if (a != b) edgeKeys.push_back(edgeKey(a, b));
-        }
-        offset += size;
-    }
-    mesh.edges = uniqueEdges(edgeKeys);
-
-    mesh.points = scan.pointVertices;
-    std::sort(mesh.points.begin(), mesh.points.end());
-    mesh.points.erase(std::unique(mesh.points.begin(), mesh.points.end()), mesh.points.end());
-    if (scan.faceSizes.empty() && scan.lineSizes.empty() && scan.pointVertices.empty()) {
-        // Bare vertices are a point cloud: all of them are points.
-        mesh.points.resize(vertexCount);
-        std::iota(mesh.points.begin(), mesh.points.end(), std::uint32_t{0});
-    }
+    addElements(mesh, scan.faceSizes, cornerVertices, scan.lineSizes, scan.lineVertices, scan.pointVertices);
 
     const bool hasNormals = std::any_of(corners.begin(), corners.end(), [](const auto& c) { return c.normal_index >= 0; });
     mesh.normalsFromFile = hasNormals;

@@ -68,6 +68,8 @@ void placePositions(MeshData& mesh, std::span<const double> p, std::span<const f
     }
 }
 
+namespace {
+
 void addPolygons(MeshData& mesh, std::span<const std::uint32_t> faceSizes, std::span<const std::uint32_t> corners,
                  std::vector<std::uint64_t>& edgeKeys) {
     edgeKeys.reserve(edgeKeys.size() + corners.size());
@@ -99,6 +101,32 @@ std::vector<Edge> uniqueEdges(std::vector<std::uint64_t>& keys) {
     return edges;
 }
 
+} // namespace
+
+void addElements(MeshData& mesh, std::span<const std::uint32_t> faceSizes, std::span<const std::uint32_t> corners,
+                 std::span<const std::uint32_t> lineSizes, std::span<const std::uint32_t> lineVertices,
+                 std::vector<std::uint32_t> points) {
+    std::vector<std::uint64_t> edgeKeys;
+    addPolygons(mesh, faceSizes, corners, edgeKeys);
+    std::size_t offset = 0;
+    for (std::uint32_t size : lineSizes) {
+        for (std::size_t k = 0; k + 1 < size; ++k) {
+            const std::uint32_t a = lineVertices[offset + k], b = lineVertices[offset + k + 1];
+            if (a != b) edgeKeys.push_back(edgeKey(a, b));
+        }
+        offset += size;
+    }
+    mesh.edges = uniqueEdges(edgeKeys);
+    const bool bare = faceSizes.empty() && lineSizes.empty() && points.empty();
+    mesh.points = std::move(points);
+    std::sort(mesh.points.begin(), mesh.points.end());
+    mesh.points.erase(std::unique(mesh.points.begin(), mesh.points.end()), mesh.points.end());
+    if (bare) {
+        mesh.points.resize(mesh.positions.size()); // bare vertices are a point cloud: all of them are points
+        std::iota(mesh.points.begin(), mesh.points.end(), std::uint32_t{0});
+    }
+}
+
 MeshData buildPolygonMesh(PolygonSoup&& soup, const std::string& sourceName) {
     const std::size_t n = soup.positions.size() / 3;
     if (n == 0) throw inputError(sourceName, 0, "no vertices: the file has none");
@@ -107,25 +135,7 @@ MeshData buildPolygonMesh(PolygonSoup&& soup, const std::string& sourceName) {
     placePositions(mesh, soup.positions, {}, sourceName);
     soup.positions = {};
 
-    std::vector<std::uint64_t> edgeKeys;
-    addPolygons(mesh, soup.faceSizes, soup.corners, edgeKeys);
-    std::size_t offset = 0;
-    for (std::uint32_t size : soup.lineSizes) {
-        for (std::size_t k = 0; k + 1 < size; ++k) {
-            const std::uint32_t a = soup.lineVertices[offset + k], b = soup.lineVertices[offset + k + 1];
-            if (a != b) edgeKeys.push_back(edgeKey(a, b));
-        }
-        offset += size;
-    }
-    mesh.edges = uniqueEdges(edgeKeys);
-
-    mesh.points = std::move(soup.pointVertices);
-    std::sort(mesh.points.begin(), mesh.points.end());
-    mesh.points.erase(std::unique(mesh.points.begin(), mesh.points.end()), mesh.points.end());
-    if (soup.faceSizes.empty() && soup.lineSizes.empty() && mesh.points.empty()) {
-        mesh.points.resize(n); // bare vertices are a point cloud
-        std::iota(mesh.points.begin(), mesh.points.end(), std::uint32_t{0});
-    }
+    addElements(mesh, soup.faceSizes, soup.corners, soup.lineSizes, soup.lineVertices, std::move(soup.pointVertices));
 
     std::vector<glm::vec3> computed = computeNormals(mesh.positions, mesh.triangles);
     if (soup.normals.size() == n) {

@@ -20,14 +20,13 @@ namespace vkmorph {
 void placePositions(MeshData& mesh, std::span<const double> xyz, std::span<const float> asRead,
                     const std::string& sourceName);
 
-// Appends the triangles of each face (`faceSizes[i]` corners each, taken in turn from `corners`) to mesh.triangles,
-// ear-clipped as OBJ polygons are; keeps the faces in mesh.polygons when one has more than three corners, and the
-// faces' edges as keys (edgeKey) in `edgeKeys`. The corners must be valid vertex indices.
-void addPolygons(MeshData& mesh, std::span<const std::uint32_t> faceSizes, std::span<const std::uint32_t> corners,
-                 std::vector<std::uint64_t>& edgeKeys);
-
-// The edges of keys (edgeKey), sorted and unique; `keys` is sorted in passing.
-std::vector<Edge> uniqueEdges(std::vector<std::uint64_t>& keys);
+// The triangles, polygons, edges and points of `mesh` from a file's faces (`faceSizes[i]` corners each, taken in
+// turn from `corners`), polylines (likewise) and point elements, all valid vertex indices. Faces are ear-clipped
+// as OBJ polygons are, and kept in mesh.polygons when one has more than three corners; the edges are the faces'
+// and the polylines', unique; the points sorted and unique, or every vertex for a file of bare vertices.
+void addElements(MeshData& mesh, std::span<const std::uint32_t> faceSizes, std::span<const std::uint32_t> corners,
+                 std::span<const std::uint32_t> lineSizes, std::span<const std::uint32_t> lineVertices,
+                 std::vector<std::uint32_t> points);
 
 // A file's mesh before it becomes a MeshData: what PLY, STL, OFF and glTF readers produce.
 struct PolygonSoup {

@@ -1,6 +1,7 @@
 #include "vkmorph/vkmorph.hpp"
 
 #include <algorithm>
+#include <cctype>
 #include <cmath>
 #include <cstdio>
 #include <cstring>

@@ -11,6 +11,7 @@
 
 #include "core/error.h"
 #include "mesh/mesh.h"
+#include "mesh/mesh_file.h"
 
 namespace meshtest {
 
@@ -57,6 +58,20 @@ Failure failureOf(F&& f) {
     }
     FAIL("expected a vkmorph::Error");
     return {};
+}
+
+// The mesh of `bytes` in whatever format they are (parseMeshBytes), checked well formed.
+inline vkmorph::MeshData parsedMesh(const std::string& bytes, const std::string& name) {
+    vkmorph::MeshData m = vkmorph::parseMeshBytes(bytes, name);
+    checkWellFormed(m);
+    return m;
+}
+
+// The message of the Input error that parsing `bytes` gives.
+inline std::string meshErrorOf(const std::string& bytes, const std::string& name) {
+    const Failure f = failureOf([&] { vkmorph::parseMeshBytes(bytes, name); });
+    CHECK(f.kind == vkmorph::ErrorKind::Input);
+    return f.message;
 }
 
 } // namespace meshtest

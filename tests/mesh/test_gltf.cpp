@@ -14,6 +14,8 @@ using Catch::Matchers::Contains;
 using gltftest::GltfBuilder;
 using meshtest::checkWellFormed;
 using meshtest::failureOf;
+using meshtest::meshErrorOf;
+using meshtest::parsedMesh;
 using vkmorph::MeshData;
 
 namespace {
@@ -21,24 +23,13 @@ namespace {
 namespace fs = std::filesystem;
 using namespace gltftest;
 
-MeshData parsed(const std::string& bytes, const std::string& name) {
-    MeshData m = vkmorph::parseMeshBytes(bytes, name);
-    checkWellFormed(m);
-    return m;
-}
 
-std::string errorOf(const std::string& bytes, const std::string& name) {
-    const meshtest::Failure f = failureOf([&] { vkmorph::parseMeshBytes(bytes, name); });
-    CHECK(f.kind == vkmorph::ErrorKind::Input);
-    return f.message;
-}
-
-const std::vector<float> kTriangle = {0, 0, 0, 1, 0, 0, 0, 1, 0};
+const std::vector<float> kGltfTriangle = {0, 0, 0, 1, 0, 0, 0, 1, 0};
 
 // One triangle mesh and one node showing it.
 GltfBuilder triangleScene(const std::string& primitiveExtra = "") {
     GltfBuilder b;
-    const int p = b.data(kTriangle, kFloat, "VEC3");
+    const int p = b.data(kGltfTriangle, kFloat, "VEC3");
     b.members = {"\"meshes\": [{\"primitives\": [{\"attributes\": {\"POSITION\": " + std::to_string(p) + "}" +
                      primitiveExtra + "}]}]",
                  "\"nodes\": [{\"mesh\": 0}]", "\"scenes\": [{\"nodes\": [0]}]", "\"scene\": 0"};
@@ -49,7 +40,7 @@ GltfBuilder triangleScene(const std::string& primitiveExtra = "") {
 
 TEST_CASE("glTF: a node hierarchy places every primitive; u8, u16, u32 and no indices", "[gltf]") {
     GltfBuilder b;
-    const int p = b.data(kTriangle, kFloat, "VEC3");
+    const int p = b.data(kGltfTriangle, kFloat, "VEC3");
     const int i8 = b.data(std::vector<std::uint8_t>{0, 1, 2}, kUByte, "SCALAR");
     const int i16 = b.data(std::vector<std::uint16_t>{0, 1, 2}, kUShort, "SCALAR");
     const int i32 = b.data(std::vector<std::uint32_t>{0, 1, 2}, kUInt, "SCALAR");
@@ -61,7 +52,7 @@ TEST_CASE("glTF: a node hierarchy places every primitive; u8, u16, u32 and no in
         "\"nodes\": [{\"translation\": [10, 0, 0], \"children\": [1]}, {\"scale\": [2, 2, 2], \"mesh\": 0, "
         "\"children\": [2]}, {\"matrix\": [1,0,0,0, 0,1,0,0, 0,0,1,0, 0,0,5,1], \"mesh\": 1}, {\"mesh\": 0}]",
         "\"scenes\": [{\"nodes\": [3]}, {\"nodes\": [0]}]", "\"scene\": 1"};
-    const MeshData m = parsed(b.embedded(), "tree.gltf");
+    const MeshData m = parsedMesh(b.embedded(), "tree.gltf");
     CHECK(m.format == "glTF");
     REQUIRE(m.vertexCount() == 12); // four primitives of three vertices; node 3 is in the other scene
     CHECK(m.triangleCount() == 4);
@@ -80,7 +71,7 @@ TEST_CASE("glTF: a node hierarchy places every primitive; u8, u16, u32 and no in
 TEST_CASE("glTF: a rotation, and a mirroring scale that turns the winding round", "[gltf]") {
     GltfBuilder b = triangleScene();
     b.members[1] = "\"nodes\": [{\"rotation\": [0, 0, 0.7071067811865476, 0.7071067811865476], \"scale\": [1, 1, -1], \"mesh\": 0}]";
-    const MeshData m = parsed(b.embedded(), "turned.gltf");
+    const MeshData m = parsedMesh(b.embedded(), "turned.gltf");
     CHECK(m.positions[1].x == Approx(0.0f).margin(1e-6));
     CHECK(m.positions[1].y == Approx(1.0f));
     CHECK(m.triangles == std::vector<std::uint32_t>{0, 2, 1});
@@ -88,7 +79,7 @@ TEST_CASE("glTF: a rotation, and a mirroring scale that turns the winding round"
 
 TEST_CASE("glTF: a sparse accessor, quantized and normalized attributes", "[gltf]") {
     GltfBuilder b;
-    const int p = b.view(bytesOf(kTriangle));
+    const int p = b.view(bytesOf(kGltfTriangle));
     const int idx = b.view(bytesOf(std::vector<std::uint8_t>{2}));
     const int val = b.view(bytesOf(std::vector<float>{0, 3, 0}));
     const int sparse = b.accessor(p, kFloat, 3, "VEC3",
@@ -104,7 +95,7 @@ TEST_CASE("glTF: a sparse accessor, quantized and normalized attributes", "[gltf
                      "}}, {\"attributes\": {\"POSITION\": " + std::to_string(q) + ", \"NORMAL\": " + std::to_string(n) +
                      ", \"TEXCOORD_0\": " + std::to_string(uv) + ", \"COLOR_0\": " + std::to_string(rgb) + "}}]}]",
                  "\"nodes\": [{\"mesh\": 0}]"}; // no scenes: every root node
-    const MeshData m = parsed(b.embedded(), "quantized.gltf");
+    const MeshData m = parsedMesh(b.embedded(), "quantized.gltf");
     REQUIRE(m.vertexCount() == 6);
     CHECK(m.positions[2] == glm::vec3(0, 3, 0)); // the sparse value
     CHECK(m.positions[1] == glm::vec3(0, 0, 0) + glm::vec3(1, 0, 0));
@@ -124,7 +115,7 @@ TEST_CASE("glTF: a sparse accessor, quantized and normalized attributes", "[gltf
 
 TEST_CASE("glTF: morph targets, a sparse target, names, weights and a CUBICSPLINE animation in a .glb", "[gltf]") {
     GltfBuilder b;
-    const int p = b.data(kTriangle, kFloat, "VEC3");
+    const int p = b.data(kGltfTriangle, kFloat, "VEC3");
     const int up = b.data(std::vector<float>{0, 0, 1, 0, 0, 1, 0, 0, 1}, kFloat, "VEC3");
     const int idx = b.view(bytesOf(std::vector<std::uint16_t>{2, 0}));
     const int val = b.view(bytesOf(std::vector<float>{0, 0, 2}));
@@ -141,7 +132,7 @@ TEST_CASE("glTF: morph targets, a sparse target, names, weights and a CUBICSPLIN
                  "\"animations\": [{\"name\": \"rise\", \"samplers\": [{\"input\": " + std::to_string(times) +
                      ", \"output\": " + std::to_string(weights) + ", \"interpolation\": \"CUBICSPLINE\"}], "
                      "\"channels\": [{\"sampler\": 0, \"target\": {\"node\": 0, \"path\": \"weights\"}}]}]"};
-    const MeshData m = parsed(b.glb(), "morph.glb");
+    const MeshData m = parsedMesh(b.glb(), "morph.glb");
     CHECK(m.format == "glTF binary (GLB)");
     REQUIRE(m.scene);
     const vkmorph::SceneContents& s = *m.scene;
@@ -206,45 +197,45 @@ TEST_CASE("glTF: a .gltf with its buffer in a file beside it, and one whose buff
     CHECK(f.kind == vkmorph::ErrorKind::Input);
     CHECK_THAT(f.message, Contains((dir / "lost.gltf").string() + ": ") && Contains("lost.bin"));
     // From memory there is no directory to read a buffer from.
-    CHECK_THAT(errorOf(b.external("tri.bin"), "mem.gltf"), Contains("mem.gltf: ") && Contains("tri.bin"));
+    CHECK_THAT(meshErrorOf(b.external("tri.bin"), "mem.gltf"), Contains("mem.gltf: ") && Contains("tri.bin"));
     fs::remove_all(dir);
 }
 
 TEST_CASE("glTF: malformed files name the file and what is wrong", "[gltf][hostile]") {
-    CHECK_THAT(errorOf("{\"asset\": {\"version\": \"2.0\"}, \"meshes\": [", "bad.gltf"),
+    CHECK_THAT(meshErrorOf("{\"asset\": {\"version\": \"2.0\"}, \"meshes\": [", "bad.gltf"),
                Contains("bad.gltf:1: not valid JSON at column 42: syntax error"));
-    CHECK_THAT(errorOf("{\"asset\": {\"version\": \"1.0\"}}", "old.gltf"), Contains("old.gltf: glTF 1.0: vkmorph reads glTF 2.0"));
+    CHECK_THAT(meshErrorOf("{\"asset\": {\"version\": \"1.0\"}}", "old.gltf"), Contains("old.gltf: glTF 1.0: vkmorph reads glTF 2.0"));
     {
         GltfBuilder b = triangleScene();
         b.accessors[0] = "{\"bufferView\": 0, \"componentType\": 5126, \"count\": 100, \"type\": \"VEC3\"}";
-        CHECK_THAT(errorOf(b.embedded(), "far.gltf"),
+        CHECK_THAT(meshErrorOf(b.embedded(), "far.gltf"),
                    Contains("far.gltf: mesh 0 primitive 0 POSITION (accessor 0): 100 elements from byte 0 reach beyond "
                             "its buffer view (36 bytes)"));
     }
     {
         GltfBuilder b = triangleScene();
-        CHECK_THAT(errorOf(b.json("data:application/octet-stream;base64," + base64(b.bin), 1000), "short.gltf"),
+        CHECK_THAT(meshErrorOf(b.json("data:application/octet-stream;base64," + base64(b.bin), 1000), "short.gltf"),
                    Contains("short.gltf: not a valid glTF file"));
         b.views[0] = "{\"buffer\": 0, \"byteOffset\": 0, \"byteLength\": 400}";
-        CHECK_THAT(errorOf(b.embedded(), "view.gltf"), Contains("view.gltf: ") && Contains("reaches beyond buffer 0 (36 bytes)"));
+        CHECK_THAT(meshErrorOf(b.embedded(), "view.gltf"), Contains("view.gltf: ") && Contains("reaches beyond buffer 0 (36 bytes)"));
         b.views[0] = "{\"buffer\": 3, \"byteOffset\": 0, \"byteLength\": 36}";
-        CHECK_THAT(errorOf(b.embedded(), "nobuf.gltf"), Contains("nobuf.gltf: ") && Contains("names buffer 3, which does not exist"));
+        CHECK_THAT(meshErrorOf(b.embedded(), "nobuf.gltf"), Contains("nobuf.gltf: ") && Contains("names buffer 3, which does not exist"));
     }
     {
         GltfBuilder b = triangleScene(", \"targets\": [{\"POSITION\": 1}]");
         b.data(std::vector<float>{0, 0, 1, 0, 0, 1}, kFloat, "VEC3");
-        CHECK_THAT(errorOf(b.embedded(), "targets.gltf"),
+        CHECK_THAT(meshErrorOf(b.embedded(), "targets.gltf"),
                    Contains("targets.gltf: mesh 0 primitive 0 target 0: POSITION has 2 elements, its primitive's POSITION 3"));
     }
     {
         GltfBuilder b = triangleScene(", \"indices\": 1");
         b.data(std::vector<std::uint16_t>{0, 1, 3}, kUShort, "SCALAR");
-        CHECK_THAT(errorOf(b.embedded(), "index.gltf"), Contains("index.gltf: mesh 0 primitive 0: index 3 is out of range (3 vertices)"));
+        CHECK_THAT(meshErrorOf(b.embedded(), "index.gltf"), Contains("index.gltf: mesh 0 primitive 0: index 3 is out of range (3 vertices)"));
     }
     {
         GltfBuilder b = triangleScene();
         b.members[1] = "\"nodes\": [{\"mesh\": 0, \"children\": [0]}]";
-        CHECK_THAT(errorOf(b.embedded(), "cycle.gltf"), Contains("cycle.gltf: node 0 appears twice"));
+        CHECK_THAT(meshErrorOf(b.embedded(), "cycle.gltf"), Contains("cycle.gltf: node 0 appears twice"));
     }
-    CHECK_THAT(errorOf(std::string("glTF\x02\0\0\0\x10\0\0\0", 12), "cut.glb"), Contains("cut.glb: not a valid glTF file"));
+    CHECK_THAT(meshErrorOf(std::string("glTF\x02\0\0\0\x10\0\0\0", 12), "cut.glb"), Contains("cut.glb: not a valid glTF file"));
 }

@@ -14,6 +14,8 @@
 using Catch::Matchers::Contains;
 using meshtest::checkWellFormed;
 using meshtest::failureOf;
+using meshtest::meshErrorOf;
+using meshtest::parsedMesh;
 using vkmorph::MeshData;
 using vkmorph::MeshFormat;
 
@@ -21,17 +23,6 @@ namespace {
 
 namespace fs = std::filesystem;
 
-MeshData parsed(const std::string& bytes, const std::string& name) {
-    MeshData m = vkmorph::parseMeshBytes(bytes, name);
-    checkWellFormed(m);
-    return m;
-}
-
-std::string errorOf(const std::string& bytes, const std::string& name) {
-    const meshtest::Failure f = failureOf([&] { vkmorph::parseMeshBytes(bytes, name); });
-    CHECK(f.kind == vkmorph::ErrorKind::Input);
-    return f.message;
-}
 
 // A unit cube of 6 quads, counter-clockwise from outside.
 const float kCube[8][3] = {{0, 0, 0}, {1, 0, 0}, {1, 1, 0}, {0, 1, 0}, {0, 0, 1}, {1, 0, 1}, {1, 1, 1}, {0, 1, 1}};
@@ -132,12 +123,12 @@ TEST_CASE("formats: by content where it says, by extension otherwise", "[formats
     CHECK(detectFormat("\x01\x02garbage", "a.obj", std::nullopt) == MeshFormat::Obj); // the OBJ reader says what
     CHECK(detectFormat("plyx", "a.ply", std::nullopt) == MeshFormat::Ply);  // the PLY reader says what
     CHECK(detectFormat("\x01\x02garbage", "a.bin", std::nullopt) == MeshFormat::Unknown);
-    CHECK_THAT(errorOf("\x01\x02garbage", "a.bin"),
+    CHECK_THAT(meshErrorOf("\x01\x02garbage", "a.bin"),
                Contains("a.bin: not a mesh file vkmorph reads: it reads OBJ, PLY, STL, OFF, glTF"));
 }
 
 TEST_CASE("formats: PLY, ASCII and binary, little and big endian", "[formats][ply]") {
-    const MeshData ascii = parsed(asciiPly(), "cube.ply");
+    const MeshData ascii = parsedMesh(asciiPly(), "cube.ply");
     checkCube(ascii, true);
     CHECK(ascii.format == "PLY");
     REQUIRE(ascii.colors.size() == 8);
@@ -145,7 +136,7 @@ TEST_CASE("formats: PLY, ASCII and binary, little and big endian", "[formats][pl
     CHECK(ascii.colors[3].b == Approx(0.2f));
     CHECK_FALSE(ascii.normalsFromFile);
     for (bool big : {false, true}) {
-        const MeshData m = parsed(binaryPly(big), big ? "be.ply" : "le.ply");
+        const MeshData m = parsedMesh(binaryPly(big), big ? "be.ply" : "le.ply");
         checkCube(m, true);
         CHECK(m.normalsFromFile);
         CHECK(m.positions == ascii.positions);
@@ -155,9 +146,9 @@ TEST_CASE("formats: PLY, ASCII and binary, little and big endian", "[formats][pl
 }
 
 TEST_CASE("formats: STL, ASCII and binary, welded into a closed surface", "[formats][stl]") {
-    const MeshData ascii = parsed(asciiStl(), "cube.stl");
+    const MeshData ascii = parsedMesh(asciiStl(), "cube.stl");
     checkCube(ascii, false);
-    const MeshData binary = parsed(binaryStl("solid cube, a binary header that starts like ASCII"), "cube.stl");
+    const MeshData binary = parsedMesh(binaryStl("solid cube, a binary header that starts like ASCII"), "cube.stl");
     checkCube(binary, false);
     CHECK(binary.positions == ascii.positions);
     CHECK(binary.triangles == ascii.triangles);
@@ -168,7 +159,7 @@ TEST_CASE("formats: OFF with colours, polygons kept", "[formats][off]") {
     std::string off = "COFF\n# the cube\n8 6 0\n";
     for (const auto& v : kCube) off += std::to_string(v[0]) + " " + std::to_string(v[1]) + " " + std::to_string(v[2]) + " 0 255 0 255\n";
     for (const auto& q : kQuads) off += "4 " + std::to_string(q[0]) + " " + std::to_string(q[1]) + " " + std::to_string(q[2]) + " " + std::to_string(q[3]) + " 1 0 0\n";
-    const MeshData m = parsed(off, "cube.off");
+    const MeshData m = parsedMesh(off, "cube.off");
     checkCube(m, true);
     REQUIRE(m.colors.size() == 8);
     CHECK(m.colors[0] == glm::vec3(0, 1, 0));
@@ -206,40 +197,40 @@ TEST_CASE("formats: malformed PLY, STL and OFF name the file, line and problem",
     const std::string head = "ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\nproperty float y\n"
                              "property float z\nelement face 1\nproperty list uchar int vertex_indices\nend_header\n";
     const std::string verts = "0 0 0\n1 0 0\n0 1 0\n";
-    CHECK_THAT(errorOf(head + verts + "3 0 1 7\n", "a.ply"), Contains("a.ply:13: vertex index 7 is out of range (3 vertices)"));
-    CHECK_THAT(errorOf(head + verts + "2 0 1\n", "a.ply"), Contains("a.ply:13: a face of fewer than 3 vertices"));
-    CHECK_THAT(errorOf(head + "0 0 nan\n" + verts, "a.ply"), Contains("a.ply:10: 'nan' is not a finite number"));
-    CHECK_THAT(errorOf(head + "0 0 1.2.3\n" + verts, "a.ply"), Contains("a.ply:10: '1.2.3' is not a number"));
-    CHECK_THAT(errorOf(head + verts + "3 0 1 2 3\n", "a.ply"), Contains("a.ply:13: more values on the line"));
-    CHECK_THAT(errorOf(head + verts, "a.ply"), Contains("a.ply:7: declares 1 face entries, more than the rest"));
-    CHECK_THAT(errorOf("ply\nformat ascii 1.0\nelement vertex 100000000\nproperty float x\nend_header\n0\n", "a.ply"),
+    CHECK_THAT(meshErrorOf(head + verts + "3 0 1 7\n", "a.ply"), Contains("a.ply:13: vertex index 7 is out of range (3 vertices)"));
+    CHECK_THAT(meshErrorOf(head + verts + "2 0 1\n", "a.ply"), Contains("a.ply:13: a face of fewer than 3 vertices"));
+    CHECK_THAT(meshErrorOf(head + "0 0 nan\n" + verts, "a.ply"), Contains("a.ply:10: 'nan' is not a finite number"));
+    CHECK_THAT(meshErrorOf(head + "0 0 1.2.3\n" + verts, "a.ply"), Contains("a.ply:10: '1.2.3' is not a number"));
+    CHECK_THAT(meshErrorOf(head + verts + "3 0 1 2 3\n", "a.ply"), Contains("a.ply:13: more values on the line"));
+    CHECK_THAT(meshErrorOf(head + verts, "a.ply"), Contains("a.ply:7: declares 1 face entries, more than the rest"));
+    CHECK_THAT(meshErrorOf("ply\nformat ascii 1.0\nelement vertex 100000000\nproperty float x\nend_header\n0\n", "a.ply"),
                Contains("a.ply:3: declares 100000000 vertex entries, more than the rest of the file can hold"));
-    CHECK_THAT(errorOf("ply\nformat binary_little_endian 1.0\nelement vertex 1\nproperty float x\nproperty float y\n"
+    CHECK_THAT(meshErrorOf("ply\nformat binary_little_endian 1.0\nelement vertex 1\nproperty float x\nproperty float y\n"
                        "property float z\nelement face 1\nproperty list uchar int vertex_indices\nend_header\n" +
                            std::string(12, '\0') + "\x03", "b.ply"),
                Contains("b.ply: at byte 182: a list longer than the rest of the file can hold"));
-    CHECK_THAT(errorOf("ply\nformat ascii 2.0\n", "a.ply"), Contains("a.ply:2: expected 'format ENCODING 1.0'"));
-    CHECK_THAT(errorOf("ply\nformat ascii 1.0\nelement vertex 1\nproperty float q\nend_header\n1\n", "a.ply"),
+    CHECK_THAT(meshErrorOf("ply\nformat ascii 2.0\n", "a.ply"), Contains("a.ply:2: expected 'format ENCODING 1.0'"));
+    CHECK_THAT(meshErrorOf("ply\nformat ascii 1.0\nelement vertex 1\nproperty float q\nend_header\n1\n", "a.ply"),
                Contains("a.ply:3: the vertex element has no x, y and z properties"));
-    CHECK_THAT(errorOf("ply\nformat ascii 1.0\n", "a.ply"), Contains("a.ply: the PLY header has no end_header line"));
-    CHECK_THAT(errorOf("plyx\n", "a.ply"), Contains("a.ply:1: not a PLY file"));
+    CHECK_THAT(meshErrorOf("ply\nformat ascii 1.0\n", "a.ply"), Contains("a.ply: the PLY header has no end_header line"));
+    CHECK_THAT(meshErrorOf("plyx\n", "a.ply"), Contains("a.ply:1: not a PLY file"));
 
     std::string stl = binaryStl();
-    CHECK_THAT(errorOf(stl.substr(0, stl.size() - 7), "cut.stl"),
+    CHECK_THAT(meshErrorOf(stl.substr(0, stl.size() - 7), "cut.stl"),
                Contains("cut.stl: a binary STL file that declares 12 triangles (684 bytes) but has 677 bytes"));
     std::string nan = stl;
     const float inf = INFINITY;
     std::memcpy(nan.data() + 84 + 12, &inf, 4);
-    CHECK_THAT(errorOf(nan, "nan.stl"), Contains("nan.stl: triangle 1 (at byte 96): a coordinate that is not finite"));
-    CHECK_THAT(errorOf("solid x\nfacet normal 0 0 1\nouter loop\nvertex 0 0 0\nvertex 1 0 0\nendloop\n", "a.stl"),
+    CHECK_THAT(meshErrorOf(nan, "nan.stl"), Contains("nan.stl: triangle 1 (at byte 96): a coordinate that is not finite"));
+    CHECK_THAT(meshErrorOf("solid x\nfacet normal 0 0 1\nouter loop\nvertex 0 0 0\nvertex 1 0 0\nendloop\n", "a.stl"),
                Contains("a.stl:6: a facet of 2 vertices: STL facets are triangles"));
-    CHECK_THAT(errorOf("solid x\nfacet normal 0 0 1\nouter loop\nvertex 0 0 x\n", "a.stl"), Contains("a.stl:4: 'x' is not a number"));
-    CHECK_THAT(errorOf("solid x\nfacet normal 0 0 1\n", "a.stl"), Contains("a.stl:2: the file ends inside a solid"));
+    CHECK_THAT(meshErrorOf("solid x\nfacet normal 0 0 1\nouter loop\nvertex 0 0 x\n", "a.stl"), Contains("a.stl:4: 'x' is not a number"));
+    CHECK_THAT(meshErrorOf("solid x\nfacet normal 0 0 1\n", "a.stl"), Contains("a.stl:2: the file ends inside a solid"));
 
-    CHECK_THAT(errorOf("OFF\n3 1 0\n0 0 0\n1 0 0\n0 1 0\n3 0 1 3\n", "a.off"), Contains("a.off:6: vertex index 3 is out of range"));
-    CHECK_THAT(errorOf("OFF\n3 0 0\n0 0 0\n1 0 0\n# the file is cut here\n", "a.off"),
+    CHECK_THAT(meshErrorOf("OFF\n3 1 0\n0 0 0\n1 0 0\n0 1 0\n3 0 1 3\n", "a.off"), Contains("a.off:6: vertex index 3 is out of range"));
+    CHECK_THAT(meshErrorOf("OFF\n3 0 0\n0 0 0\n1 0 0\n# the file is cut here\n", "a.off"),
                Contains("a.off:5: the file ends before its last vertex"));
-    CHECK_THAT(errorOf("OFF\n99999999 1 0\n0 0 0\n", "a.off"), Contains("a.off:2: declares 99999999 vertices"));
-    CHECK_THAT(errorOf("OFF BINARY\n", "a.off"), Contains("a.off:1: binary OFF is not read"));
-    CHECK_THAT(errorOf("OFF\n3 1 0\n0 0 inf\n1 0 0\n0 1 0\n3 0 1 2\n", "a.off"), Contains("a.off:3: 'inf' is not a finite number"));
+    CHECK_THAT(meshErrorOf("OFF\n99999999 1 0\n0 0 0\n", "a.off"), Contains("a.off:2: declares 99999999 vertices"));
+    CHECK_THAT(meshErrorOf("OFF BINARY\n", "a.off"), Contains("a.off:1: binary OFF is not read"));
+    CHECK_THAT(meshErrorOf("OFF\n3 1 0\n0 0 inf\n1 0 0\n0 1 0\n3 0 1 2\n", "a.off"), Contains("a.off:3: 'inf' is not a finite number"));
 }
