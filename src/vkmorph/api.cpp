@@ -1,10 +1,13 @@
 #include "vkmorph/vkmorph.hpp"
 
 #include <algorithm>
+#include <cctype>
 #include <cmath>
 #include <cstdio>
 #include <cstring>
 #include <sstream>
+
+#include <glm/geometric.hpp>
 
 #include "correspond/fidelity.h"
 #include "correspond/mesh_stats.h"
@@ -15,7 +18,9 @@
 #include "io/frame_sink.h"
 #include "io/png.h"
 #include "mesh/demo_shapes.h"
-#include "mesh/obj_loader.h"
+#include "mesh/gltf_loader.h"
+#include "mesh/mesh_file.h"
+#include "mesh/scene.h"
 #include "mesh/sphere_pair.h"
 #include "morph/morph_builder.h"
 #include "morph/timeline.h"
@@ -106,9 +111,49 @@ const MeshData& Mesh::data() const { return *data_; }
 
 Mesh Mesh::load(const std::filesystem::path& path) {
     std::vector<std::string> warnings;
-    MeshData data = loadObj(path, &warnings);
+    MeshData data = loadMeshFile(path, &warnings);
     data.warnings = std::move(warnings);
     return wrap(std::move(data));
+}
+
+Mesh Mesh::parse(std::span<const std::uint8_t> bytes, const std::string& name) {
+    std::vector<std::string> warnings;
+    MeshData data = parseMeshBytes({reinterpret_cast<const char*>(bytes.data()), bytes.size()}, name, &warnings);
+    data.warnings = std::move(warnings);
+    return wrap(std::move(data));
+}
+
+std::size_t Mesh::targetCount() const { return data_->scene ? data_->scene->targets.size() : 0; }
+
+Mesh Mesh::target(std::size_t k) const {
+    if (k >= targetCount())
+        throw settingError("target", std::to_string(k) + " is not one of the mesh's " + std::to_string(targetCount()) +
+                                         " morph targets");
+    const MorphTarget& t = data_->scene->targets[k];
+    MeshData m = *data_;
+    m.scene = nullptr;
+    m.source = data_->source + " (" + t.name + ")";
+    for (std::size_t i = 0; i < m.positions.size(); ++i) m.positions[i] += t.positions[i];
+    if (t.normals.empty()) {
+        m.normals = computeNormals(m.positions, m.triangles);
+    } else {
+        for (std::size_t i = 0; i < m.normals.size(); ++i) {
+            const glm::vec3 n = m.normals[i] + t.normals[i];
+            const float len = glm::length(n);
+            m.normals[i] = len > 1e-6f && std::isfinite(len) ? n / len : data_->normals[i];
+        }
+    }
+    return wrap(std::move(m));
+}
+
+std::vector<float> Mesh::defaultWeights() const {
+    return data_->scene ? data_->scene->weights : std::vector<float>{};
+}
+
+std::vector<float> Mesh::animationWeights(std::size_t animation, double seconds) const {
+    if (!data_->scene || animation >= data_->scene->animations.size())
+        throw settingError("animation", std::to_string(animation) + " is not one of the mesh's animations");
+    return sampleWeights(data_->scene->animations[animation], targetCount(), seconds);
 }
 
 Mesh Mesh::fromArrays(std::span<const float> positions, std::span<const std::uint32_t> triangles,
@@ -168,7 +213,8 @@ MeshInfo Mesh::info() const {
     const MeshData& m = *data_;
     Bounds b = computeBounds(m);
     MeshStats stats = analyse(m);
-    return MeshInfo{.source = m.source,
+    MeshInfo info{.source = m.source,
+                    .format = m.format,
                     .vertices = m.vertexCount(),
                     .triangles = m.triangleCount(),
                     .edges = m.edges.size(),
@@ -187,6 +233,23 @@ MeshInfo Mesh::info() const {
                     .eulerCharacteristic = stats.eulerCharacteristic,
                     .genus = stats.genus.value_or(-1),
                     .warnings = m.warnings};
+    if (m.scene) {
+        const SceneContents& scene = *m.scene;
+        for (const SceneMeshSummary& s : scene.meshes)
+            info.sceneMeshes.push_back({.name = s.name, .instances = s.instances, .primitives = s.primitives, .targets = s.targets});
+        for (std::size_t k = 0; k < scene.targets.size(); ++k)
+            info.targets.push_back({.name = scene.targets[k].name,
+                                    .defaultWeight = k < scene.weights.size() ? scene.weights[k] : 0.0f});
+        static constexpr const char* kInterpolation[] = {"LINEAR", "STEP", "CUBICSPLINE"};
+        for (const WeightsAnimation& a : scene.animations)
+            info.animations.push_back({.name = a.name,
+                                       .channels = a.channels,
+                                       .movesWeights = !a.times.empty(),
+                                       .interpolation = a.times.empty() ? "" : kInterpolation[int(a.interpolation)],
+                                       .duration = a.duration(),
+                                       .keyframes = a.times.size()});
+    }
+    return info;
 }
 
 Mesh loadMesh(const std::filesystem::path& path) { return Mesh::load(path); }
@@ -194,6 +257,70 @@ Mesh loadMesh(const std::filesystem::path& path) { return Mesh::load(path); }
 Mesh meshFromArrays(std::span<const float> positions, std::span<const std::uint32_t> triangles,
                     std::span<const float> normals, const std::string& name) {
     return Mesh::fromArrays(positions, triangles, normals, name);
+}
+
+namespace {
+
+template <class Vec> std::vector<Vec> vectors(const std::vector<float>& v) {
+    std::vector<Vec> out(v.size() / std::size_t(Vec::length()));
+    std::memcpy(out.data(), v.data(), out.size() * sizeof(Vec));
+    return out;
+}
+
+// The geometry checked (sizes, indices) as the base of a glTF mesh.
+GltfMorphOut gltfBase(const Geometry& g) {
+    MeshData m = fromGeometry(g);
+    GltfMorphOut out;
+    out.positions = std::move(m.positions);
+    out.normals = std::move(m.normals);
+    out.colors = std::move(m.colors);
+    out.texcoords = std::move(m.texcoords);
+    out.triangles = std::move(m.triangles);
+    return out;
+}
+
+bool isBinaryGltf(const std::filesystem::path& path) {
+    std::string ext = path.extension().string();
+    std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return char(std::tolower(c)); });
+    return ext == ".glb";
+}
+
+} // namespace
+
+void saveGltf(const std::filesystem::path& path, const Geometry& geometry) {
+    saveFile(path, encodeGltf(gltfBase(geometry), isBinaryGltf(path)));
+}
+
+void saveGltf(const std::filesystem::path& path, const Morph& morph, std::span<const double> times, double fps) {
+    if (!(fps > 0.0 && std::isfinite(fps))) throw settingError("fps", "must be a positive number");
+    const std::size_t segments = morph.segmentCount(), keyframes = morph.keyframeCount();
+    if (keyframes < 2) throw Error(ErrorKind::Usage, "a glTF morph needs two keyframes or more");
+    const Geometry base = morph.segmentStart(0);
+    GltfMorphOut out = gltfBase(base);
+    for (std::size_t s = 0; s < segments; ++s) {
+        const Geometry start = morph.segmentStart(s), end = morph.segmentEnd(s);
+        if (start.positions.size() != base.positions.size() || start.triangles != base.triangles)
+            throw Error(ErrorKind::Input,
+                        morph.keyframeSource(s) + " -> " + morph.keyframeSource((s + 1) % keyframes) +
+                            ": its shared mesh is not the first segment's, so the keyframes cannot be targets of one "
+                            "glTF mesh (a glTF morph of more than two keyframes needs meshes of one topology)");
+        if (s + 1 < keyframes) {
+            out.targetPositions.push_back(vectors<glm::vec3>(end.positions));
+            out.targetNormals.push_back(vectors<glm::vec3>(end.normals));
+            out.targetNames.push_back(std::filesystem::path(morph.keyframeSource(s + 1)).stem().string());
+        }
+    }
+    // Each frame a keyframe of the animation: the segment's two ends weighted by where in it the frame is.
+    for (std::size_t i = 0; i < times.size(); ++i) {
+        const MorphPosition at = locate(morph, times[i]);
+        std::vector<float> w(keyframes - 1, 0.0f);
+        const std::size_t from = at.segment, to = (at.segment + 1) % keyframes;
+        if (from >= 1) w[from - 1] += 1.0f - at.local;
+        if (to >= 1) w[to - 1] += at.local;
+        out.times.push_back(float(double(i) / fps));
+        out.weights.insert(out.weights.end(), w.begin(), w.end());
+    }
+    saveFile(path, encodeGltf(out, isBinaryGltf(path)));
 }
 
 void saveObj(const std::filesystem::path& path, const Geometry& geometry) {
