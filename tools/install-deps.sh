@@ -4,7 +4,8 @@
 #   install-deps.sh           to build and run the vkmorph tool and the library (what tools/demo.sh needs)
 #   install-deps.sh --test    also what the test suite needs: the validation layers, Catch2, ffmpeg, the Python
 #                             module's build and tests (-DVKMORPH_PYTHON=ON: pybind11, numpy, pytest), Pillow
-#                             and Chromium (they decode the animations and open the report page)
+#                             and Chromium (they decode the animations and open the report page); and, where
+#                             node and npm are installed, the Khronos glTF Validator from npm (gltf-validator)
 #   install-deps.sh --fuzz    also clang and its libFuzzer (tools/fuzz.sh)
 set -euo pipefail
 
@@ -22,14 +23,25 @@ case "${1:-}" in
   *) echo "usage: install-deps.sh [--test|--fuzz]" >&2; exit 2 ;;
 esac
 
+# The glTF Validator is not a Debian package: npm, into the global modules, where node and npm are.
+install_gltf_validator() {
+  [ "${1:-}" = --test ] && command -v node >/dev/null && command -v npm >/dev/null || return 0
+  NODE_PATH=$(npm root -g) node -e "require('gltf-validator')" 2>/dev/null && return 0
+  local sudo=""
+  [ "$(id -u)" -eq 0 ] || sudo=sudo
+  echo "install-deps: installing gltf-validator (npm)" >&2
+  $sudo npm install -g --silent gltf-validator >/dev/null || echo "install-deps: gltf-validator not installed" >&2
+}
+
 missing=()
 for p in "${packages[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
 done
-[ ${#missing[@]} -eq 0 ] && exit 0
+if [ ${#missing[@]} -eq 0 ]; then install_gltf_validator "${1:-}"; exit 0; fi
 
 sudo=""
 [ "$(id -u)" -eq 0 ] || sudo=sudo
 echo "install-deps: installing ${missing[*]}" >&2
 $sudo apt-get update -qq
 DEBIAN_FRONTEND=noninteractive $sudo apt-get install -y -qq --no-install-recommends "${missing[@]}" >/dev/null
+install_gltf_validator "${1:-}"
