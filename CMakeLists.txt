@@ -56,6 +56,7 @@ set(SHADER_SOURCES
   shaders/morph.comp
   shaders/normals.comp
   shaders/cull.comp
+  shaders/volume.comp
   shaders/surface.vert
   shaders/surface.frag
   shaders/gouraud.vert

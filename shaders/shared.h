@@ -92,6 +92,34 @@ struct CullParams {
     uint capacity;      // triangles the compacted index buffer holds; past it the full draw is used
 };
 
+// The volume pass (shaders/volume.comp, src/render/volume_pass.h): four dispatches of one shader, picked by
+// SPEC_VOLUME_STAGE, blend two signed distance fields at t and make their zero set into triangles (surface nets),
+// in the same order as polygonise() on the CPU (src/correspond/volume_field.h), with the indirect draws of them.
+#define SPEC_VOLUME_STAGE 0
+#define VOLUME_STAGE_BLEND 0u    // an invocation per sample: (1 - t) a + t b
+#define VOLUME_STAGE_CLASSIFY 1u // an invocation per 32 samples: a bit per cell that changes sign, quads per word
+#define VOLUME_STAGE_SCAN 2u     // one workgroup: each word's first vertex and quad, and the draw commands
+#define VOLUME_STAGE_EMIT 3u     // an invocation per 32 samples: their vertices and quads
+#define VOLUME_WORKGROUP_SIZE 256
+// The commands buffer, in uints: the surface (VkDrawIndexedIndirectCommand), the edges as lines (the same), the
+// edges as quads (VkDrawIndirectCommand), the markers (the same), then the vertices and quads made (unclamped).
+#define VOLUME_COMMAND_SURFACE 0
+#define VOLUME_COMMAND_LINES 5
+#define VOLUME_COMMAND_EDGE_QUADS 10
+#define VOLUME_COMMAND_MARKERS 14
+#define VOLUME_COMMAND_VERTICES 18
+#define VOLUME_COMMAND_QUADS 19
+#define VOLUME_COMMAND_UINTS 20
+
+// Volume pass push constants. `buffers` is the address of the table declared in volume.comp (VolumeBuffers).
+struct VolumeParams {
+    mat4 model;         // grid coordinates (sample i, j, k at (i, j, k)) to world space
+    address buffers;
+    uint nx, ny, nz;    // samples per axis
+    float t;
+    uint vertexCapacity, quadCapacity; // what the output buffers hold
+};
+
 // Surface pass push constants (std430, 128 bytes: the most every device offers).
 struct RasterParams {
     mat4 viewProjection;

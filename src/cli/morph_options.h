@@ -8,7 +8,7 @@ namespace CLI { class App; }
 
 namespace vkmorph::cli {
 
-// --align, --correspondence, --normals, --sweep, --sweep-softness, --weight-map, --loop, --easing, bound to `job`.
+// --align, --correspondence, --grid, --normals, --sweep, --sweep-softness, --weight-map, --loop, --easing, bound to `job`.
 void addMorphOptions(CLI::App& command, RenderJob& job);
 
 } // namespace vkmorph::cli

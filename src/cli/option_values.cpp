@@ -128,7 +128,7 @@ void parseIndexedVec3(const std::string& option, const std::string& text, std::u
 }
 
 const std::vector<std::string> kAlignmentNames = {"none", "center", "bounds"};
-const std::vector<std::string> kCorrespondenceNames = {"auto", "vertex", "index", "project", "two-way", "sphere"};
+const std::vector<std::string> kCorrespondenceNames = {"auto", "vertex", "index", "project", "two-way", "sphere", "volume"};
 const std::vector<std::string> kNormalNames = {"auto", "recompute", "lerp"};
 const std::vector<std::string> kSweepNames = {"none", "x", "y", "z", "-x", "-y", "-z"};
 const std::vector<std::string> kEasingNames = {"linear", "smoothstep", "quad-in-out", "cubic-in-out", "sine-in-out"};
@@ -188,6 +188,7 @@ std::string flagFor(const std::string& setting) {
         {"frames", "--frames"},
         {"keyframes", "meshes"},
         {"sweepSoftness", "--sweep-softness"},
+        {"grid", "--grid"},
         {"weightMap", "--weight-map"},
     };
     auto found = flags.find(setting);

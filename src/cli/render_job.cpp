@@ -189,9 +189,11 @@ std::vector<Field> makeFields() {
     f.push_back(option("align", "--align", &RenderJob::align,
                        "none, center, or bounds (centre all, scale each to the first mesh's bounding box)"));
     f.push_back(option("correspondence", "--correspondence", &RenderJob::correspondence,
-                       "auto (vertex by vertex for the same topology, else sphere for genus-0 pairs, else two-way), "
-                       "vertex, sphere, two-way, project, or index "
+                       "auto (vertex by vertex for the same topology, else sphere for two closed genus-0 meshes, "
+                       "else volume), vertex, sphere, volume, two-way, project, or index "
                        "(the original program's pad/truncate)"));
+    f.push_back(option("grid", "--grid", &RenderJob::grid,
+                       "The volume correspondence's grid: samples along the longest axis, 16..512"));
     f.push_back(option("normals", "--normals", &RenderJob::normals,
                        "auto, recompute (from the morphed geometry, on the GPU, each frame) or lerp; auto recomputes "
                        "unless a mesh brings its own normals"));
@@ -473,6 +475,7 @@ MorphSettings toMorphSettings(const RenderJob& job) {
     settings.normals = NormalMode(parseChoice("normals", job.normals, kNormalNames));
     settings.sweep = SweepAxis(parseChoice("sweep", job.sweep, kSweepNames));
     settings.sweepSoftness = job.sweepSoftness;
+    settings.grid = job.grid;
     settings.easing = Easing(parseChoice("easing", job.easing, kEasingNames));
     settings.loop = job.loop;
     if (!job.weightMap.empty()) {

@@ -47,12 +47,13 @@ enum class Alignment {
 
 // How two keyframes of different topology are made into one mesh in two shapes.
 enum class CorrespondenceMethod {
-    Auto,    // VertexByVertex when the two have the same vertices and triangles, else Sphere, else TwoWay
+    Auto,    // VertexByVertex when the two have the same vertices and triangles, else Sphere, else Volume
     VertexByVertex, // the same vertices and triangles in two shapes (an Input Error for meshes that are not)
     Index,   // the original program's mode: vertex i of A goes to vertex i % nB of B
     Project, // one-sided: A's triangles, refined, with A's vertices going to their closest points on B
     TwoWay,  // A's and B's triangles together, each projected onto the other mesh at its other end
     Sphere,  // A's and B's triangles together, each mapped through a common spherical parameterisation (genus 0)
+    Volume,  // signed distance fields of both, blended and made into a surface per frame; the ends draw the inputs
 };
 
 // Which normals a frame is shaded with.
@@ -71,6 +72,9 @@ enum class Easing { Linear, Smoothstep, QuadInOut, CubicInOut, SineInOut };
 struct MorphSettings {
     Alignment align = Alignment::Bounds;
     CorrespondenceMethod correspondence = CorrespondenceMethod::Auto;
+    // The volumetric morph's grid: samples along the longest axis of the pair's bounds, 16..512 (memory and
+    // build time grow as its cube).
+    std::uint32_t grid = 128;
     NormalMode normals = NormalMode::Auto;
     SweepAxis sweep = SweepAxis::None;
     float sweepSoftness = 0.3f;    // width of the sweep's front, a fraction of the morph, in (0, 10]

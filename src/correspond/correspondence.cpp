@@ -35,6 +35,22 @@ MorphTopology byIndex(const MeshData& a, const MeshData& b) {
     return out;
 }
 
+// Both meshes as they are at the ends, the fields' surface between them.
+MorphTopology volumeMorph(const MeshData& a, const MeshData& b, std::uint32_t grid, const std::string& whyNotSphere) {
+    MorphTopology out;
+    auto field = std::make_shared<VolumeField>(buildVolumeField(a, b, grid));
+    out.description = "volume: signed distance fields on a " + std::to_string(field->nx) + " x " +
+                      std::to_string(field->ny) + " x " + std::to_string(field->nz) +
+                      " grid, blended and polygonised per frame; the inputs themselves at the ends";
+    if (!whyNotSphere.empty()) out.description += " (no sphere map: " + whyNotSphere + ")";
+    out.sphereRefusal = whyNotSphere;
+    out.volume = std::move(field);
+    out.start = a;
+    out.end = b;
+    out.method = CorrespondenceMethod::Volume;
+    return out;
+}
+
 } // namespace
 
 std::string_view methodName(CorrespondenceMethod method) {
@@ -45,6 +61,7 @@ std::string_view methodName(CorrespondenceMethod method) {
     case CorrespondenceMethod::Project: return "project";
     case CorrespondenceMethod::TwoWay: return "two-way";
     case CorrespondenceMethod::Sphere: return "sphere";
+    case CorrespondenceMethod::Volume: return "volume";
     }
     return "?";
 }
@@ -60,7 +77,8 @@ CorrespondenceReport MorphTopology::report() const {
             .seconds = seconds};
 }
 
-MorphTopology buildCorrespondence(const MeshData& a, const MeshData& b, CorrespondenceMethod method) {
+MorphTopology buildCorrespondence(const MeshData& a, const MeshData& b, CorrespondenceMethod method,
+                                  std::uint32_t grid) {
     const auto started = std::chrono::steady_clock::now();
     for (const MeshData* mesh : {&a, &b}) {
         if (mesh->positions.empty()) throw inputError(mesh->source, 0, "has no vertices: there is nothing to morph");
@@ -82,6 +100,8 @@ MorphTopology buildCorrespondence(const MeshData& a, const MeshData& b, Correspo
         out.description = "same topology, vertex by vertex";
     } else if (method == CorrespondenceMethod::Index) {
         out = byIndex(a, b);
+    } else if (method == CorrespondenceMethod::Volume) {
+        out = volumeMorph(a, b, grid, "");
     } else if (method == CorrespondenceMethod::Auto || method == CorrespondenceMethod::Sphere) {
         for (const MeshData* mesh : {&a, &b})
             if (mesh->triangles.empty())
@@ -103,13 +123,8 @@ MorphTopology buildCorrespondence(const MeshData& a, const MeshData& b, Correspo
         // Asked for by name, a method that cannot be used is an error, not a silent fallback.
         if (method == CorrespondenceMethod::Sphere)
             throw Error(ErrorKind::Input, a.source + " -> " + b.source + ": the sphere map cannot be used (" +
-                                              whyNot + "); the auto method would use the two-way projection");
-        out = buildProjection(a, b);
-        out.sphereRefusal = whyNot;
-        const std::string twoWay = "two-way closest-point projection";
-        out.description.insert(twoWay.size(), " (no sphere map: " + whyNot + ")");
-        out.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
-        return out;
+                                              whyNot + "); the auto method would use the volume");
+        out = volumeMorph(a, b, grid, whyNot);
     } else {
         ProjectionOptions options;
         options.twoWay = method != CorrespondenceMethod::Project;
@@ -117,6 +132,14 @@ MorphTopology buildCorrespondence(const MeshData& a, const MeshData& b, Correspo
     }
     out.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
     return out;
+}
+
+MeshData shapeAt(const MorphTopology& topology, float t) {
+    if (topology.volume) return t <= 0.0f ? topology.start : t >= 1.0f ? topology.end : polygonise(*topology.volume, t);
+    MeshData shape = topology.start;
+    for (std::size_t v = 0; v < shape.vertexCount(); ++v)
+        shape.positions[v] = (1.0f - t) * topology.start.positions[v] + t * topology.end.positions[v];
+    return shape;
 }
 
 } // namespace vkmorph

@@ -7,26 +7,31 @@
 // onto. So at t=0 the shape is A (plus B's triangles lying on A) and at t=1 it is B (plus A's lying on B).
 #pragma once
 
+#include <memory>
 #include <optional>
 #include <string>
 #include <string_view>
 
 #include "core/report.h"
 #include "core/settings.h"
+#include "correspond/volume_field.h"
 #include "mesh/mesh.h"
 
 namespace vkmorph {
 
-// "auto", "index", "project", "two-way", "sphere": for reports.
+// "auto", "index", "project", "two-way", "sphere", "volume": for reports.
 std::string_view methodName(CorrespondenceMethod method);
 
 // What the GPU interpolates.
 struct MorphTopology {
     MeshData start;         // positions and normals at t=0; triangles (and edges) are the shared list
     MeshData end;           // positions and normals at t=1, same vertex count, the same triangles and edges
+    // Volume only: both fields. start and end are then the two meshes as they are (each its own topology), drawn
+    // at t = 0 and t = 1; the frames between draw the fields' blended surface.
+    std::shared_ptr<const VolumeField> volume;
     CorrespondenceMethod method = CorrespondenceMethod::VertexByVertex; // the method used (never Auto)
     std::string description;  // what was done, in words, for `vkmorph info`
-    std::string sphereRefusal; // why the sphere map was not used, where Auto or Sphere fell back to TwoWay
+    std::string sphereRefusal; // why the sphere map was not used, where Auto fell back to Volume
     std::size_t tornEdges = 0;    // edges cut open at one end where the map or projection jumps
     std::size_t edgesLeftOff = 0; // edges left off the surface at the refinement limit
     double seconds = 0; // how long building it took
@@ -42,8 +47,14 @@ struct MorphTopology {
 // is truncated and a shorter one repeated cyclically. Visibly wrong unless the meshes correspond by index.
 // Auto: same vertex count and same triangles gives the two meshes unchanged ("vertex by vertex"); else Sphere
 // when both meshes can be made closed genus-0 manifolds (a continuous map: no cracks between the ends), else
-// TwoWay, whose sphereRefusal then says why not ("teapot.obj: 4 pieces"). Sphere or VertexByVertex asked for by name
-// and impossible is an Input Error with the reason.
-MorphTopology buildCorrespondence(const MeshData& a, const MeshData& b, CorrespondenceMethod method = CorrespondenceMethod::Auto);
+// Volume (one closed surface in every frame whatever the topology), whose sphereRefusal then says why not
+// ("teapot.obj: 4 pieces"). Sphere or VertexByVertex asked for by name and impossible is an Input Error with the
+// reason. `grid`: the volume's samples along its longest axis (see MorphSettings::grid).
+MorphTopology buildCorrespondence(const MeshData& a, const MeshData& b, CorrespondenceMethod method = CorrespondenceMethod::Auto,
+                                  std::uint32_t grid = kDefaultVolumeGrid);
+
+// The morph's shape at t, on the CPU: the straight blend of start and end, or for a volume the input at an end and
+// the fields' surface (polygonise) between them.
+MeshData shapeAt(const MorphTopology& topology, float t);
 
 } // namespace vkmorph

@@ -145,6 +145,10 @@ Fidelity measureFidelity(const MeshData& start, const MeshData& end, const MeshD
 }
 
 Fidelity measureFidelity(const MorphTopology& topology, const MeshData& a, const MeshData& b, double spacing) {
+    // A volume's ends draw the inputs themselves: what counts is how near the fields' surface, drawn from the
+    // first frame past each end, comes to them.
+    if (topology.volume)
+        return measureFidelity(polygonise(*topology.volume, 0.0f), polygonise(*topology.volume, 1.0f), a, b, spacing);
     return measureFidelity(topology.start, topology.end, a, b, spacing);
 }
 

@@ -11,12 +11,14 @@
 #include "shaders/overlay.vert.spv.h"
 #include "shaders/surface.frag.spv.h"
 #include "shaders/surface.vert.spv.h"
+#include "shaders/volume.comp.spv.h"
 
 namespace vkmorph::gpu::shaders {
 
 std::span<const std::uint32_t> morphCompute() { return spv_morph_comp; }
 std::span<const std::uint32_t> normalsCompute() { return spv_normals_comp; }
 std::span<const std::uint32_t> cullCompute() { return spv_cull_comp; }
+std::span<const std::uint32_t> volumeCompute() { return spv_volume_comp; }
 std::span<const std::uint32_t> surfaceVertex() { return spv_surface_vert; }
 std::span<const std::uint32_t> surfaceFragment() { return spv_surface_frag; }
 std::span<const std::uint32_t> gouraudVertex() { return spv_gouraud_vert; }

@@ -9,6 +9,7 @@ namespace vkmorph::gpu::shaders {
 std::span<const std::uint32_t> morphCompute();
 std::span<const std::uint32_t> normalsCompute();
 std::span<const std::uint32_t> cullCompute();
+std::span<const std::uint32_t> volumeCompute();
 std::span<const std::uint32_t> surfaceVertex();
 std::span<const std::uint32_t> surfaceFragment();
 std::span<const std::uint32_t> gouraudVertex();   // the surface pass with Gouraud shading only

@@ -39,6 +39,8 @@ PreparedMorph buildMorph(std::vector<MeshData> keyframes, const MorphSettings& s
         if (!(settings.weightMap[v] >= 0.0f && settings.weightMap[v] <= 1.0f))
             throw settingError("weightMap", "value " + std::to_string(v) + " is not in 0..1");
 
+    if (settings.grid < 16 || settings.grid > 512) throw settingError("grid", "must be in 16..512 samples");
+
     PreparedMorph morph;
     morph.easing = settings.easing;
     morph.keyframes = std::move(keyframes);
@@ -52,10 +54,14 @@ PreparedMorph buildMorph(std::vector<MeshData> keyframes, const MorphSettings& s
     std::size_t segments = settings.loop ? count : count - 1;
     for (std::size_t s = 0; s < segments; ++s) {
         std::uint32_t a = std::uint32_t(s), b = std::uint32_t((s + 1) % count);
-        MorphTopology topology = buildCorrespondence(morph.keyframes[a], morph.keyframes[b], settings.correspondence);
+        MorphTopology topology = buildCorrespondence(morph.keyframes[a], morph.keyframes[b], settings.correspondence,
+                                                     settings.grid);
         morph.reports.push_back(topology.report());
         MorphSegment segment{.start = std::move(topology.start), .end = std::move(topology.end), .startKey = a,
-                             .endKey = b};
+                             .endKey = b, .volume = topology.volume};
+        if (segment.volume && (settings.sweep != SweepAxis::None || !settings.weightMap.empty()))
+            throw settingError(settings.sweep != SweepAxis::None ? "sweep" : "weightMap",
+                               "a volumetric morph has no vertices to time: choose another correspondence");
         // Recomputing is right where the normals came from the triangles anyway and the segment is one mesh in two
         // shapes. A two-way correspondence lays each mesh's triangles onto the other surface, where their own
         // geometry gives poor normals; the surface's normals at the closest points (interpolated) shade right.

@@ -3,8 +3,10 @@
 #pragma once
 
 #include <cstdint>
+#include <memory>
 #include <vector>
 
+#include "correspond/volume_field.h"
 #include "mesh/mesh.h"
 
 namespace vkmorph {
@@ -27,6 +29,9 @@ struct MorphSegment {
     MorphPassOptions options;    // per-vertex timing, normal recomputation
     // Blend-shape targets beyond `end` (same vertex count): the segment's shapes are start, end, these.
     std::vector<MeshData> moreShapes;
+    // A volumetric morph: start and end are the two meshes as they are (each its own topology), drawn at t = 0
+    // and t = 1; between them the surface of the blended fields.
+    std::shared_ptr<const VolumeField> volume;
 };
 
 } // namespace vkmorph

@@ -149,6 +149,7 @@ void bindEnums(py::module_& m) {
         .value("Project", CorrespondenceMethod::Project)
         .value("TwoWay", CorrespondenceMethod::TwoWay)
         .value("Sphere", CorrespondenceMethod::Sphere)
+        .value("Volume", CorrespondenceMethod::Volume)
         .finish();
     Enum<NormalMode>(m, "NormalMode", "Which normals a frame is shaded with.")
         .value("Auto", NormalMode::Auto)

@@ -16,6 +16,7 @@
 #include "render/offscreen_target.h"
 #include "render/overlay_pass.h"
 #include "render/surface_pass.h"
+#include "render/volume_draw.h"
 
 namespace vkmorph {
 namespace {
@@ -70,6 +71,13 @@ const Transform& modelTransform(const RenderSettings& s, std::uint32_t key) {
     return key < s.models.size() ? s.models[key] : identity;
 }
 
+// A volume blends two fields on one grid: a transform of one keyframe alone has no place in it.
+void checkVolume(const RenderSettings& s, const MorphSegment& segment) {
+    if (!isIdentity(modelTransform(s, segment.startKey)) || !isIdentity(modelTransform(s, segment.endKey)))
+        throw settingError("models", "a volumetric morph takes no transform of one keyframe alone: transform the "
+                                     "scene, or choose another correspondence");
+}
+
 } // namespace
 
 struct MorphRenderer::Segment {
@@ -78,6 +86,10 @@ struct MorphRenderer::Segment {
     std::optional<CullPass> cull; // for dense surfaces (see CullPass::wanted)
     std::optional<OverlayPass> edges;
     std::optional<OverlayPass> points;
+    // A volumetric segment: this segment draws its start mesh (t = 0), volumeEnd its end mesh (t = 1), and the
+    // volume the frames between.
+    std::unique_ptr<VolumeDraw> volume;
+    std::unique_ptr<Segment> volumeEnd;
 };
 
 // Frames in flight in the pipelined path: enough for the host to read and encode one frame while the device
@@ -107,6 +119,7 @@ MorphRenderer::MorphRenderer(gpu::Context& context, std::vector<MorphSegment> se
     bool first = true;
     for (MorphSegment& segment : segments) {
         checkMesh(settings, segment.start);
+        if (segment.volume) checkVolume(settings, segment);
         applyTransform(segment.start, modelTransform(settings, segment.startKey), computeBounds(segment.start).center());
         applyTransform(segment.end, modelTransform(settings, segment.endKey), computeBounds(segment.end).center());
         // Each vertex moves on a straight line between its two ends (or stays within their hull, with per-vertex
@@ -138,52 +151,71 @@ MorphRenderer::MorphRenderer(gpu::Context& context, std::vector<MorphSegment> se
     });
     for (std::uint32_t i = 0; i < kFramesInFlight; ++i)
         passes_->slots.push_back(std::make_unique<gpu::FrameCommands>(context));
-    const RenderModes& modes = settings.modes;
     VkFormat color = OffscreenTarget::kColorFormat, depth = passes_->target.depthFormat();
     VkSampleCountFlagBits samples = passes_->target.samples();
     for (MorphSegment& s : segments) {
-        // Before the morph pass too: its normal pass gathers over each vertex's triangles in this order.
-        if ((modes.surface || modes.hiddenLine) && settings.raster.vertexCacheOrder) optimizeTriangleOrder(s.start);
-        std::vector<std::uint32_t> points = modes.points ? pointElements(s.start) : std::vector<std::uint32_t>{};
-        std::vector<const MeshData*> shapes = {&s.start, &s.end};
-        for (const MeshData& extra : s.moreShapes) shapes.push_back(&extra);
-        auto segment = std::unique_ptr<Segment>(new Segment{.morph = MorphPass(context, shapes, s.options),
-                                                            .surface = std::nullopt,
-                                                            .cull = std::nullopt,
-                                                            .edges = std::nullopt,
-                                                            .points = std::nullopt});
-        // The device holds its own copies from here on. Where device memory is host memory (lavapipe), keeping
-        // the meshes' arrays as well would add their whole size to the peak (README: Performance, scale).
-        for (MeshData* shape : {&s.start, &s.end}) releaseVertices(*shape);
-        for (MeshData& extra : s.moreShapes) releaseVertices(extra);
-        bool closed = (modes.surface || modes.hiddenLine) && cullBackFaces(settings, s.start);
-        if (modes.surface || modes.hiddenLine)
-            segment->surface.emplace(context, s.start,
-                                     SurfacePassConfig{.shading = settings.shading,
-                                                       .depthOnly = !modes.surface,
-                                                       .vertexColors = settings.vertexColors,
-                                                       .cullBackFaces = closed,
-                                                       .baseColor = glm::vec3(toGlm(settings.baseColor)),
-                                                       .colorFormat = color,
-                                                       .depthFormat = depth,
-                                                       .samples = samples});
-        if (segment->surface &&
-            CullPass::wanted(context, settings.raster.computeCull, segment->morph.vertexCount(),
-                             segment->surface->triangleCount(), settings.width, settings.height))
-            segment->cull.emplace(context, segment->surface->indices(), segment->surface->triangleCount(),
-                                  segment->morph.output(), closed, samples, settings.raster.cullCapacity);
-        std::vector<std::uint32_t>().swap(s.start.triangles);
-        if (modes.wire || modes.hiddenLine) {
-            std::vector<std::uint32_t> edges = edgeElements(s.start);
-            std::vector<Edge>().swap(s.start.edges);
-            segment->edges.emplace(context, OverlayKind::Edges, edges, segment->morph.output(), color, depth, samples,
-                                   nativeEdges(settings));
+        if (!s.volume) {
+            passes_->segments.push_back(buildSegment(context, s));
+            continue;
         }
-        if (modes.points)
-            segment->points.emplace(context, OverlayKind::Points, points, segment->morph.output(), color, depth,
-                                    samples);
+        // The ends are the meshes themselves, each a segment that morphs into itself.
+        MorphSegment start{.start = s.start, .end = s.start, .startKey = s.startKey, .endKey = s.startKey};
+        MorphSegment end{.start = std::move(s.end), .end = {}, .startKey = s.endKey, .endKey = s.endKey};
+        end.end = end.start;
+        std::unique_ptr<Segment> segment = buildSegment(context, start);
+        segment->volumeEnd = buildSegment(context, end);
+        segment->volume = std::make_unique<VolumeDraw>(context, *s.volume, transformMatrix(settings.scene, bounds_.center()),
+                                                       settings, color, depth, samples, nativeEdges(settings));
         passes_->segments.push_back(std::move(segment));
     }
+}
+
+std::unique_ptr<MorphRenderer::Segment> MorphRenderer::buildSegment(gpu::Context& context, MorphSegment& s) const {
+    const RenderSettings& settings = settings_;
+    const RenderModes& modes = settings.modes;
+    VkFormat color = OffscreenTarget::kColorFormat, depth = passes_->target.depthFormat();
+    VkSampleCountFlagBits samples = passes_->target.samples();
+    // Before the morph pass too: its normal pass gathers over each vertex's triangles in this order.
+    if ((modes.surface || modes.hiddenLine) && settings.raster.vertexCacheOrder) optimizeTriangleOrder(s.start);
+    std::vector<std::uint32_t> points = modes.points ? pointElements(s.start) : std::vector<std::uint32_t>{};
+    std::vector<const MeshData*> shapes = {&s.start, &s.end};
+    for (const MeshData& extra : s.moreShapes) shapes.push_back(&extra);
+    auto segment = std::unique_ptr<Segment>(new Segment{.morph = MorphPass(context, shapes, s.options),
+                                                        .surface = std::nullopt,
+                                                        .cull = std::nullopt,
+                                                        .edges = std::nullopt,
+                                                        .points = std::nullopt});
+    // The device holds its own copies from here on. Where device memory is host memory (lavapipe), keeping
+    // the meshes' arrays as well would add their whole size to the peak (README: Performance, scale).
+    for (MeshData* shape : {&s.start, &s.end}) releaseVertices(*shape);
+    for (MeshData& extra : s.moreShapes) releaseVertices(extra);
+    bool closed = (modes.surface || modes.hiddenLine) && cullBackFaces(settings, s.start);
+    if (modes.surface || modes.hiddenLine)
+        segment->surface.emplace(context, s.start,
+                                 SurfacePassConfig{.shading = settings.shading,
+                                                   .depthOnly = !modes.surface,
+                                                   .vertexColors = settings.vertexColors,
+                                                   .cullBackFaces = closed,
+                                                   .baseColor = glm::vec3(toGlm(settings.baseColor)),
+                                                   .colorFormat = color,
+                                                   .depthFormat = depth,
+                                                   .samples = samples});
+    if (segment->surface &&
+        CullPass::wanted(context, settings.raster.computeCull, segment->morph.vertexCount(),
+                         segment->surface->triangleCount(), settings.width, settings.height))
+        segment->cull.emplace(context, segment->surface->indices(), segment->surface->triangleCount(),
+                              segment->morph.output(), closed, samples, settings.raster.cullCapacity);
+    std::vector<std::uint32_t>().swap(s.start.triangles);
+    if (modes.wire || modes.hiddenLine) {
+        std::vector<std::uint32_t> edges = edgeElements(s.start);
+        std::vector<Edge>().swap(s.start.edges);
+        segment->edges.emplace(context, OverlayKind::Edges, edges, segment->morph.output(), color, depth, samples,
+                               nativeEdges(settings));
+    }
+    if (modes.points)
+        segment->points.emplace(context, OverlayKind::Points, points, segment->morph.output(), color, depth,
+                                samples);
+    return segment;
 }
 
 MorphRenderer::~MorphRenderer() {
@@ -259,23 +291,29 @@ MorphRenderer::StageTimes MorphRenderer::renderFrameMeasured(std::uint32_t segme
     if (!p.pending.empty())
         throw Error(ErrorKind::Usage, "renderFrameMeasured with pipelined frames pending: receive them first");
     if (!p.timestamps) p.timestamps = std::make_unique<gpu::Timestamps>(*p.context, 4);
-    Segment& segment = segmentAt(segmentIndex);
+    Segment& chosen = segmentAt(segmentIndex);
+    // A volume's frame: its pass in place of the morph pass, no cull pass.
+    const VolumeDraw* volume = volumeFrame(chosen, nullptr, t) ? chosen.volume.get() : nullptr;
+    Segment& segment = shownSegment(chosen, t);
     gpu::FrameCommands& commands = *p.slots[0];
     const gpu::Timestamps& clock = *p.timestamps;
     // Separate submissions: timestamps within one are written when the batch is processed, not as each part ends.
     VkCommandBuffer cmd = commands.begin();
     clock.begin(cmd, 0);
-    recordMorph(cmd, segment, nullptr, t);
+    if (volume)
+        volume->recordCompute(cmd, t);
+    else
+        recordMorph(cmd, segment, nullptr, t);
     clock.end(cmd, 0);
     commands.submitAndWait();
     cmd = commands.begin();
     clock.begin(cmd, 1);
-    recordCull(cmd, segment, camera(sequenceFraction).viewProjection);
+    if (!volume) recordCull(cmd, segment, camera(sequenceFraction).viewProjection);
     clock.end(cmd, 1);
     commands.submitAndWait();
     cmd = commands.begin();
     clock.begin(cmd, 2);
-    recordRaster(cmd, segment, sequenceFraction, nullptr, false);
+    recordRaster(cmd, segment, sequenceFraction, nullptr, false, volume);
     p.target.endRendering(cmd);
     clock.end(cmd, 2);
     commands.submitAndWait();
@@ -286,9 +324,17 @@ MorphRenderer::StageTimes MorphRenderer::renderFrameMeasured(std::uint32_t segme
     commands.submitAndWait();
     p.target.read(into, 0);
     return {.morph = clock.milliseconds(0),
-            .cull = segment.cull ? clock.milliseconds(1) : 0.0,
+            .cull = segment.cull && !volume ? clock.milliseconds(1) : 0.0,
             .raster = clock.milliseconds(2),
             .readback = clock.milliseconds(3)};
+}
+
+MorphRenderer::VolumeCounts MorphRenderer::volumeCounts(std::uint32_t segmentIndex) const {
+    const Segment& segment = segmentAt(segmentIndex);
+    if (!segment.volume) return {};
+    for (const auto& slot : passes_->slots) slot->wait();
+    VolumePass::Made made = segment.volume->pass().made();
+    return {.vertices = made.vertices, .triangles = 2 * made.quads, .capacity = 2 * segment.volume->pass().quadCapacity()};
 }
 
 MorphRenderer::TriangleCounts MorphRenderer::surfaceTriangles(std::uint32_t segmentIndex) const {
@@ -328,8 +374,22 @@ MorphRenderer::Segment& MorphRenderer::segmentAt(std::uint32_t index) const {
 void MorphRenderer::record(VkCommandBuffer cmd, std::uint32_t segmentIndex, const MorphWeights* weights, float t,
                            float sequenceFraction, const ExternalColorTarget* external) {
     Segment& segment = segmentAt(segmentIndex);
-    recordMorph(cmd, segment, weights, t);
-    recordRaster(cmd, segment, sequenceFraction, external);
+    if (volumeFrame(segment, weights, t)) {
+        segment.volume->recordCompute(cmd, t);
+        recordRaster(cmd, segment, sequenceFraction, external, false, segment.volume.get());
+        return;
+    }
+    Segment& drawn = shownSegment(segment, t);
+    recordMorph(cmd, drawn, weights, t);
+    recordRaster(cmd, drawn, sequenceFraction, external);
+}
+
+bool MorphRenderer::volumeFrame(const Segment& segment, const MorphWeights* weights, float t) {
+    return segment.volume && !weights && t > 0.0f && t < 1.0f;
+}
+
+MorphRenderer::Segment& MorphRenderer::shownSegment(Segment& segment, float t) {
+    return segment.volumeEnd && t >= 1.0f ? *segment.volumeEnd : segment;
 }
 
 void MorphRenderer::recordMorph(VkCommandBuffer cmd, Segment& segment, const MorphWeights* weights, float t) const {
@@ -350,7 +410,7 @@ void MorphRenderer::recordCull(VkCommandBuffer cmd, Segment& segment, const glm:
 }
 
 void MorphRenderer::recordRaster(VkCommandBuffer cmd, Segment& segment, float sequenceFraction,
-                                 const ExternalColorTarget* external, bool withCull) const {
+                                 const ExternalColorTarget* external, bool withCull, const VolumeDraw* volume) const {
     const RenderSettings& s = settings_;
     Passes& p = *passes_;
     std::uint32_t width = p.target.width(), height = p.target.height();
@@ -358,7 +418,7 @@ void MorphRenderer::recordRaster(VkCommandBuffer cmd, Segment& segment, float se
 
     if (withCull) recordCull(cmd, segment, camera.viewProjection);
     p.target.beginRendering(cmd, toGlm(s.background), external);
-    if (segment.surface) {
+    if (segment.surface || volume) {
         shader::RasterParams params{
             .viewProjection = camera.viewProjection,
             .lightPosition = glm::vec4(camera.lightPosition, 1.0f),
@@ -366,14 +426,17 @@ void MorphRenderer::recordRaster(VkCommandBuffer cmd, Segment& segment, float se
             .baseColor = glm::vec4(glm::vec3(toGlm(s.baseColor)), 1.0f),
             .lighting = glm::vec4(s.light.ambient, s.light.intensity, 0.0f, 0.0f),
         };
-        segment.surface->record(cmd, segment.morph.output(), s.vertexColors ? segment.morph.colors() : nullptr,
-                                params, width, height, segment.cull ? &*segment.cull : nullptr);
+        if (volume)
+            volume->drawSurface(cmd, params, width, height);
+        else
+            segment.surface->record(cmd, segment.morph.output(), s.vertexColors ? segment.morph.colors() : nullptr,
+                                    params, width, height, segment.cull ? &*segment.cull : nullptr);
     }
     // Enough depth bias for an edge to win over the surface it lies on across its own width, in a frame whose
     // depth range is about 1.4 times its height in world units (see setupCamera).
     float bias = (0.5f * s.edgeWidth + 1.5f) * 0.7f / float(std::min(width, height));
     glm::vec4 viewport{0.0f, 0.0f, float(width), float(height)};
-    if (segment.edges) {
+    if (segment.edges || volume) {
         float dash = s.edgeStyle == EdgeStyle::Dotted ? std::max(3.0f, 2.0f * s.edgeWidth) : 0.0f;
         shader::OverlayParams params{
             .viewProjection = camera.viewProjection,
@@ -381,16 +444,22 @@ void MorphRenderer::recordRaster(VkCommandBuffer cmd, Segment& segment, float se
             .sizing = glm::vec4(s.edgeWidth, dash, viewport.z, viewport.w),
             .options = glm::vec4(bias, 0.0f, 0.0f, 0.0f),
         };
-        segment.edges->record(cmd, params, width, height);
+        if (volume)
+            volume->drawEdges(cmd, params, width, height);
+        else
+            segment.edges->record(cmd, params, width, height);
     }
-    if (segment.points) {
+    if (segment.points || volume) {
         shader::OverlayParams params{
             .viewProjection = camera.viewProjection,
             .color = toGlm(s.vertexColor),
             .sizing = glm::vec4(s.vertexSize, 0.0f, viewport.z, viewport.w),
             .options = glm::vec4(2.0f * bias, s.vertexShape == VertexShape::Circle ? 1.0f : 0.0f, 0.0f, 0.0f),
         };
-        segment.points->record(cmd, params, width, height);
+        if (volume)
+            volume->drawPoints(cmd, params, width, height);
+        else
+            segment.points->record(cmd, params, width, height);
     }
 }
 

@@ -21,6 +21,7 @@
 namespace vkmorph {
 
 namespace gpu { class Context; }
+class VolumeDraw;
 
 class MorphRenderer {
 public:
@@ -70,6 +71,14 @@ public:
     };
     TriangleCounts surfaceTriangles(std::uint32_t segment) const;
 
+    // What a volumetric segment's pass made in the last frame it drew between its ends: vertices and triangles
+    // (before clamping to its buffers, which hold `capacity` triangles). Zero for other segments. Waits for the
+    // frames in flight.
+    struct VolumeCounts {
+        std::uint32_t vertices = 0, triangles = 0, capacity = 0;
+    };
+    VolumeCounts volumeCounts(std::uint32_t segment) const;
+
     // Records the frame into the application's command buffer, drawing into its image instead of reading back:
     // see ExternalColorTarget for the layouts and the barrier it needs afterwards. The image must be
     // R8G8B8A8_UNORM and of the settings' size. The command buffer must be submitted to the context's queue (family)
@@ -91,8 +100,15 @@ private:
     // The cull pass, where the segment has one (before the rendering scope).
     void recordCull(VkCommandBuffer cmd, Segment& segment, const glm::mat4& viewProjection) const;
     // The rendering scope and its draws; first the cull pass unless `withCull` is false (recorded separately).
+    // With `volume`, its surface, edges and markers in place of the segment's.
     void recordRaster(VkCommandBuffer cmd, Segment& segment, float sequenceFraction,
-                      const ExternalColorTarget* external, bool withCull = true) const;
+                      const ExternalColorTarget* external, bool withCull = true,
+                      const VolumeDraw* volume = nullptr) const;
+    // A volumetric segment (see MorphSegment::volume): whether the frame at t draws the volume, and which of its
+    // ends' segments it draws otherwise.
+    static bool volumeFrame(const Segment& segment, const MorphWeights* weights, float t);
+    static Segment& shownSegment(Segment& segment, float t);
+    std::unique_ptr<Segment> buildSegment(gpu::Context& context, MorphSegment& s) const;
 
     struct Passes;
     RenderSettings settings_;

@@ -5,30 +5,49 @@
 
 namespace vkmorph {
 
+constexpr VkBufferUsageFlags kOverlayUsage = VK_BUFFER_USAGE_STORAGE_BUFFER_BIT |
+                                             VK_BUFFER_USAGE_SHADER_DEVICE_ADDRESS_BIT |
+                                             VK_BUFFER_USAGE_UNIFORM_TEXEL_BUFFER_BIT | VK_BUFFER_USAGE_INDEX_BUFFER_BIT;
+
 OverlayPass::OverlayPass(gpu::Context& context, OverlayKind kind, const std::vector<std::uint32_t>& elements,
                          const gpu::Buffer& morphed, VkFormat colorFormat, VkFormat depthFormat,
                          VkSampleCountFlagBits samples, bool native) {
     std::uint32_t perElement = kind == OverlayKind::Edges ? 2 : 1;
-    native_ = native && kind == OverlayKind::Edges;
-    perElement_ = perElement;
-    morphedBuffer_ = morphed.handle();
     count_ = std::uint32_t(elements.size() / perElement);
     // An empty storage buffer is not allowed; a single unused index stands in.
     std::vector<std::uint32_t> data = elements.empty() ? std::vector<std::uint32_t>{0, 0} : elements;
-    constexpr VkBufferUsageFlags kUsage = VK_BUFFER_USAGE_STORAGE_BUFFER_BIT |
-                                          VK_BUFFER_USAGE_SHADER_DEVICE_ADDRESS_BIT |
-                                          VK_BUFFER_USAGE_UNIFORM_TEXEL_BUFFER_BIT | VK_BUFFER_USAGE_INDEX_BUFFER_BIT;
-    elements_ = gpu::uploadBuffer(context, data.data(), data.size() * sizeof(std::uint32_t), kUsage);
+    ownElements_ = gpu::uploadBuffer(context, data.data(), data.size() * sizeof(std::uint32_t), kOverlayUsage);
+    create(context, kind, ownElements_, data.size(), morphed, colorFormat, depthFormat, samples, native);
+}
+
+OverlayPass::OverlayPass(gpu::Context& context, OverlayKind kind, const Indirect& indirect, const gpu::Buffer& morphed,
+                         VkFormat colorFormat, VkFormat depthFormat, VkSampleCountFlagBits samples, bool native) {
+    indirect_ = indirect;
+    count_ = indirect.capacity;
+    std::uint64_t perElement = kind == OverlayKind::Edges ? 2 : 1;
+    create(context, kind, *indirect.elements, perElement * indirect.capacity, morphed, colorFormat, depthFormat,
+           samples, native);
+}
+
+void OverlayPass::create(gpu::Context& context, OverlayKind kind, const gpu::Buffer& elements,
+                         std::uint64_t elementCount, const gpu::Buffer& morphed, VkFormat colorFormat,
+                         VkFormat depthFormat, VkSampleCountFlagBits samples, bool native) {
+    std::uint32_t perElement = kind == OverlayKind::Edges ? 2 : 1;
+    native_ = native && kind == OverlayKind::Edges;
+    perElement_ = perElement;
+    morphedBuffer_ = morphed.handle();
+    elements_ = elements.handle();
+    elementsAddress_ = elements.address();
     morphed_ = morphed.address();
     if (!native_) {
         // Texel fetches where both fit in maxTexelBufferElements (the morphed vertices are two texels each).
         std::uint64_t limit = context.limits().maxTexelBufferElements;
-        texels_ = morphed.size() / 16 <= limit && data.size() <= limit;
+        texels_ = morphed.size() / 16 <= limit && elementCount <= limit;
         std::uint32_t zero[4] = {};
-        placeholder_ = gpu::uploadBuffer(context, zero, sizeof zero, kUsage);
+        placeholder_ = gpu::uploadBuffer(context, zero, sizeof zero, kOverlayUsage);
         texelSet_ = gpu::TexelBufferSet(context,
                                         {{texels_ ? &morphed : &placeholder_, VK_FORMAT_R32G32B32A32_SFLOAT},
-                                         {texels_ ? &elements_ : &placeholder_, VK_FORMAT_R32_UINT}},
+                                         {texels_ ? &elements : &placeholder_, VK_FORMAT_R32_UINT}},
                                         VK_SHADER_STAGE_VERTEX_BIT);
     }
     std::uint32_t kindConstant = kind == OverlayKind::Edges ? OVERLAY_EDGES : OVERLAY_POINTS;
@@ -59,7 +78,7 @@ void OverlayPass::record(VkCommandBuffer cmd, shader::OverlayParams params, std:
     VkViewport viewport{0.0f, 0.0f, float(width), float(height), 0.0f, 1.0f};
     VkRect2D scissor{{0, 0}, {width, height}};
     params.morphed = morphed_;
-    params.elements = elements_.address();
+    params.elements = elementsAddress_;
     vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipeline_.handle());
     if (!native_) {
         VkDescriptorSet set = texelSet_.set();
@@ -72,8 +91,13 @@ void OverlayPass::record(VkCommandBuffer cmd, shader::OverlayParams params, std:
     if (native_) {
         VkDeviceSize offset = 0;
         vkCmdBindVertexBuffers(cmd, 0, 1, &morphedBuffer_, &offset);
-        vkCmdBindIndexBuffer(cmd, elements_.handle(), 0, VK_INDEX_TYPE_UINT32);
-        vkCmdDrawIndexed(cmd, perElement_ * count_, 1, 0, 0, 0);
+        vkCmdBindIndexBuffer(cmd, elements_, 0, VK_INDEX_TYPE_UINT32);
+        if (indirect_.commands)
+            vkCmdDrawIndexedIndirect(cmd, indirect_.commands->handle(), indirect_.linesOffset, 1, 0);
+        else
+            vkCmdDrawIndexed(cmd, perElement_ * count_, 1, 0, 0, 0);
+    } else if (indirect_.commands) {
+        vkCmdDrawIndirect(cmd, indirect_.commands->handle(), indirect_.quadsOffset, 1, 0);
     } else {
         vkCmdDraw(cmd, 6 * count_, 1, 0, 0);
     }

@@ -28,14 +28,33 @@ public:
                 const gpu::Buffer& morphed, VkFormat colorFormat, VkFormat depthFormat, VkSampleCountFlagBits samples,
                 bool native = false);
 
+    // Elements made on the device (the volume pass's): `elements` holds up to `capacity` of them, and the draw
+    // counts are read from `commands` at byte offset `linesOffset` (VkDrawIndexedIndirectCommand, native edges) or
+    // `quadsOffset` (VkDrawIndirectCommand, quads). `elements` and `commands` must outlive the pass.
+    struct Indirect {
+        const gpu::Buffer* elements = nullptr;
+        std::uint32_t capacity = 0;
+        const gpu::Buffer* commands = nullptr;
+        VkDeviceSize linesOffset = 0, quadsOffset = 0;
+    };
+    OverlayPass(gpu::Context& context, OverlayKind kind, const Indirect& indirect, const gpu::Buffer& morphed,
+                VkFormat colorFormat, VkFormat depthFormat, VkSampleCountFlagBits samples, bool native = false);
+
     // Draws inside an active dynamic rendering scope of a width x height target (fills in the addresses of
     // `params`).
     void record(VkCommandBuffer cmd, shader::OverlayParams params, std::uint32_t width,
                 std::uint32_t height) const;
 
 private:
+    void create(gpu::Context& context, OverlayKind kind, const gpu::Buffer& elements, std::uint64_t elementCount,
+                const gpu::Buffer& morphed, VkFormat colorFormat, VkFormat depthFormat, VkSampleCountFlagBits samples,
+                bool native);
+
     std::uint32_t count_ = 0; // edges or markers
-    gpu::Buffer elements_;
+    gpu::Buffer ownElements_;
+    VkBuffer elements_ = VK_NULL_HANDLE;
+    VkDeviceAddress elementsAddress_ = 0;
+    Indirect indirect_;
     VkDeviceAddress morphed_ = 0;
     bool texels_ = false; // read as texels (see SPEC_OVERLAY_TEXELS)
     bool native_ = false;

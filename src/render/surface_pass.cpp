@@ -58,9 +58,8 @@ SurfacePass::SurfacePass(gpu::Context& context, const MeshData& topology, const 
                  });
 }
 
-void SurfacePass::record(VkCommandBuffer cmd, const gpu::Buffer& vertices, const gpu::Buffer* morphedColors,
-                         const shader::RasterParams& params, std::uint32_t width, std::uint32_t height,
-                         const CullPass* cull) const {
+void SurfacePass::bind(VkCommandBuffer cmd, const gpu::Buffer& vertices, const gpu::Buffer* morphedColors,
+                       const shader::RasterParams& params, std::uint32_t width, std::uint32_t height) const {
     VkViewport viewport{0.0f, 0.0f, float(width), float(height), 0.0f, 1.0f};
     VkRect2D scissor{{0, 0}, {width, height}};
     bool morphed = morphedColors && perVertexColors_;
@@ -72,6 +71,20 @@ void SurfacePass::record(VkCommandBuffer cmd, const gpu::Buffer& vertices, const
     vkCmdPushConstants(cmd, pipeline_.layout(), VK_SHADER_STAGE_VERTEX_BIT | VK_SHADER_STAGE_FRAGMENT_BIT, 0,
                        sizeof(params), &params);
     vkCmdBindVertexBuffers(cmd, 0, 2, buffers, offsets);
+}
+
+void SurfacePass::recordIndirect(VkCommandBuffer cmd, const gpu::Buffer& vertices, const shader::RasterParams& params,
+                                 std::uint32_t width, std::uint32_t height, const gpu::Buffer& indices,
+                                 const gpu::Buffer& commands, VkDeviceSize offset) const {
+    bind(cmd, vertices, nullptr, params, width, height);
+    vkCmdBindIndexBuffer(cmd, indices.handle(), 0, VK_INDEX_TYPE_UINT32);
+    vkCmdDrawIndexedIndirect(cmd, commands.handle(), offset, 1, 0);
+}
+
+void SurfacePass::record(VkCommandBuffer cmd, const gpu::Buffer& vertices, const gpu::Buffer* morphedColors,
+                         const shader::RasterParams& params, std::uint32_t width, std::uint32_t height,
+                         const CullPass* cull) const {
+    bind(cmd, vertices, morphedColors, params, width, height);
     if (cull) {
         cull->draw(cmd);
         return;

@@ -42,11 +42,20 @@ public:
                 const shader::RasterParams& params, std::uint32_t width, std::uint32_t height,
                 const CullPass* cull = nullptr) const;
 
+    // The same with triangles made on the device: `indices` (3 uint each), drawn by the
+    // VkDrawIndexedIndirectCommand at byte `offset` of `commands`.
+    void recordIndirect(VkCommandBuffer cmd, const gpu::Buffer& vertices, const shader::RasterParams& params,
+                        std::uint32_t width, std::uint32_t height, const gpu::Buffer& indices,
+                        const gpu::Buffer& commands, VkDeviceSize offset) const;
+
     // The triangles (3 uint each), for a CullPass.
     const gpu::Buffer& indices() const { return indices_; }
     std::uint32_t triangleCount() const { return indexCount_ / 3; }
 
 private:
+    void bind(VkCommandBuffer cmd, const gpu::Buffer& vertices, const gpu::Buffer* morphedColors,
+              const shader::RasterParams& params, std::uint32_t width, std::uint32_t height) const;
+
     gpu::Buffer indices_;
     gpu::Buffer colors_;
     std::uint32_t indexCount_ = 0;

@@ -329,6 +329,9 @@ Fidelity Morph::fidelity(std::size_t segment) const {
     const MorphSegment& s = segmentOf(*impl_, segment);
     const std::vector<MeshData>& keys = impl_->prepared.keyframes;
     if (s.endKey >= keys.size()) throw settingError("segment", "the morph keeps no keyframes to compare with");
+    if (s.volume) // the ends draw the inputs: the fields' surface next to them is what can differ
+        return measureFidelity(polygonise(*s.volume, 0.0f), polygonise(*s.volume, 1.0f), keys[s.startKey],
+                               keys[s.endKey]);
     return measureFidelity(s.start, s.end, keys[s.startKey], keys[s.endKey]);
 }
 
@@ -337,6 +340,7 @@ Geometry Morph::segmentStart(std::size_t segment) const { return toGeometry(segm
 Geometry Morph::segmentEnd(std::size_t segment) const {
     const MorphSegment& s = segmentOf(*impl_, segment);
     Geometry g = toGeometry(s.end);
+    if (s.volume) return g; // the end mesh as it is
     g.triangles = s.start.triangles; // one topology: the shared mesh's
     g.edges = toGeometry(s.start).edges;
     return g;
@@ -345,6 +349,10 @@ Geometry Morph::segmentEnd(std::size_t segment) const {
 Geometry Morph::geometry(Engine& engine, double t) const {
     FramePosition at = locateChecked(t, std::uint32_t(segmentCount()), impl_->prepared.easing);
     const MorphSegment& segment = segmentOf(*impl_, at.segment);
+    if (segment.volume) // the surface the device makes between the ends, by the same algorithm
+        return toGeometry(at.t <= 0.0f   ? segment.start
+                          : at.t >= 1.0f ? segment.end
+                                         : polygonise(*segment.volume, float(at.t)));
     gpu::Context& context = engine.impl().context;
     MorphPass pass(context, segment.start, segment.end, segment.options);
     context.submitOnce([&](VkCommandBuffer cmd) { pass.record(cmd, at.t); });

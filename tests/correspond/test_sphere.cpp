@@ -24,10 +24,7 @@ namespace {
 // Edges of the shared mesh that only one triangle uses once vertices at the same position at time t (to 1e-6
 // of the diagonal) are welded: the rims of cracks in the frame at t (and of any hole the inputs have).
 std::size_t openEdgesAt(const vkmorph::MorphTopology& m, float t) {
-    MeshData shape = m.start;
-    for (std::size_t v = 0; v < shape.vertexCount(); ++v)
-        shape.positions[v] = (1.0f - t) * m.start.positions[v] + t * m.end.positions[v];
-    return vkmorph::weldedOpenEdges(shape);
+    return vkmorph::weldedOpenEdges(vkmorph::shapeAt(m, t));
 }
 
 // The closed genus-0 test meshes: data/models and ../shared/models/real by name, ../shared/models/more by path.

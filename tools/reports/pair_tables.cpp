@@ -24,10 +24,7 @@ using namespace vkmorph;
 namespace {
 
 std::size_t openEdgesAt(const MorphTopology& m, float t) {
-    MeshData shape = m.start;
-    for (std::size_t v = 0; v < shape.vertexCount(); ++v)
-        shape.positions[v] = (1.0f - t) * m.start.positions[v] + t * m.end.positions[v];
-    return weldedOpenEdges(shape);
+    return weldedOpenEdges(shapeAt(m, t));
 }
 
 } // namespace

@@ -1,0 +1,247 @@
+#version 460
+#extension GL_GOOGLE_include_directive : require
+#extension GL_EXT_buffer_reference : require
+#extension GL_EXT_buffer_reference_uvec2 : require
+#include "shared.h"
+
+// The volumetric morph's frame: blend the two fields, find the cells whose corners change sign (one vertex each, at
+// the mean of the crossings on the cell's edges, normal from the trilinear field's gradient) and the grid edges that
+// change sign (a quad each between the four cells about it, two triangles counter-clockwise from outside). A prefix
+// sum over 32-sample words puts every vertex and quad in the slot polygonise() gives it on the CPU, so frames are
+// deterministic and the raster passes draw them with indirect draws.
+
+layout(local_size_x = VOLUME_WORKGROUP_SIZE) in;
+layout(constant_id = SPEC_VOLUME_STAGE) const uint stage = VOLUME_STAGE_BLEND;
+
+layout(buffer_reference, std430, buffer_reference_align = 4) buffer Uints { uint v[]; };
+layout(buffer_reference, std430, buffer_reference_align = 4) buffer Floats { float v[]; };
+layout(buffer_reference, std430, buffer_reference_align = 16) buffer Vec4s { vec4 v[]; };
+layout(buffer_reference, std430, buffer_reference_align = 8) readonly buffer VolumeBuffers {
+    address fields;     // field a, then field b: one float per sample each
+    address blended;    // one float per sample
+    address cellMasks;  // per word of 32 samples, a bit per sample whose cell changes sign
+    address quadCounts; // per word, the quads of its samples' edges
+    address cellStarts; // per word, the index of its first vertex
+    address quadStarts; // per word, the index of its first quad
+    address vertices;   // MORPHED_VERTEX_FLOATS floats per vertex (two vec4)
+    address triangles;  // 6 uint per quad
+    address edges;      // 8 uint per quad (its four sides)
+    address commands;   // VOLUME_COMMAND_UINTS uint
+};
+
+layout(push_constant) uniform Push { VolumeParams params; };
+
+shared uint partialCells[VOLUME_WORKGROUP_SIZE];
+shared uint partialQuads[VOLUME_WORKGROUP_SIZE];
+
+uint sampleCount() { return params.nx * params.ny * params.nz; }
+uint wordCount() { return (sampleCount() + 31u) / 32u; }
+uint at(uvec3 p) { return p.x + params.nx * (p.y + params.ny * p.z); }
+uvec3 position(uint s) { return uvec3(s % params.nx, (s / params.nx) % params.ny, s / (params.nx * params.ny)); }
+
+float field(Floats g, uvec3 p) { return g.v[at(p)]; }
+
+bool activeCell(Floats g, uvec3 p) {
+    if (p.x + 1u >= params.nx || p.y + 1u >= params.ny || p.z + 1u >= params.nz) return false;
+    uint inside = 0u;
+    for (uint c = 0u; c < 8u; ++c)
+        inside += field(g, p + uvec3(c & 1u, (c >> 1) & 1u, (c >> 2) & 1u)) < 0.0 ? 1u : 0u;
+    return inside > 0u && inside < 8u;
+}
+
+// Bit per axis: the edge from p along it changes sign and its four cells exist.
+uint quadAxes(Floats g, uvec3 p) {
+    uvec3 n = uvec3(params.nx, params.ny, params.nz);
+    bool inside = field(g, p) < 0.0;
+    uint axes = 0u;
+    for (uint axis = 0u; axis < 3u; ++axis) {
+        uint u = (axis + 1u) % 3u, v = (axis + 2u) % 3u;
+        if (p[axis] + 1u >= n[axis] || p[u] < 1u || p[v] < 1u || p[u] + 1u >= n[u] || p[v] + 1u >= n[v]) continue;
+        uvec3 q = p;
+        q[axis] += 1u;
+        if ((field(g, q) < 0.0) != inside) axes |= 1u << axis;
+    }
+    return axes;
+}
+
+void blend() {
+    uint s = LINEAR_INVOCATION_INDEX;
+    uint n = sampleCount();
+    if (s < n) {
+        Floats fields = Floats(VolumeBuffers(params.buffers).fields);
+        precise float x = (1.0 - params.t) * fields.v[s];
+        precise float y = params.t * fields.v[n + s];
+        precise float sum = x + y;
+        Floats(VolumeBuffers(params.buffers).blended).v[s] = sum;
+    }
+}
+
+void classify() {
+    uint w = LINEAR_INVOCATION_INDEX;
+    if (w < wordCount()) {
+        VolumeBuffers buffers = VolumeBuffers(params.buffers);
+        Floats g = Floats(buffers.blended);
+        uint mask = 0u, quads = 0u;
+        for (uint j = 0u; j < 32u; ++j) {
+            uint s = 32u * w + j;
+            if (s >= sampleCount()) break;
+            uvec3 p = position(s);
+            if (activeCell(g, p)) mask |= 1u << j;
+            quads += bitCount(quadAxes(g, p));
+        }
+        Uints(buffers.cellMasks).v[w] = mask;
+        Uints(buffers.quadCounts).v[w] = quads;
+    }
+}
+
+void scan() {
+    VolumeBuffers buffers = VolumeBuffers(params.buffers);
+    Uints masks = Uints(buffers.cellMasks), quadCounts = Uints(buffers.quadCounts);
+    Uints cellStarts = Uints(buffers.cellStarts), quadStarts = Uints(buffers.quadStarts);
+    uint local = gl_LocalInvocationID.x, n = wordCount();
+    uint chunk = (n + VOLUME_WORKGROUP_SIZE - 1) / VOLUME_WORKGROUP_SIZE;
+    uint first = min(local * chunk, n), end = min(first + chunk, n);
+    uint cells = 0u, quads = 0u;
+    for (uint w = first; w < end; ++w) {
+        cells += bitCount(masks.v[w]);
+        quads += quadCounts.v[w];
+    }
+    partialCells[local] = cells;
+    partialQuads[local] = quads;
+    barrier();
+    if (local == 0u) {
+        uint runningCells = 0u, runningQuads = 0u;
+        for (uint i = 0u; i < VOLUME_WORKGROUP_SIZE; ++i) {
+            uint c = partialCells[i], q = partialQuads[i];
+            partialCells[i] = runningCells;
+            partialQuads[i] = runningQuads;
+            runningCells += c;
+            runningQuads += q;
+        }
+        uint drawnQuads = min(runningQuads, params.quadCapacity);
+        uint drawnVertices = min(runningCells, params.vertexCapacity);
+        Uints commands = Uints(buffers.commands);
+        for (uint i = 0u; i < VOLUME_COMMAND_UINTS; ++i) commands.v[i] = 0u;
+        commands.v[VOLUME_COMMAND_SURFACE] = 6u * drawnQuads;
+        commands.v[VOLUME_COMMAND_SURFACE + 1] = 1u;
+        commands.v[VOLUME_COMMAND_LINES] = 8u * drawnQuads;
+        commands.v[VOLUME_COMMAND_LINES + 1] = 1u;
+        commands.v[VOLUME_COMMAND_EDGE_QUADS] = 6u * 4u * drawnQuads;
+        commands.v[VOLUME_COMMAND_EDGE_QUADS + 1] = 1u;
+        commands.v[VOLUME_COMMAND_MARKERS] = 6u * drawnVertices;
+        commands.v[VOLUME_COMMAND_MARKERS + 1] = 1u;
+        commands.v[VOLUME_COMMAND_VERTICES] = runningCells;
+        commands.v[VOLUME_COMMAND_QUADS] = runningQuads;
+    }
+    barrier();
+    cells = partialCells[local];
+    quads = partialQuads[local];
+    for (uint w = first; w < end; ++w) {
+        cellStarts.v[w] = cells;
+        quadStarts.v[w] = quads;
+        cells += bitCount(masks.v[w]);
+        quads += quadCounts.v[w];
+    }
+}
+
+// The vertex of the (active) cell at sample s.
+uint vertexOf(VolumeBuffers buffers, uint s) {
+    uint w = s / 32u, bit = s % 32u;
+    return Uints(buffers.cellStarts).v[w] + bitCount(Uints(buffers.cellMasks).v[w] & ((1u << bit) - 1u));
+}
+
+void emitVertex(VolumeBuffers buffers, Floats g, uvec3 p, uint index) {
+    float v[8];
+    for (uint c = 0u; c < 8u; ++c) v[c] = field(g, p + uvec3(c & 1u, (c >> 1) & 1u, (c >> 2) & 1u));
+    vec3 sum = vec3(0.0);
+    float count = 0.0;
+    for (uint c = 0u; c < 8u; ++c)
+        for (uint bit = 1u; bit < 8u; bit <<= 1) {
+            uint d = c | bit;
+            if (d == c || (v[c] < 0.0) == (v[d] < 0.0)) continue;
+            float s = v[c] / (v[c] - v[d]);
+            vec3 pc = vec3(uvec3(c & 1u, (c >> 1) & 1u, (c >> 2) & 1u));
+            vec3 pd = vec3(uvec3(d & 1u, (d >> 1) & 1u, (d >> 2) & 1u));
+            sum += pc + s * (pd - pc);
+            count += 1.0;
+        }
+    vec3 local = sum / count;
+    vec3 grad = vec3(0.0);
+    for (uint c = 0u; c < 8u; ++c) {
+        vec3 o = vec3(uvec3(c & 1u, (c >> 1) & 1u, (c >> 2) & 1u));
+        vec3 w = o * local + (1.0 - o) * (1.0 - local);
+        vec3 dw = 2.0 * o - 1.0;
+        grad += v[c] * vec3(dw.x * w.y * w.z, w.x * dw.y * w.z, w.x * w.y * dw.z);
+    }
+    vec3 world = (params.model * vec4(vec3(p) + local, 1.0)).xyz;
+    vec3 normal = transpose(inverse(mat3(params.model))) * grad;
+    float length2 = dot(normal, normal);
+    normal = length2 > 0.0 ? normal * inversesqrt(length2) : vec3(0.0, 0.0, 1.0);
+    Vec4s out4 = Vec4s(buffers.vertices);
+    out4.v[2u * index] = vec4(world, normal.x);
+    out4.v[2u * index + 1u] = vec4(normal.yz, 0.0, 0.0);
+}
+
+void emitQuad(VolumeBuffers buffers, uvec3 p, uint axis, bool inside, uint index) {
+    uint u = (axis + 1u) % 3u, v = (axis + 2u) % 3u;
+    const int du[4] = int[4](-1, 0, 0, -1), dv[4] = int[4](-1, -1, 0, 0);
+    uint quad[4];
+    bool valid = true;
+    for (uint c = 0u; c < 4u; ++c) {
+        ivec3 q = ivec3(p);
+        q[u] += du[c];
+        q[v] += dv[c];
+        quad[c] = vertexOf(buffers, at(uvec3(q)));
+        valid = valid && quad[c] < params.vertexCapacity;
+    }
+    if (!inside) {
+        uint swap = quad[1];
+        quad[1] = quad[3];
+        quad[3] = swap;
+    }
+    if (!valid) quad = uint[4](0u, 0u, 0u, 0u); // past the vertex buffer: a degenerate quad
+    Uints triangles = Uints(buffers.triangles), edges = Uints(buffers.edges);
+    const uint corners[6] = uint[6](0u, 1u, 2u, 0u, 2u, 3u);
+    for (uint k = 0u; k < 6u; ++k) triangles.v[6u * index + k] = quad[corners[k]];
+    for (uint k = 0u; k < 4u; ++k) {
+        edges.v[8u * index + 2u * k] = quad[k];
+        edges.v[8u * index + 2u * k + 1u] = quad[(k + 1u) % 4u];
+    }
+}
+
+void emit() {
+    uint w = LINEAR_INVOCATION_INDEX;
+    if (w < wordCount()) {
+        VolumeBuffers buffers = VolumeBuffers(params.buffers);
+        Floats g = Floats(buffers.blended);
+        uint mask = Uints(buffers.cellMasks).v[w];
+        uint vertex = Uints(buffers.cellStarts).v[w];
+        while (mask != 0u && vertex < params.vertexCapacity) {
+            uint s = 32u * w + uint(findLSB(mask));
+            mask &= mask - 1u;
+            emitVertex(buffers, g, position(s), vertex);
+            ++vertex;
+        }
+        if (Uints(buffers.quadCounts).v[w] == 0u) return;
+        uint quad = Uints(buffers.quadStarts).v[w];
+        for (uint j = 0u; j < 32u && quad < params.quadCapacity; ++j) {
+            uint s = 32u * w + j;
+            if (s >= sampleCount()) break;
+            uvec3 p = position(s);
+            uint axes = quadAxes(g, p);
+            bool inside = field(g, p) < 0.0;
+            for (uint axis = 0u; axis < 3u; ++axis) {
+                if ((axes & (1u << axis)) == 0u || quad >= params.quadCapacity) continue;
+                emitQuad(buffers, p, axis, inside, quad);
+                ++quad;
+            }
+        }
+    }
+}
+
+void main() {
+    if (stage == VOLUME_STAGE_BLEND) blend();
+    else if (stage == VOLUME_STAGE_CLASSIFY) classify();
+    else if (stage == VOLUME_STAGE_SCAN) scan();
+    else emit();
+}

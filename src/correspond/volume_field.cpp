@@ -1,0 +1,304 @@
+#include "correspond/volume_field.h"
+
+#include <algorithm>
+#include <bit>
+#include <chrono>
+#include <cmath>
+#include <thread>
+
+#include <glm/geometric.hpp>
+
+#include "core/error.h"
+#include "correspond/closest_point.h"
+#include "correspond/triangle_bvh.h"
+#include "correspond/winding_number.h"
+
+namespace vkmorph {
+namespace {
+
+constexpr std::uint32_t kBlock = 4;       // fine cells per coarse cell
+constexpr std::uint32_t kGridMargin = 2;  // cells of margin about the union of the bounds
+constexpr float kExactBand = 2.5f;        // cells about a surface where every sample is exact
+// Clusters farther than this many radii count as their dipole: the sign needs the winding number only to well
+// within its jump of 1 at the surface.
+constexpr double kWindingAccuracy = 1.5;
+
+// Runs body(z) for z in [0, count) on a few threads; each z is independent, so the result does not depend on them.
+template <class Body>
+void forEachSlice(std::uint32_t count, const Body& body) {
+    unsigned threads = std::max(1u, std::min(8u, std::thread::hardware_concurrency()));
+    threads = std::min<unsigned>(threads, count);
+    std::vector<std::thread> pool;
+    for (unsigned w = 1; w < threads; ++w)
+        pool.emplace_back([&, w] {
+            for (std::uint32_t z = w; z < count; z += threads) body(z);
+        });
+    for (std::uint32_t z = 0; z < count; z += threads) body(z);
+    for (std::thread& thread : pool) thread.join();
+}
+
+struct MeshQueries {
+    TriangleBvh bvh;
+    WindingNumber winding;
+    MeshQueries(const MeshData& mesh) : bvh(mesh.positions, mesh.triangles), winding(mesh.positions, mesh.triangles) {}
+    float distance(const glm::vec3& p) const { return std::sqrt(bvh.closest(p).distanceSquared); }
+    bool inside(const glm::vec3& p) const { return winding.at(p, kWindingAccuracy) > 0.5; }
+    float signedDistance(const glm::vec3& p) const { return inside(p) ? -distance(p) : distance(p); }
+};
+
+// Exact values on the coarse lattice (every kBlock-th sample).
+struct Coarse {
+    std::uint32_t cx = 0, cy = 0, cz = 0;
+    std::vector<float> value; // signed distance
+    std::size_t at(std::uint32_t i, std::uint32_t j, std::uint32_t k) const { return i + cx * (j + std::size_t(cy) * k); }
+};
+
+Coarse coarseLattice(const VolumeField& f, const MeshQueries& mesh) {
+    Coarse c{.cx = (f.nx - 1) / kBlock + 1, .cy = (f.ny - 1) / kBlock + 1, .cz = (f.nz - 1) / kBlock + 1, .value = {}};
+    c.value.resize(std::size_t(c.cx) * c.cy * c.cz);
+    forEachSlice(c.cz, [&](std::uint32_t k) {
+        for (std::uint32_t j = 0; j < c.cy; ++j)
+            for (std::uint32_t i = 0; i < c.cx; ++i)
+                c.value[c.at(i, j, k)] =
+                    mesh.signedDistance(f.origin + f.cell * float(kBlock) * glm::vec3(float(i), float(j), float(k)));
+    });
+    return c;
+}
+
+// The unsigned distance to the mesh at every sample within `band` of it (infinity elsewhere), by scan conversion:
+// each triangle visits the samples of its box widened by the band (Bridson's makelevelset; OpenVDB's meshToVolume
+// does the same), so the cost is the band's volume, not a query per sample.
+std::vector<float> bandDistances(const VolumeField& f, const MeshData& mesh, float band) {
+    std::vector<float> squared(f.sampleCount(), INFINITY);
+    const float limit = band * band;
+    const std::uint32_t n[3] = {f.nx, f.ny, f.nz};
+    const std::size_t triangles = mesh.triangleCount();
+    unsigned threads = std::max(1u, std::min(8u, std::thread::hardware_concurrency()));
+    auto slab = [&](unsigned w) {
+        // Thread w owns the z slices [z0, z1): no two threads write a sample.
+        std::uint32_t z0 = std::uint32_t(std::uint64_t(f.nz) * w / threads),
+                      z1 = std::uint32_t(std::uint64_t(f.nz) * (w + 1) / threads);
+        for (std::size_t t = 0; t < triangles; ++t) {
+            const glm::vec3& a = mesh.positions[mesh.triangles[3 * t]];
+            const glm::vec3& b = mesh.positions[mesh.triangles[3 * t + 1]];
+            const glm::vec3& c = mesh.positions[mesh.triangles[3 * t + 2]];
+            glm::vec3 lo = (glm::min(glm::min(a, b), c) - f.origin - band) / f.cell;
+            glm::vec3 hi = (glm::max(glm::max(a, b), c) - f.origin + band) / f.cell;
+            std::uint32_t from[3], to[3];
+            bool empty = false;
+            for (int axis = 0; axis < 3; ++axis) {
+                float l = std::max(std::ceil(lo[axis]), 0.0f), h = std::min(std::floor(hi[axis]), float(n[axis] - 1));
+                empty |= !(l <= h);
+                from[axis] = empty ? 0 : std::uint32_t(l);
+                to[axis] = empty ? 0 : std::uint32_t(h);
+            }
+            if (empty) continue;
+            from[2] = std::max(from[2], z0);
+            if (z1 == 0) continue;
+            to[2] = std::min(to[2], z1 - 1);
+            for (std::uint32_t k = from[2]; k <= to[2] && k < z1; ++k)
+                for (std::uint32_t j = from[1]; j <= to[1]; ++j)
+                    for (std::uint32_t i = from[0]; i <= to[0]; ++i) {
+                        glm::vec3 p = f.origin + f.cell * glm::vec3(float(i), float(j), float(k));
+                        glm::vec3 d = closestPointOnTriangle(p, a, b, c).point - p;
+                        float d2 = glm::dot(d, d);
+                        float& best = squared[i + f.nx * (j + std::size_t(f.ny) * k)];
+                        if (d2 <= limit && d2 < best) best = d2;
+                    }
+        }
+    };
+    std::vector<std::thread> pool;
+    for (unsigned w = 1; w < threads; ++w) pool.emplace_back(slab, w);
+    slab(0);
+    for (std::thread& thread : pool) thread.join();
+    return squared;
+}
+
+// One mesh's field: within the band, the exact distance with the winding number's sign; elsewhere the trilinear
+// blend of the exact coarse values (a signed distance is 1-Lipschitz and smooth away from the surface's medial
+// axis, so that is within a small part of a block of the true value, and it keeps the coarse samples' sign).
+void fillField(const VolumeField& f, const MeshData& mesh, const MeshQueries& queries, const Coarse& c,
+               std::vector<float>& out) {
+    std::vector<float> squared = bandDistances(f, mesh, kExactBand * f.cell);
+    out.assign(f.sampleCount(), 0.0f);
+    forEachSlice(f.nz, [&](std::uint32_t k) {
+        for (std::uint32_t j = 0; j < f.ny; ++j)
+            for (std::uint32_t i = 0; i < f.nx; ++i) {
+                std::size_t s = i + f.nx * (j + std::size_t(f.ny) * k);
+                if (squared[s] < INFINITY) {
+                    float d = std::sqrt(squared[s]);
+                    out[s] = queries.inside(f.origin + f.cell * glm::vec3(float(i), float(j), float(k))) ? -d : d;
+                    continue;
+                }
+                std::uint32_t bi = std::min(i / kBlock, c.cx - 2), bj = std::min(j / kBlock, c.cy - 2),
+                              bk = std::min(k / kBlock, c.cz - 2);
+                float u = float(i - bi * kBlock) / float(kBlock), v = float(j - bj * kBlock) / float(kBlock),
+                      w = float(k - bk * kBlock) / float(kBlock);
+                float sum = 0;
+                for (int corner = 0; corner < 8; ++corner) {
+                    float weight = ((corner & 1) ? u : 1 - u) * ((corner >> 1 & 1) ? v : 1 - v) *
+                                   ((corner >> 2 & 1) ? w : 1 - w);
+                    sum += weight * c.value[c.at(bi + (corner & 1), bj + (corner >> 1 & 1), bk + (corner >> 2 & 1))];
+                }
+                out[s] = sum;
+            }
+    });
+}
+
+} // namespace
+
+VolumeField buildVolumeField(const MeshData& a, const MeshData& b, std::uint32_t grid) {
+    const auto started = std::chrono::steady_clock::now();
+    for (const MeshData* mesh : {&a, &b})
+        if (mesh->triangles.empty())
+            throw inputError(mesh->source, 0, "has no faces: a volumetric morph needs triangles on both meshes");
+    if (grid < 16) throw settingError("grid", "must be at least 16 samples");
+    Bounds bounds = merge(computeBounds(a), computeBounds(b));
+    glm::vec3 extent = bounds.extent();
+    float longest = std::max({extent.x, extent.y, extent.z, 1e-30f});
+    VolumeField f;
+    f.cell = longest / float(grid - 1 - 2 * kGridMargin);
+    auto samples = [&](float e) {
+        std::uint32_t n = std::uint32_t(std::ceil(e / f.cell)) + 1 + 2 * kGridMargin;
+        return (n + kBlock - 2) / kBlock * kBlock + 1; // a whole number of blocks
+    };
+    f.nx = samples(extent.x);
+    f.ny = samples(extent.y);
+    f.nz = samples(extent.z);
+    f.origin = bounds.center() - 0.5f * f.cell * glm::vec3(float(f.nx - 1), float(f.ny - 1), float(f.nz - 1));
+
+    MeshQueries qa(a), qb(b);
+    fillField(f, a, qa, coarseLattice(f, qa), f.a);
+    fillField(f, b, qb, coarseLattice(f, qb), f.b);
+    for (int k = 0; k <= 4; ++k) {
+        SurfaceNetCounts counts = countSurfaceNet(f, float(k) / 4.0f);
+        f.vertexCapacity = std::max(f.vertexCapacity, counts.vertices);
+        f.quadCapacity = std::max(f.quadCapacity, counts.quads);
+    }
+    f.vertexCapacity = f.vertexCapacity * 3 / 2 + 4096;
+    f.quadCapacity = f.quadCapacity * 3 / 2 + 4096;
+    f.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
+    return f;
+}
+
+namespace {
+
+// The blended field at t, as the device computes it (no contraction: exact at t = 0 and 1).
+std::vector<float> blendField(const VolumeField& f, float t) {
+    std::vector<float> g(f.sampleCount());
+    for (std::size_t s = 0; s < g.size(); ++s) {
+        volatile float x = (1.0f - t) * f.a[s];
+        volatile float y = t * f.b[s];
+        g[s] = x + y;
+    }
+    return g;
+}
+
+struct Net {
+    const VolumeField& f;
+    const std::vector<float>& g;
+    std::size_t at(std::uint32_t i, std::uint32_t j, std::uint32_t k) const {
+        return i + f.nx * (j + std::size_t(f.ny) * k);
+    }
+    bool activeCell(std::uint32_t i, std::uint32_t j, std::uint32_t k) const {
+        if (i + 1 >= f.nx || j + 1 >= f.ny || k + 1 >= f.nz) return false;
+        int inside = 0;
+        for (int c = 0; c < 8; ++c) inside += g[at(i + (c & 1), j + (c >> 1 & 1), k + (c >> 2 & 1))] < 0.0f;
+        return inside > 0 && inside < 8;
+    }
+    // Sign changes on the edges from sample (i, j, k) along x, y, z whose four cells all exist: bit per axis.
+    unsigned quadAxes(std::uint32_t i, std::uint32_t j, std::uint32_t k) const {
+        std::uint32_t n[3] = {f.nx, f.ny, f.nz}, p[3] = {i, j, k};
+        unsigned axes = 0;
+        bool in = g[at(i, j, k)] < 0.0f;
+        for (int axis = 0; axis < 3; ++axis) {
+            int u = (axis + 1) % 3, v = (axis + 2) % 3;
+            if (p[axis] + 1 >= n[axis] || p[u] < 1 || p[v] < 1 || p[u] + 1 >= n[u] || p[v] + 1 >= n[v]) continue;
+            std::uint32_t q[3] = {i, j, k};
+            ++q[axis];
+            if ((g[at(q[0], q[1], q[2])] < 0.0f) != in) axes |= 1u << axis;
+        }
+        return axes;
+    }
+};
+
+} // namespace
+
+SurfaceNetCounts countSurfaceNet(const VolumeField& field, float t) {
+    std::vector<float> g = blendField(field, t);
+    Net net{field, g};
+    SurfaceNetCounts counts;
+    for (std::uint32_t k = 0; k < field.nz; ++k)
+        for (std::uint32_t j = 0; j < field.ny; ++j)
+            for (std::uint32_t i = 0; i < field.nx; ++i) {
+                counts.vertices += net.activeCell(i, j, k);
+                counts.quads += std::size_t(std::popcount(net.quadAxes(i, j, k)));
+            }
+    return counts;
+}
+
+MeshData polygonise(const VolumeField& field, float t) {
+    std::vector<float> g = blendField(field, t);
+    Net net{field, g};
+    MeshData mesh;
+    mesh.source = "the volume at t = " + std::to_string(t);
+    std::vector<std::uint32_t> vertexOf(field.sampleCount(), 0);
+    for (std::uint32_t k = 0; k < field.nz; ++k)
+        for (std::uint32_t j = 0; j < field.ny; ++j)
+            for (std::uint32_t i = 0; i < field.nx; ++i) {
+                if (!net.activeCell(i, j, k)) continue;
+                float v[8];
+                for (int c = 0; c < 8; ++c) v[c] = g[net.at(i + (c & 1), j + (c >> 1 & 1), k + (c >> 2 & 1))];
+                // The mean of the crossings on the cell's 12 edges (corner pairs that differ in one bit).
+                glm::vec3 sum(0.0f);
+                float count = 0;
+                for (int c = 0; c < 8; ++c)
+                    for (int bit = 1; bit < 8; bit <<= 1) {
+                        int d = c | bit;
+                        if (d == c || (v[c] < 0.0f) == (v[d] < 0.0f)) continue;
+                        float s = v[c] / (v[c] - v[d]);
+                        glm::vec3 pc(float(c & 1), float(c >> 1 & 1), float(c >> 2 & 1));
+                        glm::vec3 pd(float(d & 1), float(d >> 1 & 1), float(d >> 2 & 1));
+                        sum += pc + s * (pd - pc);
+                        count += 1;
+                    }
+                glm::vec3 local = sum / count;
+                // The gradient of the trilinear field at that point.
+                glm::vec3 grad(0.0f);
+                for (int c = 0; c < 8; ++c) {
+                    glm::vec3 o(float(c & 1), float(c >> 1 & 1), float(c >> 2 & 1));
+                    glm::vec3 w = o * local + (1.0f - o) * (1.0f - local); // per-axis weights
+                    glm::vec3 dw = 2.0f * o - 1.0f;
+                    grad += v[c] * glm::vec3(dw.x * w.y * w.z, w.x * dw.y * w.z, w.x * w.y * dw.z);
+                }
+                float length = glm::length(grad);
+                vertexOf[net.at(i, j, k)] = std::uint32_t(mesh.positions.size());
+                mesh.positions.push_back(field.origin + field.cell * (glm::vec3(float(i), float(j), float(k)) + local));
+                mesh.normals.push_back(length > 0 ? grad / length : glm::vec3(0.0f, 0.0f, 1.0f));
+            }
+    for (std::uint32_t k = 0; k < field.nz; ++k)
+        for (std::uint32_t j = 0; j < field.ny; ++j)
+            for (std::uint32_t i = 0; i < field.nx; ++i) {
+                unsigned axes = net.quadAxes(i, j, k);
+                bool in = g[net.at(i, j, k)] < 0.0f;
+                for (int axis = 0; axis < 3; ++axis) {
+                    if (!(axes >> axis & 1)) continue;
+                    int u = (axis + 1) % 3, v = (axis + 2) % 3;
+                    // The four cells about the edge, counter-clockwise about +axis in the (u, v) plane.
+                    std::uint32_t quad[4];
+                    const int du[4] = {-1, 0, 0, -1}, dv[4] = {-1, -1, 0, 0};
+                    for (int c = 0; c < 4; ++c) {
+                        std::int64_t p[3] = {i, j, k};
+                        p[u] += du[c];
+                        p[v] += dv[c];
+                        quad[c] = vertexOf[net.at(std::uint32_t(p[0]), std::uint32_t(p[1]), std::uint32_t(p[2]))];
+                    }
+                    // Outward is towards the positive side: +axis when the lower sample is inside.
+                    if (!in) std::swap(quad[1], quad[3]);
+                    mesh.triangles.insert(mesh.triangles.end(), {quad[0], quad[1], quad[2], quad[0], quad[2], quad[3]});
+                }
+            }
+    return mesh;
+}
+
+} // namespace vkmorph

@@ -1,0 +1,52 @@
+// The volumetric morph's data: signed distance fields of both meshes on one grid over the union of their bounds,
+// negative inside, and the surface a blend of them bounds (surface nets). The device blends and polygonises the
+// same fields per frame (render/volume_pass); polygonise() here is the same algorithm on the CPU, vertex for
+// vertex and triangle for triangle, for export, measurement and tests.
+#pragma once
+
+#include <cstdint>
+#include <vector>
+
+#include <glm/vec3.hpp>
+
+#include "mesh/mesh.h"
+
+namespace vkmorph {
+
+// Samples along the longest axis of the grid when none is asked for (see MorphSettings::grid).
+inline constexpr std::uint32_t kDefaultVolumeGrid = 128;
+
+struct VolumeField {
+    std::uint32_t nx = 0, ny = 0, nz = 0; // samples per axis; sample (i, j, k) is at origin + cell * (i, j, k)
+    glm::vec3 origin{0.0f};
+    float cell = 0.0f;
+    std::vector<float> a, b; // signed distance to A and to B at each sample, i + nx * (j + ny * k)
+    double seconds = 0;      // how long building took
+    // Room the device needs for a frame's surface: the most vertices and quads at t = 0, 1/4, ..., 1, with half
+    // as much again to spare (a frame that makes more draws what fits).
+    std::size_t vertexCapacity = 0, quadCapacity = 0;
+
+    std::size_t sampleCount() const { return std::size_t(nx) * ny * nz; }
+};
+
+// Both fields on a grid of `grid` samples along the longest axis of the union of a's and b's bounds (2 cells of
+// margin each side), cubic cells. The sign is the generalized winding number's (inside where w > 1/2), so open,
+// multi-piece and non-manifold meshes get a closed inside; the distance is exact (closest point on the triangles)
+// within a band about each surface and wherever the two fields' signs differ, where a blend's zero set passes,
+// and interpolated from a coarser lattice of exact values elsewhere. Throws an Input Error naming a mesh without
+// triangles.
+VolumeField buildVolumeField(const MeshData& a, const MeshData& b, std::uint32_t grid = kDefaultVolumeGrid);
+
+// The closed surface where (1 - t) a + t b = 0, by surface nets: a vertex in each cell whose corners change sign,
+// at the mean of the crossings on its edges, with the normal of the trilinear field there; a quad (two
+// triangles, counter-clockwise from outside) across each grid edge that changes sign. Vertices in the order of
+// their cells, quads in the order of their edges' lower samples (x, y, then z edges), as the device makes them.
+MeshData polygonise(const VolumeField& field, float t);
+
+// Vertices and quads of the surface at t, without making it (for the device's buffer sizes).
+struct SurfaceNetCounts {
+    std::size_t vertices = 0, quads = 0;
+};
+SurfaceNetCounts countSurfaceNet(const VolumeField& field, float t);
+
+} // namespace vkmorph

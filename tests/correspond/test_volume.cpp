@@ -1,0 +1,132 @@
+// The volumetric morph on the CPU: the generalized winding number, the signed distance fields and the surface nets
+// that the device runs per frame (render/volume_pass; the same algorithm, checked against these in the GPU tests).
+#include <catch2/catch.hpp>
+
+#include <cmath>
+#include <cstdio>
+#include <set>
+#include <utility>
+
+#include "correspond/fidelity.h"
+#include "correspond/mesh_stats.h"
+#include "correspond/volume_field.h"
+#include "correspond/winding_number.h"
+#include "mesh/demo_shapes.h"
+#include "correspond_checks.h"
+#include "volume_shapes.h"
+
+using vkmorph::CorrespondenceMethod;
+using vkmorph::MeshData;
+
+namespace {
+
+// Edges used by one triangle only: 0 for a closed surface (surface nets make each vertex once, so no welding).
+std::size_t openEdges(const MeshData& m) { return vkmorph::weldedOpenEdges(m); }
+
+long eulerCharacteristic(const MeshData& m) {
+    std::set<std::pair<std::uint32_t, std::uint32_t>> edges;
+    for (std::size_t t = 0; t < m.triangleCount(); ++t)
+        for (int k = 0; k < 3; ++k) {
+            std::uint32_t a = m.triangles[3 * t + k], b = m.triangles[3 * t + (k + 1) % 3];
+            edges.insert({std::min(a, b), std::max(a, b)});
+        }
+    return long(m.vertexCount()) - long(edges.size()) + long(m.triangleCount());
+}
+
+} // namespace
+
+TEST_CASE("The winding number is 1 inside a closed surface, 0 outside, and about 1 inside one with a hole", "[volume]") {
+    MeshData sphere = vkmorph::demoSphere(12);
+    vkmorph::WindingNumber w(sphere.positions, sphere.triangles);
+    CHECK(w.at(glm::vec3(0.0f)) == Approx(1.0).margin(0.05));
+    CHECK(w.at(glm::vec3(0.3f, -0.2f, 0.1f)) == Approx(1.0).margin(0.05));
+    CHECK(std::abs(w.at(glm::vec3(2.0f, 0.0f, 0.0f))) < 0.02);
+    CHECK(std::abs(w.at(glm::vec3(0.0f, 5.0f, 1.0f))) < 0.02);
+    CHECK(vkmorph::WindingNumber(sphere.positions, sphere.triangles).at(glm::vec3(0.1f), 0.0) ==
+          Approx(1.0).margin(1e-6)); // exact: every triangle
+    // Open: a few triangles taken off the top. Inside is still inside, outside outside.
+    MeshData open = sphere;
+    std::vector<std::uint32_t> kept;
+    for (std::size_t t = 0; t < open.triangleCount(); ++t) {
+        glm::vec3 c = (open.positions[open.triangles[3 * t]] + open.positions[open.triangles[3 * t + 1]] +
+                       open.positions[open.triangles[3 * t + 2]]) / 3.0f;
+        if (c.y < 0.9f * glm::length(c)) kept.insert(kept.end(), open.triangles.begin() + 3 * t, open.triangles.begin() + 3 * t + 3);
+    }
+    REQUIRE(kept.size() < open.triangles.size());
+    vkmorph::WindingNumber wo(open.positions, kept);
+    CHECK(wo.at(glm::vec3(0.0f)) > 0.8);
+    CHECK(wo.at(glm::vec3(0.0f, -0.5f, 0.0f)) > 0.9);
+    CHECK(wo.at(glm::vec3(0.0f, 3.0f, 0.0f)) < 0.1);
+}
+
+TEST_CASE("The fields are signed distances: negative inside, exact near the surface", "[volume]") {
+    MeshData sphere = vkmorph::demoSphere(16), other = sphere;
+    vkmorph::VolumeField f = vkmorph::buildVolumeField(sphere, other, 32);
+    REQUIRE(f.a.size() == f.sampleCount());
+    REQUIRE(f.b == f.a);
+    // Sample nearest the centre: about -radius; a corner sample: positive, about its distance to the sphere.
+    float radius = glm::length(sphere.positions[0]);
+    auto index = [&](std::uint32_t i, std::uint32_t j, std::uint32_t k) { return i + f.nx * (j + std::size_t(f.ny) * k); };
+    glm::vec3 centreSample = f.origin + f.cell * glm::vec3(float(f.nx / 2), float(f.ny / 2), float(f.nz / 2));
+    CHECK(f.a[index(f.nx / 2, f.ny / 2, f.nz / 2)] == Approx(glm::length(centreSample) - radius).margin(0.02 * radius));
+    CHECK(f.a[index(0, 0, 0)] > 0.0f);
+    CHECK(f.a[index(0, 0, 0)] == Approx(glm::length(f.origin) - radius).margin(0.05 * radius));
+    CHECK_THROWS_WITH(vkmorph::buildVolumeField(sphere, other, 8), Catch::Contains("at least 16"));
+}
+
+TEST_CASE("A sphere morphs into a torus as one closed surface whose genus changes", "[volume]") {
+    MeshData sphere = vkmorph::demoSphere(24), torus = volumetest::torus(48, 24, 1.0f, 0.45f);
+    const auto m = vkmorph::buildCorrespondence(sphere, torus, CorrespondenceMethod::Auto, 64);
+    REQUIRE(m.method == CorrespondenceMethod::Volume);
+    CHECK_THAT(m.sphereRefusal, Catch::Contains("genus"));
+    REQUIRE(m.volume);
+    // The ends are the inputs themselves.
+    CHECK(vkmorph::shapeAt(m, 0.0f).positions == sphere.positions);
+    CHECK(vkmorph::shapeAt(m, 1.0f).positions == torus.positions);
+    // The fields' own surfaces at the ends: the sphere (genus 0) and the torus (genus 1), closed.
+    MeshData s0 = vkmorph::polygonise(*m.volume, 0.0f), s1 = vkmorph::polygonise(*m.volume, 1.0f);
+    CHECK(openEdges(s0) == 0);
+    CHECK(openEdges(s1) == 0);
+    CHECK(eulerCharacteristic(s0) == 2);
+    CHECK(eulerCharacteristic(s1) == 0);
+    long before = 2;
+    for (float t : {0.25f, 0.5f, 0.75f}) {
+        MeshData s = vkmorph::shapeAt(m, t);
+        INFO("t = " << t);
+        REQUIRE(s.triangleCount() > 100);
+        CHECK(openEdges(s) == 0);
+        long chi = eulerCharacteristic(s);
+        CHECK((chi == 2 || chi == 0)); // one piece, genus 0 or 1: the hole opens once
+        CHECK(chi <= before);
+        before = chi;
+    }
+    CHECK(before == 0);
+}
+
+TEST_CASE("Auto takes the volume for an open mesh and says why not the sphere map", "[volume]") {
+    MeshData sphere = vkmorph::demoSphere(16), open = correspondtest::grid(8, -1.0f, 1.0f, -1.0f, 1.0f);
+    const auto m = vkmorph::buildCorrespondence(sphere, open, CorrespondenceMethod::Auto, 32);
+    CHECK(m.method == CorrespondenceMethod::Volume);
+    CHECK_FALSE(m.sphereRefusal.empty());
+    CHECK_THAT(m.description, Catch::StartsWith("volume"));
+    // Two-way stays available by name.
+    CHECK(vkmorph::buildCorrespondence(sphere, open, CorrespondenceMethod::TwoWay).method == CorrespondenceMethod::TwoWay);
+}
+
+TEST_CASE("Shared pairs morph through the volume with no open edges and ends within 0.5 %", "[volume][shared]") {
+    const std::pair<const char*, const char*> pairs[] = {{"more/3holes", "real/teapot"}, {"more/lion", "more/truck"}};
+    for (const auto& [from, to] : pairs) {
+        MeshData a = vkmorph::loadObj(std::string(VKMORPH_SHARED_MODELS_DIR) + "/../" + from + ".obj");
+        MeshData b = vkmorph::loadObj(std::string(VKMORPH_SHARED_MODELS_DIR) + "/../" + to + ".obj");
+        vkmorph::align(a, b, vkmorph::Alignment::Bounds);
+        const auto m = vkmorph::buildCorrespondence(a, b, CorrespondenceMethod::Auto);
+        INFO(from << " -> " << to << ": " << m.description);
+        REQUIRE(m.method == CorrespondenceMethod::Volume);
+        for (float t : {0.25f, 0.5f, 0.75f}) CHECK(openEdges(vkmorph::shapeAt(m, t)) == 0);
+        const vkmorph::Fidelity f = vkmorph::measureFidelity(m, a, b);
+        std::printf("%s -> %s: field build %.2f s, field surface at the ends %.3f %% / %.3f %%\n", from, to,
+                    m.volume->seconds, 100 * f.start, 100 * f.end);
+        CHECK(f.start <= 0.005);
+        CHECK(f.end <= 0.005);
+    }
+}
