@@ -78,11 +78,12 @@ TEST_CASE("info reports topology and, for two meshes, the correspondence and its
     REQUIRE(r.exitCode == 0);
     CHECK_THAT(r.output, Catch::Contains("components") && Catch::Contains("genus") &&
                              Catch::Contains("sphere map") && Catch::Contains("fidelity") && Catch::Contains("%"));
-    // A pair that cannot be made genus 0 says so and falls back to the two-way projection.
-    CliResult teapot = runCli("info '" + model("cow.obj") + "' '" + model("teapot.obj") + "'", dir);
+    // A pair that cannot be made genus 0 says so and falls back to the volume.
+    CliResult teapot = runCli("info --grid 32 '" + model("cow.obj") + "' '" + model("teapot.obj") + "'", dir);
     INFO(teapot.output);
     REQUIRE(teapot.exitCode == 0);
-    CHECK_THAT(teapot.output, Catch::Contains("two-way closest-point projection (no sphere map: teapot.obj"));
+    CHECK_THAT(teapot.output, Catch::Contains("volume: signed distance fields") &&
+                                  Catch::Contains("(no sphere map: teapot.obj"));
 }
 
 TEST_CASE("sweeps and weight maps time the morph per vertex", "[cli][gpu][sweep]") {

@@ -56,9 +56,12 @@ TEST_CASE("auto on the same vertices with other triangles is not vertex by verte
     const MeshData a = correspondtest::grid(4, 0, 1, 0, 1);
     MeshData b = a;
     for (std::size_t t = 0; t < b.triangles.size(); t += 3) std::swap(b.triangles[t + 1], b.triangles[t + 2]);
-    const auto m = vkmorph::buildCorrespondence(a, b, CorrespondenceMethod::Auto);
-    checkMorphable(m);
-    CHECK(m.method == vkmorph::CorrespondenceMethod::TwoWay);
+    // Open meshes: the volume, whose ends are the two meshes as they are.
+    const auto m = vkmorph::buildCorrespondence(a, b, CorrespondenceMethod::Auto, 16);
+    CHECK(m.method == vkmorph::CorrespondenceMethod::Volume);
+    CHECK(m.start.triangles == a.triangles);
+    CHECK(m.end.triangles == b.triangles);
+    checkMorphable(vkmorph::buildCorrespondence(a, b, CorrespondenceMethod::TwoWay));
 }
 
 TEST_CASE("index mode repeats a shorter end cyclically and truncates a longer one", "[correspond]") {
@@ -108,7 +111,7 @@ TEST_CASE("two-way projection between two cubes of different tessellation", "[co
         MeshData m = correspondtest::grid(8, -0.5f, 0.5f, -0.5f, 0.5f, 0.0f); // a square through the middle
         return m;
     }();
-    const auto m = vkmorph::buildCorrespondence(a, b, CorrespondenceMethod::Auto);
+    const auto m = vkmorph::buildCorrespondence(a, b, CorrespondenceMethod::TwoWay);
     checkMorphable(m);
     CHECK(m.method == vkmorph::CorrespondenceMethod::TwoWay);
     CHECK_THAT(m.description, Catch::StartsWith("two-way closest-point projection"));
@@ -171,7 +174,13 @@ TEST_CASE("every pair of the real meshes builds a morphable topology", "[corresp
             MeshData a = meshes[an], b = meshes[bn];
             vkmorph::align(a, b);
             vkmorph::MorphTopology m;
-            REQUIRE_NOTHROW(m = vkmorph::buildCorrespondence(a, b));
+            // A coarse grid where auto takes the volume: its fields are tested in test_volume.cpp.
+            REQUIRE_NOTHROW(m = vkmorph::buildCorrespondence(a, b, CorrespondenceMethod::Auto, 16));
+            if (m.volume) {
+                CHECK(m.method == vkmorph::CorrespondenceMethod::Volume);
+                CHECK((an == "suzanne" || an == "teapot" || bn == "suzanne" || bn == "teapot"));
+                continue;
+            }
             checkMorphable(m);
             if (an == bn) {
                 CHECK(m.method == vkmorph::CorrespondenceMethod::VertexByVertex);
@@ -244,6 +253,6 @@ TEST_CASE("a method asked for by name that cannot be used is an input error with
     }
     CHECK_THROWS_WITH(vkmorph::buildCorrespondence(a, b, vkmorph::CorrespondenceMethod::VertexByVertex),
                       Catch::Contains("cannot morph vertex by vertex"));
-    CHECK(vkmorph::buildCorrespondence(a, b, vkmorph::CorrespondenceMethod::Auto).method ==
-          vkmorph::CorrespondenceMethod::TwoWay);
+    CHECK(vkmorph::buildCorrespondence(a, b, vkmorph::CorrespondenceMethod::Auto, 16).method ==
+          vkmorph::CorrespondenceMethod::Volume);
 }

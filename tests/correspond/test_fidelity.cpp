@@ -98,7 +98,11 @@ TEST_CASE("fidelity goal: both ends within 0.5 % of the diagonal of the inputs",
         INFO(an << " -> " << bn);
         MeshData a = correspondtest::loadModel(an), b = correspondtest::loadModel(bn);
         vkmorph::align(a, b);
-        const auto m = vkmorph::buildCorrespondence(a, b);
+        // Auto would take the volume for the teapot, whose ends are the inputs themselves (test_volume.cpp
+        // measures its fields' surface); the two-way projection's ends are measured here.
+        const bool open = std::string(an) == "teapot";
+        const auto m = vkmorph::buildCorrespondence(a, b, open ? vkmorph::CorrespondenceMethod::TwoWay
+                                                               : vkmorph::CorrespondenceMethod::Auto);
         const vkmorph::Fidelity f = vkmorph::measureFidelity(m, a, b);
         INFO(m.description);
         CHECK(f.start <= limit);

@@ -38,7 +38,7 @@ TEST_CASE("writeObj -> parseObj gives back positions, normals, texture coordinat
 TEST_CASE("writeObj: a morph at t exported and read back", "[correspond]") {
     MeshData a = correspondtest::cube(glm::vec3(-0.5f)), b = correspondtest::grid(6, -0.5f, 0.5f, -0.5f, 0.5f);
     vkmorph::align(a, b);
-    const auto m = vkmorph::buildCorrespondence(a, b);
+    const auto m = vkmorph::buildCorrespondence(a, b, vkmorph::CorrespondenceMethod::TwoWay);
     MeshData mid = m.start;
     for (std::size_t i = 0; i < mid.positions.size(); ++i) {
         mid.positions[i] = 0.5f * (m.start.positions[i] + m.end.positions[i]);

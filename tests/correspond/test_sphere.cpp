@@ -154,14 +154,14 @@ TEST_CASE("closed genus-0 pairs through the sphere have no open edge at all betw
     CHECK(f.end < 0.0044);
 }
 
-TEST_CASE("auto falls back to the two-way projection when a mesh cannot be made genus 0, and says why",
+TEST_CASE("auto falls back to the volume when a mesh cannot be made genus 0, and says why",
           "[correspond][sphere][shared]") {
     MeshData spot = loadModel("spot"), teapot = loadModel("teapot");
     vkmorph::align(spot, teapot);
-    const auto m = vkmorph::buildCorrespondence(spot, teapot, CorrespondenceMethod::Auto);
-    CHECK(m.method == CorrespondenceMethod::TwoWay);
+    const auto m = vkmorph::buildCorrespondence(spot, teapot, CorrespondenceMethod::Auto, 32);
+    CHECK(m.method == CorrespondenceMethod::Volume);
     CHECK_THAT(m.sphereRefusal, Catch::StartsWith("teapot.obj:"));
-    CHECK_THAT(m.description, Catch::StartsWith("two-way closest-point projection (no sphere map: teapot.obj:"));
+    CHECK_THAT(m.description, Catch::StartsWith("volume: ") && Catch::Contains("(no sphere map: teapot.obj:"));
 }
 
 TEST_CASE("the sphere map on small closed meshes: a tetrahedron, a cube, the demo shapes", "[correspond][sphere]") {

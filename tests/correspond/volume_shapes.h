@@ -1,6 +1,7 @@
 // Closed test shapes of other genus than the demo sphere, for the volumetric morph's tests.
 #pragma once
 
+#include <algorithm>
 #include <cmath>
 #include <cstdint>
 
@@ -27,6 +28,13 @@ inline vkmorph::MeshData torus(std::uint32_t major, std::uint32_t minor, float R
             m.triangles.insert(m.triangles.end(), {a, d, c, a, c, b});
         }
     m.normals = vkmorph::computeNormals(m.positions, m.triangles);
+    for (std::size_t t = 0; t < m.triangles.size(); t += 3)
+        for (std::size_t k = 0; k < 3; ++k) {
+            std::uint32_t a = m.triangles[t + k], b = m.triangles[t + (k + 1) % 3];
+            m.edges.push_back({std::min(a, b), std::max(a, b)});
+        }
+    std::sort(m.edges.begin(), m.edges.end());
+    m.edges.erase(std::unique(m.edges.begin(), m.edges.end()), m.edges.end());
     return m;
 }
 
