@@ -27,6 +27,7 @@ layout(buffer_reference, std430, buffer_reference_align = 8) readonly buffer Vol
     address triangles;  // 6 uint per quad
     address edges;      // 8 uint per quad (its four sides)
     address commands;   // VOLUME_COMMAND_UINTS uint
+    address liveWords;  // a bit per word: clear where no blend changes sign (VolumeField::liveWords)
 };
 
 layout(push_constant) uniform Push { VolumeParams params; };
@@ -82,7 +83,8 @@ void classify() {
         VolumeBuffers buffers = VolumeBuffers(params.buffers);
         Floats g = Floats(buffers.blended);
         uint mask = 0u, quads = 0u;
-        for (uint j = 0u; j < 32u; ++j) {
+        bool live = (Uints(buffers.liveWords).v[w / 32u] & (1u << (w % 32u))) != 0u;
+        for (uint j = 0u; j < (live ? 32u : 0u); ++j) {
             uint s = 32u * w + j;
             if (s >= sampleCount()) break;
             uvec3 p = position(s);

@@ -42,7 +42,8 @@ struct MeshQueries {
     WindingNumber winding;
     MeshQueries(const MeshData& mesh) : bvh(mesh.positions, mesh.triangles), winding(mesh.positions, mesh.triangles) {}
     float distance(const glm::vec3& p) const { return std::sqrt(bvh.closest(p).distanceSquared); }
-    bool inside(const glm::vec3& p) const { return winding.at(p, kWindingAccuracy) > 0.5; }
+    // |w|: a piece wound inside out (every normal inwards, as some models come) counts -1 inside, not 0.
+    bool inside(const glm::vec3& p) const { return std::abs(winding.at(p, kWindingAccuracy)) > 0.5; }
     float signedDistance(const glm::vec3& p) const { return inside(p) ? -distance(p) : distance(p); }
 };
 
@@ -145,6 +146,29 @@ void fillField(const VolumeField& f, const MeshData& mesh, const MeshQueries& qu
     });
 }
 
+// See VolumeField::liveWords. A blend keeps the sign where a and b agree, so a word is dead when every corner of
+// its samples' cells has one sign in both fields.
+std::vector<std::uint32_t> liveWords(const VolumeField& f) {
+    std::size_t samples = f.sampleCount(), words = (samples + 31) / 32;
+    std::vector<std::uint32_t> live((words + 31) / 32, 0u);
+    for (std::size_t w = 0; w < words; ++w) {
+        bool any = false, first = true, sign = false;
+        for (std::size_t s = 32 * w; s < std::min(samples, 32 * w + 32) && !any; ++s) {
+            std::uint32_t i = std::uint32_t(s % f.nx), j = std::uint32_t(s / f.nx % f.ny), k = std::uint32_t(s / (std::size_t(f.nx) * f.ny));
+            for (int c = 0; c < 8 && !any; ++c) {
+                std::uint32_t x = std::min(i + (c & 1), f.nx - 1), y = std::min(j + (c >> 1 & 1), f.ny - 1),
+                              z = std::min(k + (c >> 2 & 1), f.nz - 1);
+                std::size_t q = x + f.nx * (y + std::size_t(f.ny) * z);
+                bool a = f.a[q] < 0.0f, b = f.b[q] < 0.0f;
+                if (first) sign = a, first = false;
+                any = a != b || a != sign;
+            }
+        }
+        if (any) live[w / 32] |= 1u << (w % 32);
+    }
+    return live;
+}
+
 } // namespace
 
 VolumeField buildVolumeField(const MeshData& a, const MeshData& b, std::uint32_t grid) {
@@ -170,6 +194,7 @@ VolumeField buildVolumeField(const MeshData& a, const MeshData& b, std::uint32_t
     MeshQueries qa(a), qb(b);
     fillField(f, a, qa, coarseLattice(f, qa), f.a);
     fillField(f, b, qb, coarseLattice(f, qb), f.b);
+    f.liveWords = liveWords(f);
     for (int k = 0; k <= 4; ++k) {
         SurfaceNetCounts counts = countSurfaceNet(f, float(k) / 4.0f);
         f.vertexCapacity = std::max(f.vertexCapacity, counts.vertices);

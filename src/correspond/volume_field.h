@@ -21,6 +21,10 @@ struct VolumeField {
     glm::vec3 origin{0.0f};
     float cell = 0.0f;
     std::vector<float> a, b; // signed distance to A and to B at each sample, i + nx * (j + ny * k)
+    // A bit per 32 samples (word w holds samples 32 w .. 32 w + 31; bit w % 32 of entry w / 32): set where some
+    // blend could change sign in the cells and edges of those samples (a and b differ in sign at a corner, or the
+    // corners differ). Clear words make nothing at any t, and the device skips them.
+    std::vector<std::uint32_t> liveWords;
     double seconds = 0;      // how long building took
     // Room the device needs for a frame's surface: the most vertices and quads at t = 0, 1/4, ..., 1, with half
     // as much again to spare (a frame that makes more draws what fits).
@@ -30,8 +34,8 @@ struct VolumeField {
 };
 
 // Both fields on a grid of `grid` samples along the longest axis of the union of a's and b's bounds (2 cells of
-// margin each side), cubic cells. The sign is the generalized winding number's (inside where w > 1/2), so open,
-// multi-piece and non-manifold meshes get a closed inside; the distance is exact (closest point on the triangles)
+// margin each side), cubic cells. The sign is the generalized winding number's (inside where |w| > 1/2: a piece
+// wound inside out counts too), so open, multi-piece and non-manifold meshes get a closed inside; the distance is exact (closest point on the triangles)
 // within a band about each surface and wherever the two fields' signs differ, where a blend's zero set passes,
 // and interpolated from a coarser lattice of exact values elsewhere. Throws an Input Error naming a mesh without
 // triangles.

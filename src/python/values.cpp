@@ -250,6 +250,7 @@ void bindSettings(py::module_& m) {
         .field("sweep", &MorphSettings::sweep, "The morph travels across the model along an axis.")
         .field("sweepSoftness", &MorphSettings::sweepSoftness,
                "Width of the sweep's front, a fraction of the morph, in (0, 10].")
+        .field("grid", &MorphSettings::grid, "The volume correspondence's samples along the longest axis, 16..512.")
         .field("weightMap", &MorphSettings::weightMap,
                "When each vertex morphs: one value in 0..1 per vertex of every segment's shared mesh (0 first, 1 "
                "last); empty: every vertex at once. Not together with a sweep.")

@@ -1,6 +1,7 @@
 // Renders frames of a morph: per frame, the morph pass of one segment, the surface and overlay passes the modes
 // ask for, and a readback. A morph is one or more segments (the keyframes A -> B -> C ...), each a pair of meshes
-// with the same topology (see buildCorrespondence). Everything a frame needs is created once in the constructor;
+// with the same topology (see buildCorrespondence), or a volume (MorphSegment::volume: its two meshes at its ends,
+// the surface the volume pass makes between them). Everything a frame needs is created once in the constructor;
 // renderFrame allocates nothing on the GPU.
 #pragma once
 

@@ -15,10 +15,10 @@
 namespace vkmorph {
 namespace {
 
-// The table of addresses volume.comp reads (its VolumeBuffers block: ten uvec2).
+// The table of addresses volume.comp reads (its VolumeBuffers block: eleven uvec2).
 struct VolumeBuffers {
     shader::address fields, blended, cellMasks, quadCounts, cellStarts, quadStarts, vertices, triangles, edges,
-        commands;
+        commands, liveWords;
 };
 static_assert(sizeof(shader::VolumeParams) <= 128, "push constants: 128 bytes on every device");
 
@@ -78,10 +78,13 @@ VolumePass::VolumePass(gpu::Context& context, const VolumeField& field, const gl
     commands_ = gpu::Buffer(context, VOLUME_COMMAND_UINTS * 4,
                             kVolumeStorage | VK_BUFFER_USAGE_INDIRECT_BUFFER_BIT | VK_BUFFER_USAGE_TRANSFER_SRC_BIT,
                             gpu::MemoryUse::DeviceLocal);
+    if (field.liveWords.size() != (words + 31) / 32)
+        throw Error(ErrorKind::Usage, "a volume segment needs its fields' live words");
+    live_ = gpu::uploadBuffer(context, field.liveWords.data(), field.liveWords.size() * 4, kVolumeStorage);
     VkDeviceAddress w = words_.address();
     VolumeBuffers table{fields_.address(), blended_.address(), w,        w + 4 * words,      w + 8 * words,
                         w + 12 * words,    vertices_.address(), triangles_.address(), edges_.address(),
-                        commands_.address()};
+                        commands_.address(), live_.address()};
     table_ = gpu::uploadBuffer(context, &table, sizeof table, kVolumeStorage);
     auto stage = [&](std::uint32_t which) {
         return gpu::createComputePipeline(context, gpu::shaders::volumeCompute(), VK_NULL_HANDLE,

@@ -111,6 +111,19 @@ TEST_CASE("sweeps and weight maps time the morph per vertex", "[cli][gpu][sweep]
     CHECK_THAT(wrong.output, Catch::Contains("bad.txt:3") && Catch::Contains("1.5"));
 }
 
+TEST_CASE("the volume through the CLI: suzanne morphs into spot, the grid checked", "[cli][gpu][volume]") {
+    fs::path dir = test::testOutputDir("cli-volume");
+    CliResult r = runCli("render --correspondence volume --grid 24 --frames 3 -s 32x32 -o out/ '" +
+                             model("suzanne.obj") + "' '" + model("spot.obj") + "'", dir);
+    INFO(r.output);
+    REQUIRE(r.exitCode == 0);
+    CHECK(fs::exists(dir / "out" / "frame_0001.png"));
+    CliResult bad = runCli("info --correspondence volume --grid 8 '" + model("spot.obj") + "' '" + model("suzanne.obj") +
+                               "'", dir);
+    CHECK(bad.exitCode == 2);
+    CHECK_THAT(bad.output, Catch::Contains("--grid") && Catch::Contains("16..512"));
+}
+
 TEST_CASE("finite but extreme coordinates: far from the origin renders like near it, too large or small is exit 2",
           "[cli][gpu][limits]") {
     fs::path dir = test::testOutputDir("cli-extreme-coordinates");

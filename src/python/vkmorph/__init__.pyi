@@ -40,6 +40,7 @@ class CorrespondenceMethod(enum.Enum):
     Project: int
     TwoWay: int
     Sphere: int
+    Volume: int
 
 class NormalMode(enum.Enum):
     Auto: int
@@ -118,6 +119,7 @@ class MorphSettings:
     normals: NormalMode
     sweep: SweepAxis
     sweepSoftness: float
+    grid: int
     weightMap: list[float]
     easing: Easing
     loop: bool
