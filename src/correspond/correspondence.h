@@ -47,7 +47,7 @@ struct MorphTopology {
 // is truncated and a shorter one repeated cyclically. Visibly wrong unless the meshes correspond by index.
 // Auto: same vertex count and same triangles gives the two meshes unchanged ("vertex by vertex"); else Sphere
 // when both meshes can be made closed genus-0 manifolds (a continuous map: no cracks between the ends), else
-// Volume (one closed surface in every frame whatever the topology), whose sphereRefusal then says why not
+// Volume (closed in every frame whatever the topologies), whose sphereRefusal then says why not
 // ("teapot.obj: 4 pieces"). Sphere or VertexByVertex asked for by name and impossible is an Input Error with the
 // reason. `grid`: the volume's samples along its longest axis (see MorphSettings::grid).
 MorphTopology buildCorrespondence(const MeshData& a, const MeshData& b, CorrespondenceMethod method = CorrespondenceMethod::Auto,

@@ -42,9 +42,16 @@ struct MeshQueries {
     WindingNumber winding;
     MeshQueries(const MeshData& mesh) : bvh(mesh.positions, mesh.triangles), winding(mesh.positions, mesh.triangles) {}
     float distance(const glm::vec3& p) const { return std::sqrt(bvh.closest(p).distanceSquared); }
-    // |w|: a piece wound inside out (every normal inwards, as some models come) counts -1 inside, not 0.
-    bool inside(const glm::vec3& p) const { return std::abs(winding.at(p, kWindingAccuracy)) > 0.5; }
-    float signedDistance(const glm::vec3& p) const { return inside(p) ? -distance(p) : distance(p); }
+    // The factor that signs the distance d: 1 - 2 |w| stretched by 1.25 and clamped to [-1, 1], so d itself where
+    // |w| is within 0.1 of 0 or 1 (off a closed surface, and the hierarchy's error of a few hundredths does not
+    // scale the distance) and passing through 0 continuously where w passes 1/2 away from any triangle, across an
+    // opening: the cap the field closes it with is a smooth zero set with a gradient of its own, not a jump from d
+    // to -d. |w|: a piece wound inside out (every normal inwards, as some models come) counts -1 inside, not 0.
+    float sign(const glm::vec3& p) const {
+        double w = std::abs(winding.at(p, kWindingAccuracy));
+        return float(std::clamp(1.25 * (1.0 - 2.0 * w), -1.0, 1.0));
+    }
+    float signedDistance(const glm::vec3& p) const { return sign(p) * distance(p); }
 };
 
 // Exact values on the coarse lattice (every kBlock-th sample).
@@ -115,7 +122,7 @@ std::vector<float> bandDistances(const VolumeField& f, const MeshData& mesh, flo
     return squared;
 }
 
-// One mesh's field: within the band, the exact distance with the winding number's sign; elsewhere the trilinear
+// One mesh's field: within the band, the exact distance signed by the winding number; elsewhere the trilinear
 // blend of the exact coarse values (a signed distance is 1-Lipschitz and smooth away from the surface's medial
 // axis, so that is within a small part of a block of the true value, and it keeps the coarse samples' sign).
 void fillField(const VolumeField& f, const MeshData& mesh, const MeshQueries& queries, const Coarse& c,
@@ -128,7 +135,7 @@ void fillField(const VolumeField& f, const MeshData& mesh, const MeshQueries& qu
                 std::size_t s = i + f.nx * (j + std::size_t(f.ny) * k);
                 if (squared[s] < INFINITY) {
                     float d = std::sqrt(squared[s]);
-                    out[s] = queries.inside(f.origin + f.cell * glm::vec3(float(i), float(j), float(k))) ? -d : d;
+                    out[s] = queries.sign(f.origin + f.cell * glm::vec3(float(i), float(j), float(k))) * d;
                     continue;
                 }
                 std::uint32_t bi = std::min(i / kBlock, c.cx - 2), bj = std::min(j / kBlock, c.cy - 2),

@@ -35,7 +35,8 @@ struct VolumeField {
 
 // Both fields on a grid of `grid` samples along the longest axis of the union of a's and b's bounds (2 cells of
 // margin each side), cubic cells. The sign is the generalized winding number's (inside where |w| > 1/2: a piece
-// wound inside out counts too), so open, multi-piece and non-manifold meshes get a closed inside; the distance is exact (closest point on the triangles)
+// wound inside out counts too; the distance times 1 - 2 |w| stretched and clamped to [-1, 1], which is -d or d off
+// a closed surface and passes through 0 smoothly across an opening), so open, multi-piece and non-manifold meshes get a closed inside; the distance is exact (closest point on the triangles)
 // within a band about each surface and wherever the two fields' signs differ, where a blend's zero set passes,
 // and interpolated from a coarser lattice of exact values elsewhere. Throws an Input Error naming a mesh without
 // triangles.

@@ -73,9 +73,12 @@ const Transform& modelTransform(const RenderSettings& s, std::uint32_t key) {
 
 // A volume blends two fields on one grid: a transform of one keyframe alone has no place in it.
 void checkVolume(const RenderSettings& s, const MorphSegment& segment) {
-    if (!isIdentity(modelTransform(s, segment.startKey)) || !isIdentity(modelTransform(s, segment.endKey)))
-        throw settingError("models", "a volumetric morph takes no transform of one keyframe alone: transform the "
-                                     "scene, or choose another correspondence");
+    for (std::uint32_t key : {segment.startKey, segment.endKey})
+        if (!isIdentity(modelTransform(s, key)))
+            throw settingError("models[" + std::to_string(key) + "]",
+                               "a volumetric morph takes no transform of one keyframe alone: transform the scene, "
+                               "or choose another correspondence");
+    checkMesh(s, segment.end); // its end is drawn as a mesh of its own
 }
 
 } // namespace

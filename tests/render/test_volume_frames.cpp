@@ -102,3 +102,14 @@ TEST_CASE("A volume segment draws the inputs at its ends, the field between, in 
     }
     REQUIRE(validation.messages() == 0);
 }
+
+TEST_CASE("A volume segment refuses a transform of one keyframe alone", "[gpu][render][volume]") {
+    gpu::Context& context = test::validatedContext();
+    MorphTopology m = sphereToTorus();
+    RenderSettings settings;
+    settings.width = settings.height = 16;
+    settings.models = {Transform{}, Transform{.translate = {1.0f, 0.0f, 0.0f}}};
+    MorphSegment segment{.start = m.start, .end = m.end, .startKey = 0, .endKey = 1, .volume = m.volume};
+    CHECK_THROWS_WITH(MorphRenderer(context, std::vector<MorphSegment>{segment}, settings),
+                      Catch::Contains("transform of one keyframe alone"));
+}
