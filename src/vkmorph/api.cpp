@@ -298,6 +298,11 @@ void saveGltf(const std::filesystem::path& path, const Morph& morph, std::span<c
     const Geometry base = morph.segmentStart(0);
     GltfMorphOut out = gltfBase(base);
     for (std::size_t s = 0; s < segments; ++s) {
+        if (morph.report(s).method == CorrespondenceMethod::Volume)
+            throw Error(ErrorKind::Input,
+                        morph.keyframeSource(s) + " -> " + morph.keyframeSource((s + 1) % keyframes) +
+                            ": a volumetric morph, whose surface is made anew in every frame, so glTF morph targets "
+                            "cannot carry it (choose the two-way correspondence, or write one shape at a t)");
         const Geometry start = morph.segmentStart(s), end = morph.segmentEnd(s);
         if (start.positions.size() != base.positions.size() || start.triangles != base.triangles)
             throw Error(ErrorKind::Input,
@@ -457,6 +462,9 @@ Fidelity Morph::fidelity(std::size_t segment) const {
     const MorphSegment& s = segmentOf(*impl_, segment);
     const std::vector<MeshData>& keys = impl_->prepared.keyframes;
     if (s.endKey >= keys.size()) throw settingError("segment", "the morph keeps no keyframes to compare with");
+    if (s.volume) // the ends draw the inputs: the fields' surface next to them is what can differ
+        return measureFidelity(polygonise(*s.volume, 0.0f), polygonise(*s.volume, 1.0f), keys[s.startKey],
+                               keys[s.endKey]);
     return measureFidelity(s.start, s.end, keys[s.startKey], keys[s.endKey]);
 }
 
@@ -465,6 +473,7 @@ Geometry Morph::segmentStart(std::size_t segment) const { return toGeometry(segm
 Geometry Morph::segmentEnd(std::size_t segment) const {
     const MorphSegment& s = segmentOf(*impl_, segment);
     Geometry g = toGeometry(s.end);
+    if (s.volume) return g; // the end mesh as it is
     g.triangles = s.start.triangles; // one topology: the shared mesh's
     g.edges = toGeometry(s.start).edges;
     return g;
@@ -473,6 +482,10 @@ Geometry Morph::segmentEnd(std::size_t segment) const {
 Geometry Morph::geometry(Engine& engine, double t) const {
     FramePosition at = locateChecked(t, std::uint32_t(segmentCount()), impl_->prepared.easing);
     const MorphSegment& segment = segmentOf(*impl_, at.segment);
+    if (segment.volume) // the surface the device makes between the ends, by the same algorithm
+        return toGeometry(at.t <= 0.0f   ? segment.start
+                          : at.t >= 1.0f ? segment.end
+                                         : polygonise(*segment.volume, float(at.t)));
     gpu::Context& context = engine.impl().context;
     MorphPass pass(context, segment.start, segment.end, segment.options);
     context.submitOnce([&](VkCommandBuffer cmd) { pass.record(cmd, at.t); });

@@ -92,7 +92,8 @@ TEST_CASE("glTF: export writes the morph as morph targets, valid and read back a
     const fs::path dir = test::testOutputDir("gltf-export");
     const std::string a = test::quotedTestData("obj/box.obj"), b = "'" + test::modelFile("suzanne.obj") + "'";
     for (const char* name : {"m.glb", "m.gltf"}) {
-        const test::CliResult r = test::runCli("export " + a + " " + b + " --frames 5 --fps 10 -o " + name, dir);
+        const test::CliResult r =
+            test::runCli("export " + a + " " + b + " --correspondence two-way --frames 5 --fps 10 -o " + name, dir);
         INFO(r.output);
         REQUIRE(r.exitCode == 0);
         CHECK_THAT(r.output, Contains("one mesh of 1 morph target, a weights animation of 5 frames at 10 fps"));
@@ -107,7 +108,9 @@ TEST_CASE("glTF: export writes the morph as morph targets, valid and read back a
         CHECK(m.animationWeights(0, 0.4) == std::vector<float>{1.0f});
 
         // The base and the target are the ends of the correspondence the morph builds.
-        Morph morph({Mesh::load(test::testData("obj/box.obj")), Mesh::load(test::modelFile("suzanne.obj"))});
+        MorphSettings twoWay;
+        twoWay.correspondence = CorrespondenceMethod::TwoWay;
+        Morph morph({Mesh::load(test::testData("obj/box.obj")), Mesh::load(test::modelFile("suzanne.obj"))}, twoWay);
         const Geometry start = morph.segmentStart(0), end = morph.segmentEnd(0);
         REQUIRE(m.positions().size() == start.positions.size());
         const Mesh target = m.target(0);
@@ -129,7 +132,7 @@ TEST_CASE("glTF: export writes the morph as morph targets, valid and read back a
         }
     }
     // --t: one static shape, no targets.
-    const test::CliResult r = test::runCli("export " + a + " " + b + " --t 0.5 -o half.glb", dir);
+    const test::CliResult r = test::runCli("export " + a + " " + b + " --t 0.5 -o half.glb", dir); // the volume too
     REQUIRE(r.exitCode == 0);
     CHECK(Mesh::load(dir / "half.glb").targetCount() == 0);
 }
@@ -138,7 +141,15 @@ TEST_CASE("glTF: export writes the morph as morph targets, valid and read back a
 // base + w x delta and the morph pass's mix round differently).
 TEST_CASE("glTF: render of an exported morph at weight W is the OBJ morph at t = W", "[cli][gltf]") {
     const fs::path dir = test::testOutputDir("gltf-round-trip");
-    const std::string meshes = test::quotedTestData("obj/box.obj") + " '" + test::modelFile("suzanne.obj") + "'";
+    // Suzanne's pieces would take the volume, which no glTF morph can carry (an error, below).
+    const std::string meshes = test::quotedTestData("obj/box.obj") + " '" + test::modelFile("suzanne.obj") +
+                               "' --correspondence two-way";
+    const test::CliResult volume = test::runCli("export " + test::quotedTestData("obj/box.obj") + " '" +
+                                                    test::modelFile("suzanne.obj") + "' -q -o v.glb",
+                                                dir);
+    CHECK(volume.exitCode == 2);
+    CHECK_THAT(volume.output, Contains("a volumetric morph") && Contains("glTF morph targets cannot carry it"));
+    CHECK_FALSE(fs::exists(dir / "v.glb"));
     REQUIRE(test::runCli("export " + meshes + " -q -o m.glb", dir).exitCode == 0);
     for (const char* w : {"0.3", "1"}) {
         REQUIRE(test::runCli("render m.glb -q --size 64x64 --weights " + std::string(w) + " -o g.png", dir).exitCode == 0);

@@ -78,11 +78,12 @@ TEST_CASE("info reports topology and, for two meshes, the correspondence and its
     REQUIRE(r.exitCode == 0);
     CHECK_THAT(r.output, Catch::Contains("components") && Catch::Contains("genus") &&
                              Catch::Contains("sphere map") && Catch::Contains("fidelity") && Catch::Contains("%"));
-    // A pair that cannot be made genus 0 says so and falls back to the two-way projection.
-    CliResult teapot = runCli("info '" + model("cow.obj") + "' '" + model("teapot.obj") + "'", dir);
+    // A pair that cannot be made genus 0 says so and falls back to the volume.
+    CliResult teapot = runCli("info --grid 32 '" + model("cow.obj") + "' '" + model("teapot.obj") + "'", dir);
     INFO(teapot.output);
     REQUIRE(teapot.exitCode == 0);
-    CHECK_THAT(teapot.output, Catch::Contains("two-way closest-point projection (no sphere map: teapot.obj"));
+    CHECK_THAT(teapot.output, Catch::Contains("volume: signed distance fields") &&
+                                  Catch::Contains("(no sphere map: teapot.obj"));
 }
 
 TEST_CASE("sweeps and weight maps time the morph per vertex", "[cli][gpu][sweep]") {
@@ -108,6 +109,19 @@ TEST_CASE("sweeps and weight maps time the morph per vertex", "[cli][gpu][sweep]
     CliResult wrong = runCli("render --weight-map bad.txt -o never", dir);
     CHECK(wrong.exitCode == 2);
     CHECK_THAT(wrong.output, Catch::Contains("bad.txt:3") && Catch::Contains("1.5"));
+}
+
+TEST_CASE("the volume through the CLI: suzanne morphs into spot, the grid checked", "[cli][gpu][volume]") {
+    fs::path dir = test::testOutputDir("cli-volume");
+    CliResult r = runCli("render --correspondence volume --grid 24 --frames 3 -s 32x32 -o out/ '" +
+                             model("suzanne.obj") + "' '" + model("spot.obj") + "'", dir);
+    INFO(r.output);
+    REQUIRE(r.exitCode == 0);
+    CHECK(fs::exists(dir / "out" / "frame_0001.png"));
+    CliResult bad = runCli("info --correspondence volume --grid 8 '" + model("spot.obj") + "' '" + model("suzanne.obj") +
+                               "'", dir);
+    CHECK(bad.exitCode == 2);
+    CHECK_THAT(bad.output, Catch::Contains("--grid") && Catch::Contains("16..512"));
 }
 
 TEST_CASE("finite but extreme coordinates: far from the origin renders like near it, too large or small is exit 2",

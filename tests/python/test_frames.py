@@ -86,7 +86,8 @@ def test_blend_shape_weights(engine):
 
 def test_geometry_at_t_and_export_equal_the_cli(engine, tmp_path):
     a, b = MODELS / "spot.obj", MODELS / "suzanne.obj"
-    morph = vkmorph.Morph([vkmorph.loadMesh(a), vkmorph.loadMesh(b)])
+    two_way = vkmorph.MorphSettings(correspondence=vkmorph.CorrespondenceMethod.TwoWay)  # one mesh at every t
+    morph = vkmorph.Morph([vkmorph.loadMesh(a), vkmorph.loadMesh(b)], two_way)
     g = morph.geometry(engine, 0.3)
     assert g.positions.shape[1] == 3 and g.positions.dtype == np.float32
     assert g.triangles.shape[1] == 3 and g.triangles.max() < len(g.positions)
@@ -95,7 +96,7 @@ def test_geometry_at_t_and_export_equal_the_cli(engine, tmp_path):
     assert start.positions.shape == g.positions.shape
     assert not np.allclose(start.positions, g.positions)
     vkmorph.saveObj(tmp_path / "module.obj", g)
-    run_cli("export", str(a), str(b), "--t", "0.3", "-o", str(tmp_path / "cli.obj"), "-q")
+    run_cli("export", str(a), str(b), "--t", "0.3", "--correspondence", "two-way", "-o", str(tmp_path / "cli.obj"), "-q")
     assert (tmp_path / "module.obj").read_bytes() == (tmp_path / "cli.obj").read_bytes()
     with pytest.raises(ValueError):
         g.positions[0, 0] = 1.0  # read-only views of the Geometry

@@ -1,0 +1,41 @@
+// Closed test shapes of other genus than the demo sphere, for the volumetric morph's tests.
+#pragma once
+
+#include <algorithm>
+#include <cmath>
+#include <cstdint>
+
+#include "mesh/mesh.h"
+
+namespace volumetest {
+
+// A torus about the y axis: `major` segments around, `minor` around the tube, radii R and r, outward and
+// counter-clockwise from outside.
+inline vkmorph::MeshData torus(std::uint32_t major, std::uint32_t minor, float R, float r) {
+    vkmorph::MeshData m;
+    m.source = "torus";
+    const float tau = 6.28318530718f;
+    for (std::uint32_t i = 0; i < major; ++i)
+        for (std::uint32_t j = 0; j < minor; ++j) {
+            float u = tau * float(i) / float(major), v = tau * float(j) / float(minor);
+            m.positions.emplace_back((R + r * std::cos(v)) * std::cos(u), r * std::sin(v),
+                                     (R + r * std::cos(v)) * std::sin(u));
+        }
+    auto at = [&](std::uint32_t i, std::uint32_t j) { return (i % major) * minor + j % minor; };
+    for (std::uint32_t i = 0; i < major; ++i)
+        for (std::uint32_t j = 0; j < minor; ++j) {
+            std::uint32_t a = at(i, j), b = at(i + 1, j), c = at(i + 1, j + 1), d = at(i, j + 1);
+            m.triangles.insert(m.triangles.end(), {a, d, c, a, c, b});
+        }
+    m.normals = vkmorph::computeNormals(m.positions, m.triangles);
+    for (std::size_t t = 0; t < m.triangles.size(); t += 3)
+        for (std::size_t k = 0; k < 3; ++k) {
+            std::uint32_t a = m.triangles[t + k], b = m.triangles[t + (k + 1) % 3];
+            m.edges.push_back({std::min(a, b), std::max(a, b)});
+        }
+    std::sort(m.edges.begin(), m.edges.end());
+    m.edges.erase(std::unique(m.edges.begin(), m.edges.end()), m.edges.end());
+    return m;
+}
+
+} // namespace volumetest
