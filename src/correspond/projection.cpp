@@ -2,12 +2,15 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cmath>
+#include <unordered_set>
 
 #include "core/error.h"
 #include "correspond/refine.h"
 #include "correspond/sphere_param.h"
 #include "correspond/triangle_bvh.h"
 #include "correspond/two_ended_mesh.h"
+#include "mesh/edge_key.h"
 
 namespace vkmorph {
 
@@ -193,16 +196,43 @@ glm::dmat3 bestRotation(const glm::dmat3& start, const GenusZeroMesh& ga, const 
     return best;
 }
 
+// The area of the chord triangle of corners k[0..2] of an embedding (a rotation does not change it).
+double chartArea(const std::vector<glm::dvec3>& sphere, const std::uint32_t* k) {
+    return 0.5 * glm::length(glm::cross(sphere[k[1]] - sphere[k[0]], sphere[k[2]] - sphere[k[0]]));
+}
+
+// How unevenly the embedding spreads the surface over the sphere: the root of the area-weighted mean of the
+// ratio of each triangle's share of the surface to its share of the sphere (1 for an area-preserving map).
+double crowding(const GenusZeroMesh& g, const std::vector<glm::dvec3>& sphere) {
+    const MeshData& m = g.mesh;
+    std::vector<double> surface(m.triangleCount()), onSphere(m.triangleCount());
+    double surfaceTotal = 0.0, sphereTotal = 0.0;
+    for (std::size_t t = 0; t < m.triangleCount(); ++t) {
+        const std::uint32_t* k = &m.triangles[3 * t];
+        const glm::dvec3 p0 = m.positions[k[0]], p1 = m.positions[k[1]], p2 = m.positions[k[2]];
+        surfaceTotal += surface[t] = 0.5 * glm::length(glm::cross(p1 - p0, p2 - p0));
+        sphereTotal += onSphere[t] = chartArea(sphere, k);
+    }
+    double sum = 0.0;
+    for (std::size_t t = 0; t < m.triangleCount(); ++t) {
+        const double share = surface[t] / std::max(surfaceTotal, 1e-300);
+        sum += share * share / std::max(onSphere[t] / std::max(sphereTotal, 1e-300), 1e-300);
+    }
+    return std::sqrt(sum);
+}
+
 // Appends the input surface's triangles of g (not its fills), exact at end `exactEnd`, mapped through the
-// sphere (`sphere`, in the common frame) onto the other end.
-void addSpherePart(TwoEndedMesh& m, const GenusZeroMesh& g, const std::vector<glm::dvec3>& sphere, int exactEnd,
-                   const ChartTarget& other) {
+// sphere (`sphere`, in the common frame) onto the other end. Returns, per triangle of g, its index in m (none for a
+// fill).
+std::vector<std::uint32_t> addSpherePart(TwoEndedMesh& m, const GenusZeroMesh& g, const std::vector<glm::dvec3>& sphere,
+                                         int exactEnd, const ChartTarget& other) {
     const int projected = 1 - exactEnd;
     std::vector<std::uint32_t> remap(g.mesh.vertexCount(), SurfaceHit::none);
-    std::size_t triangles = 0;
+    std::vector<std::uint32_t> triangleIndex(g.mesh.triangleCount(), SurfaceHit::none);
+    auto next = static_cast<std::uint32_t>(m.triangles.size() / 3);
     for (std::size_t t = 0; t < g.mesh.triangleCount(); ++t) {
         if (g.filled[t]) continue;
-        ++triangles;
+        triangleIndex[t] = next++;
         for (int k = 0; k < 3; ++k) {
             const std::uint32_t v = g.mesh.triangles[3 * t + k];
             if (remap[v] == SurfaceHit::none) {
@@ -216,7 +246,42 @@ void addSpherePart(TwoEndedMesh& m, const GenusZeroMesh& g, const std::vector<gl
             m.triangles.push_back(remap[v]);
         }
     }
-    m.projectedEnd.insert(m.projectedEnd.end(), triangles, static_cast<std::uint8_t>(projected));
+    m.projectedEnd.resize(m.triangles.size() / 3, static_cast<std::uint8_t>(projected));
+    return triangleIndex;
+}
+
+// The points of g's input surface (not its fills) that a mesh drawn at end `end` must pass near: every vertex,
+// and points along every edge at most `spacing` apart (creases, thin parts), each with its place on the sphere in
+// the common frame (`sphere`, linear along the chord as the map is). Their triangles are left to the caller.
+ChartSamples surfaceSamples(const GenusZeroMesh& g, const std::vector<glm::dvec3>& sphere, int end, float spacing) {
+    ChartSamples out;
+    out.end = end;
+    const MeshData& mesh = g.mesh;
+    std::vector<std::uint8_t> seen(mesh.vertexCount(), 0);
+    std::unordered_set<std::uint64_t> edges;
+    auto pieces = [&](float length) { // so that none is longer than the spacing, up to 64
+        return spacing > 0.0f && std::isfinite(length) ? static_cast<int>(std::clamp(std::ceil(length / spacing), 1.0f, 64.0f))
+                                                       : 1;
+    };
+    for (std::size_t t = 0; t < mesh.triangleCount(); ++t) {
+        if (g.filled[t]) continue;
+        for (int k = 0; k < 3; ++k) {
+            const std::uint32_t u = mesh.triangles[3 * t + k], v = mesh.triangles[3 * t + (k + 1) % 3];
+            if (!seen[u]) {
+                seen[u] = 1;
+                out.chart.push_back(sphere[u]);
+                out.position.push_back(mesh.positions[u]);
+            }
+            if (!edges.insert(edgeKey(u, v)).second) continue;
+            const int n = pieces(glm::length(mesh.positions[u] - mesh.positions[v]));
+            for (int i = 1; i < n; ++i) {
+                const float f = float(i) / float(n);
+                out.chart.push_back((1.0 - f) * sphere[u] + double(f) * sphere[v]);
+                out.position.push_back((1.0f - f) * mesh.positions[u] + f * mesh.positions[v]);
+            }
+        }
+    }
+    return out;
 }
 
 } // namespace
@@ -248,22 +313,58 @@ std::optional<MorphTopology> buildSphereMorph(const MeshData& a, const MeshData&
                                              ownA, *gb, eb->points, ownB);
     for (glm::dvec3& s : eb->points) s = rotation * s; // B's part's parameters, in the common frame (A's)
     const SphereTarget mapA(*ga, locateA, targets[0]), mapB(*gb, locateB, targets[1], glm::transpose(rotation));
+    // One surface: the triangles of one mesh, the base, refined until they carry the other one too. The base is a
+    // mesh without filled holes (its fills would be surface that neither end has; two meshes with holes keep both
+    // layers). Of two, the one whose embedding crowds its surface most (thin parts squeezed into small parts of
+    // the sphere): its triangles are already small where its surface is crowded, whereas the other's would have
+    // to be split until they are as small there (a shaft crowded into a few triangles of the other mesh takes
+    // many passes and many triangles to carry; see docs/morphing.md).
+    const GenusZeroMesh* const genusZero[2] = {&*ga, &*gb};
+    const std::vector<glm::dvec3>* const embedding[2] = {&ea->points, &eb->points};
+    double crowded[2] = {-1.0, -1.0};
+    for (int c = 0; c < 2; ++c)
+        if (genusZero[c]->holesFilled == 0 && (options.sphereBase < 0 || options.sphereBase == c))
+            crowded[c] = crowding(*genusZero[c], *embedding[c]);
+    const int base = crowded[0] < 0.0 && crowded[1] < 0.0 ? -1 : crowded[1] > crowded[0] ? 1 : 0;
     TwoEndedMesh m;
-    addSpherePart(m, *ga, ea->points, 0, mapB);
-    addSpherePart(m, *gb, eb->points, 1, mapA);
+    std::optional<ChartSamples> samples;
+    if (base < 0) {
+        addSpherePart(m, *ga, ea->points, 0, mapB);
+        addSpherePart(m, *gb, eb->points, 1, mapA);
+    } else {
+        const std::vector<std::uint32_t> triangleIndex =
+            addSpherePart(m, *genusZero[base], *embedding[base], base, base == 0 ? mapB : mapA);
+        // The other mesh's points, each in the base triangle that holds its place on the sphere.
+        const int other = 1 - base;
+        // Along its edges at half the refinement's spacing: a point of them is then within the tolerance and a
+        // quarter of the spacing (0.3 % of the diagonal) of the surface drawn, the distance being 1-Lipschitz.
+        samples = surfaceSamples(*genusZero[other], *embedding[other], other,
+                                 static_cast<float>(0.5 * options.spacing * computeBounds(other == 0 ? a : b).diagonal()));
+        const SphereLocator& locator = base == 0 ? locateA : locateB;
+        const glm::dmat3 toOwn = base == 0 ? glm::dmat3(1.0) : glm::transpose(rotation); // common frame -> own
+        samples->triangle.resize(samples->chart.size());
+        for (std::size_t i = 0; i < samples->chart.size(); ++i)
+            samples->triangle[i] = triangleIndex[locator.locate(toOwn * samples->chart[i]).triangle];
+    }
 
+    // One surface is bounded from both sides by two checks (its chords near the surface, the other mesh's points
+    // near it), whose errors add where its chords dip under a crease: a little tighter than for two layers, so that
+    // both distances stay within 0.37 % (0.17 % + 0.34 % / sqrt(3)) of the diagonal.
+    const double tighter = base < 0 ? 1.0 : 0.85;
     RefineLimits limits;
-    limits.tolerance[0] = static_cast<float>(options.tolerance * computeBounds(a).diagonal());
-    limits.tolerance[1] = static_cast<float>(options.tolerance * computeBounds(b).diagonal());
-    limits.spacing[0] = static_cast<float>(options.spacing * computeBounds(a).diagonal());
-    limits.spacing[1] = static_cast<float>(options.spacing * computeBounds(b).diagonal());
+    limits.tolerance[0] = static_cast<float>(tighter * options.tolerance * computeBounds(a).diagonal());
+    limits.tolerance[1] = static_cast<float>(tighter * options.tolerance * computeBounds(b).diagonal());
+    limits.spacing[0] = static_cast<float>(tighter * options.spacing * computeBounds(a).diagonal());
+    limits.spacing[1] = static_cast<float>(tighter * options.spacing * computeBounds(b).diagonal());
     limits.maxStretch = static_cast<float>(options.maxStretch);
     // The map stretches some parts a lot (the bunny's ears grow from a small part of spot), and splitting mends
-    // every edge of a continuous map eventually: more passes than for the projection.
-    limits.maxPasses = options.maxPasses + 6;
+    // every edge of a continuous map eventually: more passes than for the projection; for one surface more again,
+    // since it must carry the other mesh's detail where the map crowds it into a small part of the drawn one (a
+    // pass only looks at the triangles the last one made, so the late passes cost little).
+    limits.maxPasses = options.maxPasses + (base < 0 ? 6 : 30);
     limits.maxVertices = options.maxVertices;
     const ChartTarget* charts[2] = {&mapA, &mapB};
-    const RefineReport report = refine(m, targets, limits, charts);
+    const RefineReport report = refine(m, targets, limits, charts, samples ? &*samples : nullptr);
     dropUnused(m);
     MorphTopology out;
     const std::vector<Edge> edges = triangleEdges(m.triangles);
@@ -278,9 +379,14 @@ std::optional<MorphTopology> buildSphereMorph(const MeshData& a, const MeshData&
     out.method = CorrespondenceMethod::Sphere;
     out.tornEdges = report.tornEdges;
     out.edgesLeftOff = report.leftOff;
-    out.description = "sphere map (both on one sphere, continuous): " + count(a.triangleCount()) +
-                 " triangles of the start and " + count(b.triangleCount()) +
-                 " of the end, each mapped through the sphere onto the other" + repairs(*ga) + repairs(*gb) +
+    out.description = "sphere map (both on one sphere, continuous): " +
+                      (base < 0 ? count(a.triangleCount()) + " triangles of the start and " + count(b.triangleCount()) +
+                                      " of the end, each mapped through the sphere onto the other"
+                                : std::string("one surface, the ") + (base == 0 ? "start's " : "end's ") +
+                                      count((base == 0 ? a : b).triangleCount()) +
+                                      " triangles mapped through the sphere onto the " + (base == 0 ? "end" : "start") +
+                                      " and refined to carry it") +
+                      repairs(*ga) + repairs(*gb) +
                  ", refined to " + count(m.vertexCount()) + " vertices and " + count(m.triangles.size() / 3) +
                  " triangles in " + std::to_string(report.passes) + " passes";
     if (report.tornEdges > 0)

@@ -144,6 +144,45 @@ std::vector<Split> offSurfaceEdges(const TwoEndedMesh& m, const ProjectionTarget
     return out;
 }
 
+double det3(const glm::dvec3& a, const glm::dvec3& b, const glm::dvec3& c) { return glm::dot(a, glm::cross(b, c)); }
+
+// The weights of chart point d in the chart triangle of t: the central projection of d onto the triangle's plane,
+// clamped to the triangle (a sample on an edge may round to just outside).
+glm::dvec3 chartWeights(const TwoEndedMesh& m, std::uint32_t t, const glm::dvec3& d) {
+    const glm::dvec3 &a = m.chart[m.triangles[3 * std::size_t(t)]], &b = m.chart[m.triangles[3 * std::size_t(t) + 1]],
+                     &c = m.chart[m.triangles[3 * std::size_t(t) + 2]];
+    const glm::dvec3 w = glm::max(glm::dvec3(det3(d, b, c), det3(d, c, a), det3(d, a, b)), glm::dvec3(0.0));
+    const double sum = w.x + w.y + w.z;
+    return sum > 0.0 ? w / sum : glm::dvec3(1.0 / 3.0);
+}
+
+// Flags the longest edge (at the projected end) that is not torn of every dirty triangle that holds a sample
+// farther than the tolerance from the triangle's point at the sample's place in the chart.
+void flagSamples(const TwoEndedMesh& m, const RefineLimits& limits, const ChartSamples& samples,
+                 const std::vector<std::uint8_t>& isDirty, const std::unordered_set<std::uint64_t>& torn,
+                 std::unordered_set<std::uint64_t>& flagged, std::vector<Split>& out) {
+    const int e = samples.end;
+    const auto& p = m.ends[e];
+    for (std::size_t i = 0; i < samples.triangle.size(); ++i) {
+        const std::uint32_t t = samples.triangle[i];
+        if (t == noVertex || !isDirty[t] || m.projectedEnd[t] != e) continue;
+        const std::uint32_t* c = &m.triangles[3 * std::size_t(t)];
+        const glm::dvec3 w = chartWeights(m, t, samples.chart[i]);
+        const glm::vec3 at = float(w.x) * p[c[0]].position + float(w.y) * p[c[1]].position + float(w.z) * p[c[2]].position;
+        if (!(distance(at, samples.position[i]) > limits.tolerance[e])) continue;
+        int longest = -1;
+        float longestLength = -1.0f;
+        for (int k = 0; k < 3; ++k) {
+            const float length = distance(p[c[k]].position, p[c[(k + 1) % 3]].position);
+            if (length > longestLength && torn.count(edgeKey(c[k], c[(k + 1) % 3])) == 0)
+                longestLength = length, longest = k;
+        }
+        if (longest < 0) continue;
+        const std::uint32_t u = c[longest], v = c[(longest + 1) % 3];
+        if (flagged.insert(edgeKey(u, v)).second) out.push_back({u, v, static_cast<std::uint8_t>(e)});
+    }
+}
+
 // How much longer the edge is at its projected end than at its exact end; infinite for an edge of no length.
 float stretch(const TwoEndedMesh& m, const Split& s) {
     const int e = s.projectedEnd;
@@ -199,11 +238,67 @@ std::size_t tear(TwoEndedMesh& m, const ProjectionTarget (&targets)[2], const st
     return detached;
 }
 
+// Through a chart, where the map jumps only at the centre of a filled hole: the triangles beside a torn edge (a
+// small disc about that centre, the edges being short in the chart) are removed, and the rim of each disc is drawn
+// together at the exact end onto one point, the mean of its corners there (the disc is small: so the surface
+// there is closed and barely moved), so that the hole opens as one puncture from that point. Returns how many
+// triangles it removed.
+std::size_t puncture(TwoEndedMesh& m, const std::unordered_set<std::uint64_t>& torn) {
+    const std::size_t triangleCount = m.triangles.size() / 3;
+    std::vector<std::uint8_t> drop(triangleCount, 0);
+    std::size_t dropped = 0;
+    for (std::size_t t = 0; t < triangleCount; ++t) {
+        const std::uint32_t* c = &m.triangles[3 * t];
+        for (int k = 0; k < 3 && !drop[t]; ++k) drop[t] = torn.count(edgeKey(c[k], c[(k + 1) % 3])) > 0;
+        dropped += drop[t];
+    }
+    if (dropped == 0) return 0;
+    // The discs: the removed triangles' corners, joined through the triangles.
+    std::vector<std::uint32_t> parent(m.vertexCount());
+    for (std::uint32_t v = 0; v < parent.size(); ++v) parent[v] = v;
+    auto find = [&](std::uint32_t v) {
+        while (parent[v] != v) v = parent[v] = parent[parent[v]];
+        return v;
+    };
+    std::vector<std::uint8_t> kept(m.vertexCount(), 0), removed(m.vertexCount(), 0), exactEnd(m.vertexCount(), 0);
+    for (std::size_t t = 0; t < triangleCount; ++t)
+        for (int k = 0; k < 3; ++k) {
+            const std::uint32_t v = m.triangles[3 * t + k];
+            (drop[t] ? removed : kept)[v] = 1;
+            if (drop[t]) exactEnd[v] = static_cast<std::uint8_t>(1 - m.projectedEnd[t]);
+            if (drop[t]) parent[find(v)] = find(m.triangles[3 * t + (k + 1) % 3]);
+        }
+    // Each rim (corners of both kept and removed triangles) onto the mean of its points at the exact end.
+    std::unordered_map<std::uint32_t, std::pair<glm::dvec3, double>> centre;
+    for (std::uint32_t v = 0; v < m.vertexCount(); ++v)
+        if (kept[v] && removed[v]) {
+            auto& [sum, n] = centre[find(v)];
+            sum += glm::dvec3(m.ends[exactEnd[v]][v].position);
+            n += 1.0;
+        }
+    for (std::uint32_t v = 0; v < m.vertexCount(); ++v)
+        if (kept[v] && removed[v]) {
+            const auto& [sum, n] = centre.at(find(v));
+            m.ends[exactEnd[v]][v].position = glm::vec3(sum / n);
+        }
+    std::vector<std::uint32_t> triangles;
+    std::vector<std::uint8_t> projectedEnd;
+    for (std::size_t t = 0; t < triangleCount; ++t) {
+        if (drop[t]) continue;
+        triangles.insert(triangles.end(), m.triangles.begin() + 3 * std::ptrdiff_t(t), m.triangles.begin() + 3 * std::ptrdiff_t(t + 1));
+        projectedEnd.push_back(m.projectedEnd[t]);
+    }
+    m.triangles = std::move(triangles);
+    m.projectedEnd = std::move(projectedEnd);
+    return dropped;
+}
+
 } // namespace
 
 RefineReport refine(TwoEndedMesh& m, const ProjectionTarget (&targets)[2], const RefineLimits& limits,
-                    const ChartTarget* const (&charts)[2]) {
+                    const ChartTarget* const (&charts)[2], ChartSamples* samples) {
     RefineReport report;
+    if (m.chart.empty()) samples = nullptr;
     std::vector<std::uint32_t> dirty(m.triangles.size() / 3);
     for (std::uint32_t t = 0; t < dirty.size(); ++t) dirty[t] = t;
     std::unordered_set<std::uint64_t> torn;
@@ -211,10 +306,23 @@ RefineReport refine(TwoEndedMesh& m, const ProjectionTarget (&targets)[2], const
     for (int pass = 0; !dirty.empty(); ++pass) {
         // 1. Which edges to split, and which to tear: those stretched like a jump, and all that are left when a
         // limit stops the refinement.
-        std::vector<Split> splits;
-        for (const Split& s : offSurfaceEdges(m, targets, limits, dirty)) {
+        std::vector<Split> splits, off = offSurfaceEdges(m, targets, limits, dirty);
+        if (samples != nullptr) {
+            std::unordered_set<std::uint64_t> flagged;
+            for (const Split& s : off) flagged.insert(edgeKey(s.u, s.v));
+            std::vector<std::uint8_t> isDirty(m.triangles.size() / 3, 0);
+            for (const std::uint32_t t : dirty) isDirty[t] = 1;
+            flagSamples(m, limits, *samples, isDirty, torn, flagged, off);
+        }
+        for (const Split& s : off) {
             if (torn.count(edgeKey(s.u, s.v)) > 0) continue;
-            const bool mayJump = charts[s.projectedEnd] == nullptr || m.viaClosest[s.u] || m.viaClosest[s.v];
+            // Through a chart, the map jumps only inside a filled hole (at its centre), so only an edge with both
+            // ends there may be torn; one that crosses the hole's rim is split, the map being continuous there.
+            // And there only where it is already short in the chart: the jump is at one point, and wherever else
+            // the edge crosses the fill, splitting it mends it.
+            const bool mayJump = charts[s.projectedEnd] == nullptr ||
+                                 (m.viaClosest[s.u] && m.viaClosest[s.v] &&
+                                  glm::length(m.chart[s.u] - m.chart[s.v]) < limits.chartJump);
             if (mayJump && stretch(m, s) > limits.maxStretch) torn.insert(edgeKey(s.u, s.v));
             else splits.push_back(s);
         }
@@ -222,7 +330,7 @@ RefineReport refine(TwoEndedMesh& m, const ProjectionTarget (&targets)[2], const
         if (pass == limits.maxPasses || m.vertexCount() + splits.size() > limits.maxVertices) {
             // Through a chart, only an edge that may jump is torn; the others stay whole, a little off.
             for (const Split& s : splits) {
-                if (charts[s.projectedEnd] == nullptr || m.viaClosest[s.u] || m.viaClosest[s.v]) {
+                if (charts[s.projectedEnd] == nullptr || (m.viaClosest[s.u] && m.viaClosest[s.v])) {
                     torn.insert(edgeKey(s.u, s.v));
                     ++report.limited;
                 } else {
@@ -246,6 +354,7 @@ RefineReport refine(TwoEndedMesh& m, const ProjectionTarget (&targets)[2], const
         std::vector<std::uint8_t> projectedEnd;
         triangles.reserve(m.triangles.size() + 9 * splits.size());
         dirty.clear();
+        std::vector<std::uint32_t> firstPiece(m.triangles.size() / 3 + 1);
         for (std::size_t t = 0; t < m.triangles.size() / 3; ++t) {
             const std::array<std::uint32_t, 3> c = {m.triangles[3 * t], m.triangles[3 * t + 1], m.triangles[3 * t + 2]};
             std::array<std::uint32_t, 3> mid;
@@ -256,16 +365,35 @@ RefineReport refine(TwoEndedMesh& m, const ProjectionTarget (&targets)[2], const
                 any |= mid[k] != noVertex;
             }
             const auto first = static_cast<std::uint32_t>(triangles.size() / 3);
+            firstPiece[t] = first;
             const int pieces = splitTriangle(m, c, mid, m.projectedEnd[t], triangles);
             projectedEnd.insert(projectedEnd.end(), pieces, m.projectedEnd[t]);
             if (any)
                 for (int k = 0; k < pieces; ++k) dirty.push_back(first + k);
         }
+        firstPiece.back() = static_cast<std::uint32_t>(triangles.size() / 3);
         m.triangles = std::move(triangles);
         m.projectedEnd = std::move(projectedEnd);
+        // Each sample moves to the piece of its triangle that holds it (the one it is deepest inside).
+        if (samples != nullptr)
+            for (std::size_t i = 0; i < samples->triangle.size(); ++i) {
+                const std::uint32_t t = samples->triangle[i];
+                if (t == noVertex || firstPiece[t + 1] - firstPiece[t] == 1) {
+                    if (t != noVertex) samples->triangle[i] = firstPiece[t];
+                    continue;
+                }
+                double deepest = -1.0;
+                for (std::uint32_t piece = firstPiece[t]; piece < firstPiece[t + 1]; ++piece) {
+                    const std::uint32_t* c = &m.triangles[3 * std::size_t(piece)];
+                    const glm::dvec3 &a = m.chart[c[0]], &b = m.chart[c[1]], &d = m.chart[c[2]], &x = samples->chart[i];
+                    const glm::dvec3 w(det3(x, b, d), det3(x, d, a), det3(x, a, b));
+                    const double sum = w.x + w.y + w.z, least = sum > 0.0 ? std::min({w.x, w.y, w.z}) / sum : -2.0;
+                    if (least > deepest) deepest = least, samples->triangle[i] = piece;
+                }
+            }
     }
     report.tornEdges = torn.size();
-    report.detachedTriangles = tear(m, targets, torn);
+    report.detachedTriangles = m.chart.empty() ? tear(m, targets, torn) : puncture(m, torn);
     return report;
 }
 

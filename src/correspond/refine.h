@@ -9,6 +9,10 @@
 #pragma once
 
 #include <cstddef>
+#include <cstdint>
+#include <vector>
+
+#include <glm/vec3.hpp>
 
 #include "correspond/two_ended_mesh.h"
 
@@ -20,9 +24,21 @@ struct RefineLimits {
     float maxStretch = 4.0f;           // an off-surface edge this many times longer at its projected end is torn
     int maxPasses = 10;                // each pass splits every flagged edge once, so edges shrink by up to 2^passes
     std::size_t maxVertices = 0;       // no pass starts that would go beyond this many vertices
+    double chartJump = 1e-3;           // through a chart: an edge may be torn once this short there (see below)
 };
 
 inline constexpr const ChartTarget* noCharts[2] = {nullptr, nullptr};
+
+// Points of one end's surface that the shared mesh must pass near at that end, beyond its own samples: for a
+// morph drawn as one mesh through a chart, the other mesh's vertices and points along its edges (its creases and
+// thin parts, which the mesh's own chords could cut across). Each has its place in the chart and on the surface;
+// refine keeps `triangle` up to date as it splits.
+struct ChartSamples {
+    int end = 1;                         // the end whose surface they lie on (the triangles' projected end)
+    std::vector<glm::dvec3> chart;       // in the common parameter space
+    std::vector<glm::vec3> position;     // on that end's surface
+    std::vector<std::uint32_t> triangle; // the mesh's triangle whose chart holds the sample; none (~0u): ignored
+};
 
 struct RefineReport {
     int passes = 0;                    // passes that split something
@@ -30,7 +46,8 @@ struct RefineReport {
     std::size_t limited = 0;           // edges still off the surface when a limit stopped the splitting (torn too)
     std::size_t leftOff = 0;           // through a chart: edges still off the surface at a limit, left whole
     std::size_t tornEdges = 0;         // edges torn
-    std::size_t detachedTriangles = 0; // triangles detached from a neighbour at their projected end
+    std::size_t detachedTriangles = 0; // triangles detached from a neighbour at their projected end (through a
+                                       // chart: removed, see below)
 };
 
 // Splits, pass by pass, every edge that has a point (sampled every `spacing` along it) farther than the tolerance
@@ -54,9 +71,18 @@ struct RefineReport {
 //
 // With `charts` (a morph through a common parameterisation, mesh.chart filled in), a new vertex's projected
 // point is instead the chart's map at the average of the edge's two parameters: the map is continuous, so splitting
-// always mends an edge and only edges with a corner where the map fell back (viaClosest: a filled hole) are torn by
-// their stretch; the rest are split until they lie on the surface or a limit stops it.
+// always mends an edge and only edges with both corners where the map fell back (viaClosest: a filled hole), and
+// already shorter than chartJump in the chart, are torn by their stretch (the fall-back jumps only at the hole's
+// centre); the rest are split until they lie on the surface or a limit stops it. There the triangles beside a torn
+// edge, a small disc about the hole's centre in the chart, are removed instead of detached, and the disc's rim is
+// drawn onto one point at the exact end (its corners' mean), so that the surface stays closed there and opens as
+// one puncture whose rim goes to the hole's rim.
+//
+// With `samples` (through a chart only), a triangle is also split at its longest edge while one of the samples in
+// it is farther than the tolerance from the triangle's point at the same place in the chart (central projection
+// onto the chart triangle, so linear in the chart as the map of an edge's midpoint is): both distances of the
+// Hausdorff measure are then bounded by the refinement, not only the one from the mesh to the surface.
 RefineReport refine(TwoEndedMesh& mesh, const ProjectionTarget (&targets)[2], const RefineLimits& limits,
-                    const ChartTarget* const (&charts)[2] = noCharts);
+                    const ChartTarget* const (&charts)[2] = noCharts, ChartSamples* samples = nullptr);
 
 } // namespace vkmorph

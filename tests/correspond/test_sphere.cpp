@@ -51,6 +51,39 @@ glm::dmat3 bestRotation(const std::vector<glm::dvec3>& a, const std::vector<glm:
     return x;
 }
 
+// The frame at t as a mesh of its own.
+MeshData frameAt(const vkmorph::MorphTopology& m, float t) {
+    MeshData shape = m.start;
+    for (std::size_t v = 0; v < shape.vertexCount(); ++v)
+        shape.positions[v] = (1.0f - t) * m.start.positions[v] + t * m.end.positions[v];
+    return shape;
+}
+
+// A closed genus-0 pair through the sphere: every frame between the ends is one closed surface (one piece, no open
+// edge, genus 0; two layers would be two pieces) and both ends are within the goal.
+void checkOneClosedSurface(const MeshData& a, const MeshData& b) {
+    const auto m = vkmorph::buildCorrespondence(a, b, CorrespondenceMethod::Sphere);
+    INFO(m.description);
+    checkMorphable(m);
+    CHECK(m.method == CorrespondenceMethod::Sphere);
+    CHECK_THAT(m.description, Catch::Contains("one surface"));
+    CHECK(m.tornEdges == 0);
+    CHECK(m.edgesLeftOff == 0);
+    for (const float t : {0.25f, 0.5f, 0.75f}) {
+        INFO("t = " << t);
+        CHECK(openEdgesAt(m, t) == 0);
+        const vkmorph::MeshStats s = vkmorph::analyse(frameAt(m, t));
+        CHECK(s.components == 1);
+        CHECK(s.closed());
+        CHECK(s.genus == 0);
+    }
+    const vkmorph::Fidelity f = vkmorph::measureFidelity(m, a, b);
+    std::printf("%s -> %s, sphere map: fidelity %.3f %% / %.3f %%, %zu triangles, %.0f ms\n", a.source.c_str(),
+                b.source.c_str(), 100 * f.start, 100 * f.end, m.start.triangleCount(), 1000 * m.seconds);
+    CHECK(f.start < 0.0044);
+    CHECK(f.end < 0.0044);
+}
+
 } // namespace
 
 TEST_CASE("genus 0: closed meshes pass, the bunny's holes are closed, cow's pinch split, others refused",
@@ -123,15 +156,18 @@ TEST_CASE("spot -> bunny through the sphere: closed between the ends but for the
     INFO(m.description);
     checkMorphable(m);
     CHECK(m.method == CorrespondenceMethod::Sphere);
-    // The bunny has 223 boundary edges of its own (5 holes in its base): B's part keeps them at every t. Where the
-    // map falls into those holes, A's part opens a puncture in each (about 180 open edges in all when this was
-    // written; the two-way projection has 7,787); no other crack may open, and nothing else is torn.
+    // The frames are one surface, spot's triangles refined to carry the bunny (the bunny's holes would leave
+    // holes in spot at t = 0). Where the map falls into the bunny's 5 filled holes, that surface opens one puncture
+    // in each; no other crack may open, so no frame has more open edges than the bunny's own 223 (the rims of
+    // those holes; the two-way projection has 7,787).
+    CHECK_THAT(m.description, Catch::Contains("one surface, the start's"));
     const vkmorph::MeshStats bunnyStats = vkmorph::analyse(bunny);
     std::size_t open[3];
     for (int i = 0; i < 3; ++i) open[i] = openEdgesAt(m, 0.25f * float(i + 1));
     std::printf("spot -> bunny, sphere map: open edges at t = 0.25, 0.5, 0.75: %zu, %zu, %zu (the bunny's own: %zu)\n",
                 open[0], open[1], open[2], bunnyStats.boundaryEdges);
-    for (const std::size_t o : open) CHECK(o <= bunnyStats.boundaryEdges + 250);
+    for (const std::size_t o : open) CHECK(o <= bunnyStats.boundaryEdges);
+    CHECK(openEdgesAt(m, 0.0f) == 0); // spot itself: closed
     CHECK(m.edgesLeftOff == 0);
     CHECK_THAT(m.description, !Catch::Contains("refinement limit"));
     const vkmorph::Fidelity f = vkmorph::measureFidelity(m, spot, bunny);
@@ -142,19 +178,16 @@ TEST_CASE("spot -> bunny through the sphere: closed between the ends but for the
     CHECK(f.end < 0.0044);
 }
 
-TEST_CASE("closed genus-0 pairs through the sphere have no open edge at all between the ends",
+TEST_CASE("closed genus-0 pairs through the sphere morph as one closed surface with faithful ends",
           "[correspond][sphere][shared]") {
     MeshData spot = loadModel("spot"), homer = loadModel("homer");
     vkmorph::align(spot, homer);
-    const auto m = vkmorph::buildCorrespondence(spot, homer, CorrespondenceMethod::Sphere);
-    INFO(m.description);
-    checkMorphable(m);
-    CHECK(m.method == CorrespondenceMethod::Sphere);
-    CHECK(m.tornEdges == 0);
-    for (const float t : {0.25f, 0.5f, 0.75f}) CHECK(openEdgesAt(m, t) == 0);
-    const vkmorph::Fidelity f = vkmorph::measureFidelity(m, spot, homer);
-    CHECK(f.start < 0.0044);
-    CHECK(f.end < 0.0044);
+    checkOneClosedSurface(spot, homer);
+    // Thin parts on both sides (the horse's legs, the screwdriver's shaft), and the two taken the other way round
+    // in the second pair (the drawn mesh is the one with more triangles).
+    MeshData horse = loadTestMesh("more/horse_quad"), screwdriver = loadTestMesh("more/screwdriver");
+    vkmorph::align(horse, screwdriver);
+    checkOneClosedSurface(horse, screwdriver);
 }
 
 TEST_CASE("auto falls back to the two-way projection when a mesh cannot be made genus 0, and says why",

@@ -2,8 +2,11 @@
 //
 //     vkmorph_pair_tables fidelity DIR [METHOD]   shared mesh size, Hausdorff at both ends, torn edges, build time
 //     vkmorph_pair_tables cracks DIR [START]      open edges at t = 0.25 / 0.5 / 0.75 (welded) with auto and two-way
+//     vkmorph_pair_tables surface DIR             auto's method, Hausdorff at both ends, open edges between the ends
+//                                                 against the inputs' own, shared triangles, build time
 //
-// DIR holds the meshes (*.obj; e.g. ../shared/models/real); METHOD is auto, sphere, two-way, project or index.
+// DIR holds the meshes (*.obj; e.g. ../shared/models/real), or is a comma-separated list of such folders and .obj
+// files; METHOD is auto, sphere, two-way, project or index.
 // The figures in docs/morphing.md come from these; the goals they report on are asserted by the test suite.
 #include <algorithm>
 #include <cstdio>
@@ -33,16 +36,27 @@ std::size_t openEdgesAt(const MorphTopology& m, float t) {
 } // namespace
 
 int main(int argc, char** argv) {
-    if (argc < 3 || (std::strcmp(argv[1], "fidelity") != 0 && std::strcmp(argv[1], "cracks") != 0)) {
-        std::fprintf(stderr, "usage: vkmorph_pair_tables fidelity|cracks DIR [METHOD|START]\n");
+    if (argc < 3 || (std::strcmp(argv[1], "fidelity") != 0 && std::strcmp(argv[1], "cracks") != 0 &&
+                     std::strcmp(argv[1], "surface") != 0)) {
+        std::fprintf(stderr, "usage: vkmorph_pair_tables fidelity|cracks|surface DIR[,DIR|FILE...] [METHOD|START]\n");
         return 2;
     }
-    const bool cracks = std::strcmp(argv[1], "cracks") == 0;
+    const bool cracks = std::strcmp(argv[1], "cracks") == 0, surface = std::strcmp(argv[1], "surface") == 0;
     std::vector<std::pair<std::string, MeshData>> meshes;
     std::vector<fs::path> files;
-    for (const auto& entry : fs::directory_iterator(argv[2]))
-        if (entry.path().extension() == ".obj") files.push_back(entry.path());
-    std::sort(files.begin(), files.end());
+    const std::string list = argv[2];
+    for (std::size_t from = 0; from <= list.size();) {
+        const std::size_t comma = std::min(list.find(',', from), list.size());
+        const fs::path path = list.substr(from, comma - from);
+        from = comma + 1;
+        if (!fs::is_directory(path)) {
+            files.push_back(path);
+            continue;
+        }
+        for (const auto& entry : fs::directory_iterator(path))
+            if (entry.path().extension() == ".obj") files.push_back(entry.path());
+    }
+    std::sort(files.begin(), files.end(), [](const fs::path& x, const fs::path& y) { return x.stem() < y.stem(); });
     for (const fs::path& f : files) meshes.emplace_back(f.stem().string(), loadObj(f));
     auto method = CorrespondenceMethod::Auto;
     const char* start = nullptr;
@@ -53,7 +67,10 @@ int main(int argc, char** argv) {
     } else if (argc > 3) {
         start = argv[3];
     }
-    if (cracks) {
+    if (surface) {
+        std::printf("| A → B | method | t = 0 | t = 1 | open edges at t = 0.25 / 0.5 / 0.75 | the inputs' own | "
+                    "shared triangles | build ms |\n|---|---|---:|---:|---:|---:|---:|---:|\n");
+    } else if (cracks) {
         std::printf("| start | end | method | open edges t=0.25/0.5/0.75 | two-way open edges t=0.5 | t=0 | t=1 | "
                     "vertices | build ms |\n|---|---|---|---:|---:|---:|---:|---:|---:|\n");
     } else {
@@ -64,12 +81,17 @@ int main(int argc, char** argv) {
     }
     for (const auto& [an, ma] : meshes)
         for (const auto& [bn, mb] : meshes) {
-            if (cracks && (an == bn || (start && an != start))) continue;
+            if ((cracks || surface) && (an == bn || (start && an != start))) continue;
             MeshData a = ma, b = mb;
             align(a, b);
             const MorphTopology m = buildCorrespondence(a, b, method);
             const Fidelity f = measureFidelity(m, a, b);
-            if (cracks) {
+            if (surface) {
+                std::printf("| %s → %s | %s | %.3f %% | %.3f %% | %zu / %zu / %zu | %zu / %zu | %zu | %.0f |\n",
+                            an.c_str(), bn.c_str(), std::string(methodName(m.method)).c_str(), 100 * f.start,
+                            100 * f.end, openEdgesAt(m, 0.25f), openEdgesAt(m, 0.5f), openEdgesAt(m, 0.75f),
+                            weldedOpenEdges(ma), weldedOpenEdges(mb), m.start.triangleCount(), 1000 * m.seconds);
+            } else if (cracks) {
                 const MorphTopology two = buildCorrespondence(a, b, CorrespondenceMethod::TwoWay);
                 std::printf("| %s | %s | %s | %zu / %zu / %zu | %zu | %.3f %% | %.3f %% | %zu | %.0f |\n", an.c_str(),
                             bn.c_str(), std::string(methodName(m.method)).c_str(), openEdgesAt(m, 0.25f),
