@@ -52,7 +52,7 @@ enum class CorrespondenceMethod {
     Index,   // the original program's mode: vertex i of A goes to vertex i % nB of B
     Project, // one-sided: A's triangles, refined, with A's vertices going to their closest points on B
     TwoWay,  // A's and B's triangles together, each projected onto the other mesh at its other end
-    Sphere,  // A's and B's triangles together, each mapped through a common spherical parameterisation (genus 0)
+    Sphere,  // one surface through a common spherical parameterisation (genus 0): one mesh's triangles, refined
 };
 
 // Which normals a frame is shaded with.

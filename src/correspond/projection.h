@@ -56,15 +56,17 @@ struct ProjectionOptions {
 MorphTopology buildProjection(const MeshData& a, const MeshData& b, const ProjectionOptions& options = {});
 
 // The continuous alternative for genus-0 pairs (sphere_param.h): both meshes made closed genus-0 manifolds
-// (small holes closed, pinched vertices split), embedded on the unit sphere, the embeddings aligned, and then the
-// same two-part shared mesh as the two-way projection, but with each vertex going to the point of the other mesh
-// at the same place on the sphere instead of its closest point. The map is continuous (a bijection between the
-// two closed surfaces), so no edge is torn and every frame between the ends is as closed as the inputs: A's part
-// is A's own closed surface at every t, B's part B's. Refined as the projection is, and faithful by the same
-// bound. Where the map lands in a hole that the parameterisation closed (the bunny's base), the fill collapses
-// radially onto the hole's rim instead (the closest point of the real surface where a fill triangle was split),
-// and only there edges can tear: the hole opens as one puncture as t goes to 1. None, with
-// the reason in *whyNot, when a mesh cannot be made genus 0 (several pieces, handles, non-manifold edges).
+// (small holes closed, pinched vertices split), embedded on the unit sphere, the embeddings aligned, and then one
+// surface: the triangles of one mesh (the base: one without filled holes, of two the one whose embedding crowds its
+// surface most), each vertex going to the point of the other mesh at the same place on the sphere, refined until
+// its chords lie on the other mesh and the other mesh's vertices and edge points lie on it (refine.h's samples).
+// The map is continuous (a bijection between the two closed surfaces), so no edge is torn and every frame is one
+// surface as closed as the base: exact at the base's end, within the refinement bound at the other. Where the map
+// lands in a hole that the parameterisation closed (the bunny's base), the fill collapses radially onto the hole's
+// rim instead (the closest point of the real surface where a fill triangle was split), and only at the hole's
+// centre edges can tear: the hole opens as one puncture as t goes to 1. Two meshes that both have filled holes
+// keep two parts, each mesh's triangles mapped onto the other. `options.sphereBase` picks the base instead. None,
+// with the reason in *whyNot, when a mesh cannot be made genus 0 (several pieces, handles, non-manifold edges).
 std::optional<MorphTopology> buildSphereMorph(const MeshData& a, const MeshData& b, const ProjectionOptions& options = {},
                                               std::string* whyNot = nullptr);
 

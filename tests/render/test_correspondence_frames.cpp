@@ -37,8 +37,8 @@ TEST_CASE("the ends of spot -> bunny render like spot and the bunny themselves",
         test::ImageDifference d = test::compareImages(end.frame, end.reference, 24);
         INFO(end.name << ": " << d.failingPixels << " of " << 160 * 160 << " pixels differ by more than 24 levels, "
                       << "largest difference " << d.maxChannelDifference);
-        // The other mesh's triangles lie within 0.43 % of the diagonal of this surface: where they poke out a
-        // little, a few pixels show them instead (shaded with the same interpolated normals).
+        // At t = 1 spot's triangles, refined, lie within about 0.37 % of the diagonal of the bunny: where they
+        // differ a little, a few pixels show it (shaded with the bunny's interpolated normals).
         CHECK(d.failingFraction < 0.01);
     }
     REQUIRE(validation.messages() == 0);
