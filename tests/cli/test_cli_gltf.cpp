@@ -5,6 +5,7 @@
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
+#include <fstream>
 
 #include "io/png.h"
 #include "support/cli_runner.h"
@@ -159,4 +160,48 @@ TEST_CASE("glTF: render of an exported morph at weight W is the OBJ morph at t =
         CHECK(d.sameSize);
         CHECK(d.failingPixels == 0);
     }
+}
+
+namespace {
+
+// A box of six quads, its sides scaled by sx, sy, sz and its top turned by `twist` radians about y.
+void writeBox(const fs::path& path, float sx, float sy, float sz, float twist) {
+    std::ofstream out(path);
+    for (int i = 0; i < 8; ++i) {
+        float x = (i & 4 ? 0.5f : -0.5f) * sx, y = (i & 2 ? 0.5f : -0.5f) * sy, z = (i & 1 ? 0.5f : -0.5f) * sz;
+        const float turn = i & 2 ? twist : 0.0f, c = std::cos(turn), s = std::sin(turn);
+        out << "v " << c * x + s * z << " " << y << " " << -s * x + c * z << "\n";
+    }
+    out << "f 1 2 4 3\nf 5 7 8 6\nf 1 5 6 2\nf 3 4 8 7\nf 1 3 7 5\nf 2 6 8 4\n";
+}
+
+} // namespace
+
+// Three keyframes of one topology: the glTF export's animation plays back frame for frame as the OBJ sequence does.
+TEST_CASE("glTF: a three-keyframe export plays back frame for frame like the OBJ sequence", "[cli][gltf]") {
+    const fs::path dir = test::testOutputDir("gltf-three-keyframes");
+    writeBox(dir / "a.obj", 1.0f, 1.0f, 1.0f, 0.0f);
+    writeBox(dir / "b.obj", 1.6f, 0.8f, 1.0f, 0.0f);
+    writeBox(dir / "c.obj", 1.0f, 1.4f, 0.7f, 0.6f);
+    const test::CliResult e = test::runCli("export a.obj b.obj c.obj --frames 5 --fps 4 -q -o m.glb", dir);
+    INFO(e.output);
+    REQUIRE(e.exitCode == 0);
+    CHECK(Mesh::load(dir / "m.glb").targetCount() == 2);
+    fs::remove_all(dir / "g");
+    fs::remove_all(dir / "o");
+    // 5 frames at 4 fps: 1 s, played at the same rate.
+    REQUIRE(test::runCli("render m.glb --fps 4 -q --size 48x48 -o g/", dir).exitCode == 0);
+    // glTF blends the targets' normals; the OBJ sequence does so with --normals lerp (by default it recomputes them
+    // from the moving triangles, which differs where the twist turns the faces).
+    REQUIRE(test::runCli("render a.obj b.obj c.obj -n 5 --normals lerp -q --size 48x48 -o o/", dir).exitCode == 0);
+    for (int i = 0; i < 5; ++i) {
+        char name[32];
+        std::snprintf(name, sizeof name, "frame_%04d.png", i);
+        REQUIRE(fs::exists(dir / "g" / name));
+        const test::ImageDifference d = test::compareImages(readPng(dir / "g" / name), readPng(dir / "o" / name), 2);
+        INFO("frame " << i << ": max channel difference " << d.maxChannelDifference);
+        CHECK(d.sameSize);
+        CHECK(d.failingPixels == 0);
+    }
+    CHECK_FALSE(fs::exists(dir / "g/frame_0005.png"));
 }
