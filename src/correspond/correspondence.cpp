@@ -115,7 +115,9 @@ MorphTopology buildCorrespondence(const MeshData& a, const MeshData& b, Correspo
         std::optional<MorphTopology> sphere;
         reached("sphere map", 0.0);
         try {
-            sphere = buildSphereMorph(a, b, {}, &whyNot);
+            ProjectionOptions options;
+            options.stage = stage;
+            sphere = buildSphereMorph(a, b, options, &whyNot);
         } catch (const std::bad_alloc&) {
             throw;
         } catch (const std::exception& e) { // a bug in the parameterisation must not lose the morph

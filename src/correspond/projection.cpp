@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <string_view>
 #include <cmath>
 #include <unordered_set>
 
@@ -296,15 +297,22 @@ std::optional<MorphTopology> buildSphereMorph(const MeshData& a, const MeshData&
         }
         return std::nullopt;
     };
+    // The stages and their usual shares of the build (estimates: the embeddings and the refinement dominate).
+    auto reached = [&options](std::string_view what, double done) {
+        if (options.stage) options.stage(what, done);
+    };
     std::string why;
     std::optional<GenusZeroMesh> ga = makeGenusZero(a, &why);
     if (!ga) return refuse(a, why);
     std::optional<GenusZeroMesh> gb = makeGenusZero(b, &why);
     if (!gb) return refuse(b, why);
+    reached("sphere map: embedding the start mesh", 0.05);
     std::optional<SphereEmbedding> ea = embedOnSphere(*ga, &why);
     if (!ea) return refuse(a, why);
+    reached("sphere map: embedding the end mesh", 0.25);
     std::optional<SphereEmbedding> eb = embedOnSphere(*gb, &why);
     if (!eb) return refuse(b, why);
+    reached("sphere map: aligning the embeddings", 0.45);
     const SphereLocator locateA(ga->mesh.triangles, ea->points), locateB(gb->mesh.triangles, eb->points);
     const TriangleBvh bvhA(a.positions, a.triangles), bvhB(b.positions, b.triangles);
     const ProjectionTarget targets[2] = {{a, bvhA}, {b, bvhB}};
@@ -350,6 +358,7 @@ std::optional<MorphTopology> buildSphereMorph(const MeshData& a, const MeshData&
     // One surface is bounded from both sides by two checks (its chords near the surface, the other mesh's points
     // near it), whose errors add where its chords dip under a crease: a little tighter than for two layers, so that
     // both distances stay within 0.37 % (0.17 % + 0.34 % / sqrt(3)) of the diagonal.
+    reached("sphere map: refining", 0.55);
     const double tighter = base < 0 ? 1.0 : 0.85;
     RefineLimits limits;
     limits.tolerance[0] = static_cast<float>(tighter * options.tolerance * computeBounds(a).diagonal());

@@ -50,6 +50,7 @@ struct ProjectionOptions {
     int maxPasses = 10;        // refinement passes (see RefineLimits)
     std::size_t maxVertices = 4'000'000; // refinement stops before the shared mesh grows past this
     int sphereBase = -1; // the sphere map's one surface: 0 A's triangles, 1 B's, -1 chosen (buildSphereMorph)
+    CorrespondenceStage stage; // told each stage of the sphere map as it begins, for a status line
 };
 
 // Builds the projection morph from a to b. Both must have triangles (an Input Error names the one that has none).

@@ -275,3 +275,19 @@ TEST_CASE("the sphere embedding is stable: a copy moved by 1e-6 of the diagonal 
         CHECK(degrees * largest < 0.1);
     }
 }
+
+TEST_CASE("the sphere map tells its stages as they begin, in order", "[sphere]") {
+    std::vector<std::pair<std::string, double>> told;
+    const vkmorph::MorphTopology t = vkmorph::buildCorrespondence(
+        vkmorph::demoSphere(6), vkmorph::demoSphere(9), CorrespondenceMethod::Auto, vkmorph::kDefaultVolumeGrid,
+        [&](std::string_view stage, double done) { told.emplace_back(std::string(stage), done); });
+    REQUIRE(t.method == CorrespondenceMethod::Sphere);
+    std::vector<std::string> stages;
+    for (std::size_t i = 0; i < told.size(); ++i) {
+        stages.push_back(told[i].first);
+        if (i > 0) CHECK(told[i].second > told[i - 1].second);
+    }
+    CHECK(stages == std::vector<std::string>{"sphere map", "sphere map: embedding the start mesh",
+                                             "sphere map: embedding the end mesh", "sphere map: aligning the embeddings",
+                                             "sphere map: refining"});
+}
