@@ -42,7 +42,8 @@ TEST_CASE("render --t, a sequence's frame at the same t, the library's render(t)
           "[cli][gpu][api]") {
     fs::path dir = vkmorph::test::testOutputDir("cli-library-agree");
     vkmorph::Engine engine({.validation = true});
-    // A sphere, Suzanne (another topology: the segments on both sides of it are correspondences) and a cube.
+    // A sphere, Suzanne (another topology, several pieces: the segments on both sides of it are volumes, on a coarse
+    // grid so that each run stays cheap) and a cube.
     std::string sphere = writeMesh(vkmorph::Mesh::demoSphere(), dir / "sphere.obj").string();
     std::string cube = writeMesh(vkmorph::Mesh::demoCube(), dir / "cube.obj").string();
     std::string suzanne = std::string(VKMORPH_MODELS_DIR) + "/suzanne.obj";
@@ -70,10 +71,10 @@ TEST_CASE("render --t, a sequence's frame at the same t, the library's render(t)
             keyframes.push_back(vkmorph::Mesh::load(f));
         }
         INFO(name << ": " << meshes << " --easing " << c.easing << " --hold " << c.hold << (c.loop ? " --loop" : ""));
-        std::string options = std::string(" --easing ") + c.easing + (c.loop ? " --loop" : "");
+        std::string options = std::string(" --easing ") + c.easing + (c.loop ? " --loop" : "") + " --grid 16";
         std::string common = meshes + options + " -s 48x40 -q";
 
-        vkmorph::Morph morph(keyframes, {.easing = c.value, .loop = c.loop});
+        vkmorph::Morph morph(keyframes, {.grid = 16, .easing = c.value, .loop = c.loop});
         std::vector<double> times = vkmorph::sequenceTimes(morph, c.frames, c.hold);
         auto sequence = runCli("render" + common + " -n " + std::to_string(c.frames) + " --hold " +
                                    std::to_string(c.hold) + " -o " + name + "/",

@@ -165,11 +165,15 @@ TEST_CASE("one-sided projection is exact at t=0 but misses what of the end nobod
     CHECK(f.end > 0.05); // the bunny's ears: 21 % of the diagonal when this was written
 }
 
-TEST_CASE("every pair of the real meshes builds a morphable topology", "[correspond][shared]") {
+// A sample of the pairs (each mesh into itself and into the next two of the list, so every mesh is a start and an
+// end of a different mesh twice); every ordered pair is the report's: tools/reports/vkmorph_pair_tables.
+TEST_CASE("pairs of the real meshes build a morphable topology", "[correspond][shared]") {
     std::map<std::string, MeshData> meshes;
     for (const auto& name : correspondtest::realMeshes) meshes[name] = loadModel(name);
-    for (const auto& an : correspondtest::realMeshes)
-        for (const auto& bn : correspondtest::realMeshes) {
+    const std::size_t count = correspondtest::realMeshes.size();
+    for (std::size_t i = 0; i < count; ++i)
+        for (std::size_t step = 0; step < 3; ++step) {
+            const std::string an = correspondtest::realMeshes[i], bn = correspondtest::realMeshes[(i + step) % count];
             INFO(an << " -> " << bn);
             MeshData a = meshes[an], b = meshes[bn];
             vkmorph::align(a, b);

@@ -9,7 +9,7 @@
 #   vkmorph_fuzz_weight_map  bytes -> weightMapFromText
 #
 # The code under test is compiled here with coverage instrumentation and the sanitizers: the mesh, loader and
-# correspondence sources for fuzz_obj (no Vulkan involved), render_job.cpp for fuzz_job, which links the rest of
+# correspondence sources once for fuzz_obj, fuzz_ply and fuzz_gltf (an object library; no Vulkan involved), render_job.cpp for fuzz_job, which links the rest of
 # the project's library as it is (job files name meshes and morph options, so the job code reaches into it).
 if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
   message(FATAL_ERROR "VKMORPH_FUZZ needs clang's libFuzzer: configure with -DCMAKE_CXX_COMPILER=clang++ "
@@ -21,25 +21,25 @@ set(VKMORPH_FUZZ_COMPILE_OPTIONS
   -fsanitize=fuzzer-no-link,${VKMORPH_FUZZ_SANITIZERS} -fno-sanitize-recover=undefined -fno-omit-frame-pointer)
 set(src ${CMAKE_SOURCE_DIR}/src)
 
-# Meshes, their loader and correspondence: everything fuzz_obj reaches.
+# Meshes, their loaders and correspondence: everything fuzz_obj, fuzz_ply and fuzz_gltf reach, compiled once.
 file(GLOB VKMORPH_FUZZ_MESH_SOURCES CONFIGURE_DEPENDS ${src}/core/*.cpp ${src}/mesh/*.cpp ${src}/correspond/*.cpp)
-add_executable(vkmorph_fuzz_obj fuzz_obj.cpp ${VKMORPH_FUZZ_MESH_SOURCES})
-target_include_directories(vkmorph_fuzz_obj PRIVATE ${src})
-target_compile_options(vkmorph_fuzz_obj PRIVATE ${VKMORPH_FUZZ_COMPILE_OPTIONS})
-target_link_libraries(vkmorph_fuzz_obj PRIVATE glm::glm tinyobjloader::tinyobjloader TinyGLTF::TinyGLTF
+add_library(vkmorph_fuzz_mesh OBJECT ${VKMORPH_FUZZ_MESH_SOURCES})
+target_include_directories(vkmorph_fuzz_mesh PUBLIC ${src})
+target_compile_options(vkmorph_fuzz_mesh PUBLIC ${VKMORPH_FUZZ_COMPILE_OPTIONS})
+target_link_libraries(vkmorph_fuzz_mesh PUBLIC glm::glm tinyobjloader::tinyobjloader TinyGLTF::TinyGLTF
                                                meshoptimizer::meshoptimizer Eigen3::Eigen)
+
+add_executable(vkmorph_fuzz_obj fuzz_obj.cpp)
+target_link_libraries(vkmorph_fuzz_obj PRIVATE vkmorph_fuzz_mesh)
 target_link_options(vkmorph_fuzz_obj PRIVATE -fsanitize=fuzzer,${VKMORPH_FUZZ_SANITIZERS})
 
 # The PLY and glTF readers: one source, two targets.
 foreach(target ply gltf)
-  add_executable(vkmorph_fuzz_${target} fuzz_formats.cpp ${VKMORPH_FUZZ_MESH_SOURCES})
-  target_include_directories(vkmorph_fuzz_${target} PRIVATE ${src})
-  target_compile_options(vkmorph_fuzz_${target} PRIVATE ${VKMORPH_FUZZ_COMPILE_OPTIONS})
+  add_executable(vkmorph_fuzz_${target} fuzz_formats.cpp)
   if(target STREQUAL "gltf")
     target_compile_definitions(vkmorph_fuzz_${target} PRIVATE VKMORPH_FUZZ_GLTF)
   endif()
-  target_link_libraries(vkmorph_fuzz_${target} PRIVATE glm::glm tinyobjloader::tinyobjloader TinyGLTF::TinyGLTF
-                                                      meshoptimizer::meshoptimizer Eigen3::Eigen)
+  target_link_libraries(vkmorph_fuzz_${target} PRIVATE vkmorph_fuzz_mesh)
   target_link_options(vkmorph_fuzz_${target} PRIVATE -fsanitize=fuzzer,${VKMORPH_FUZZ_SANITIZERS})
 endforeach()
 
