@@ -33,6 +33,7 @@ file(GLOB IO_TEST_SOURCES CONFIGURE_DEPENDS io/*.cpp bench/*.cpp)
 add_executable(vkmorph_io_tests ${IO_TEST_SOURCES} ${CMAKE_SOURCE_DIR}/src/cli/stats.cpp
                ${CMAKE_SOURCE_DIR}/src/cli/progress.cpp ${CMAKE_SOURCE_DIR}/src/cli/environment.cpp
                ${CMAKE_SOURCE_DIR}/src/cli/bench_report.cpp ${CMAKE_SOURCE_DIR}/src/cli/bench_run.cpp
+               ${CMAKE_SOURCE_DIR}/src/cli/bench_volume.cpp
                ${CMAKE_SOURCE_DIR}/src/cli/option_values.cpp ${CMAKE_SOURCE_DIR}/src/cli/stream_probe.cpp
                ${CMAKE_SOURCE_DIR}/src/cli/text_input.cpp)
 target_include_directories(vkmorph_io_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})

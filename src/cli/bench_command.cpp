@@ -28,6 +28,7 @@ struct BenchCommand {
     std::string counts = kDefaultCounts;
     bool countsGiven = false;
     std::string model, modelEnd;
+    std::string grids; // comma-separated volume grid sizes for the model pair
     std::string modes = "surface,wire,wire+points";
     std::string raster;            // comma-separated raster paths, each row in each; empty: auto, unlabelled
     std::string size = "512x512";
@@ -102,6 +103,20 @@ std::pair<Morph, std::size_t> modelMorph(const BenchCommand& c) {
     return withEdges(Morph({start, end}, {.align = Alignment::None}));
 }
 
+// "64,128,192": volume grid sizes, each in the range MorphSettings::grid takes.
+std::vector<std::uint32_t> parseGrids(const std::string& text) {
+    std::vector<std::uint32_t> grids;
+    for (const std::string& part : split(text)) {
+        std::uint32_t value = 0;
+        auto [ptr, ec] = std::from_chars(part.data(), part.data() + part.size(), value);
+        if (ec != std::errc() || ptr != part.data() + part.size() || value < 16 || value > 512)
+            throw Error(ErrorKind::Usage, "--grids: \"" + part + "\" is not a grid size from 16 to 512");
+        grids.push_back(value);
+    }
+    if (grids.empty()) throw Error(ErrorKind::Usage, "--grids: no grid size given");
+    return grids;
+}
+
 void writeOutput(const std::string& path, const std::string& text) {
     if (path.empty()) return;
     saveFile(path, std::span(reinterpret_cast<const std::uint8_t*>(text.data()), text.size()));
@@ -131,6 +146,11 @@ int runBench(const BenchCommand& c) {
     if (c.model.empty() || c.countsGiven)
         for (const std::string& n : split(c.counts)) counts.push_back(parseCount(n));
     if (!c.modelEnd.empty() && c.model.empty()) throw Error(ErrorKind::Usage, "--model-end needs --model");
+    std::vector<std::uint32_t> grids;
+    if (!c.grids.empty()) {
+        if (c.modelEnd.empty()) throw Error(ErrorKind::Usage, "--grids needs --model and --model-end");
+        grids = parseGrids(c.grids);
+    }
 
     std::error_code error;
     fs::path scratch = fs::temp_directory_path(error) / ("vkmorph-bench-" + std::to_string(::getpid()));
@@ -178,10 +198,25 @@ int runBench(const BenchCommand& c) {
     if (!c.model.empty()) {
         std::string name = fs::path(c.model).filename().string();
         if (!c.modelEnd.empty()) name += "->" + fs::path(c.modelEnd).filename().string();
-        run(name, [&](const RenderModes&) { return modelMorph(c); });
+        if (grids.empty()) run(name, [&](const RenderModes&) { return modelMorph(c); });
+        else { // the pair as a volume at each grid, in place of its frame rows
+            Mesh start = Mesh::load(c.model), end = Mesh::load(c.modelEnd);
+            for (std::uint32_t grid : grids) {
+                report.volumeRows.push_back(bench::measureVolumeRow(engine, name, start, end, grid, options));
+                bench::printVolumeRow(stdout, report.volumeRows.back(), report.volumeRows.size() == 1);
+            }
+        }
     }
-    std::string csv = bench::csvHeader();
-    for (const bench::BenchRow& row : report.rows) csv += bench::csvLine(report, row);
+    // The frame rows, then (after an empty line when there are both) the volume rows, each table with its header.
+    std::string csv;
+    if (!report.rows.empty() || report.volumeRows.empty()) {
+        csv = bench::csvHeader();
+        for (const bench::BenchRow& row : report.rows) csv += bench::csvLine(report, row);
+    }
+    if (!report.volumeRows.empty()) {
+        csv += csv.empty() ? bench::volumeCsvHeader() : "\n" + bench::volumeCsvHeader();
+        for (const bench::VolumeRow& row : report.volumeRows) csv += bench::volumeCsvLine(report.device, row);
+    }
     writeOutput(c.csv, csv);
     writeOutput(c.json, bench::toJson(report));
     if (std::uint32_t messages = engine.validationMessages()) {
@@ -203,6 +238,10 @@ void addBenchCommand(CLI::App& app, Action& run) {
     cmd->add_option("--model", c->model, "Also measure this OBJ model, morphing into --model-end or into itself "
                                          "scaled by 1.5 (then only the model, unless --counts is given)");
     cmd->add_option("--model-end", c->modelEnd, "The model --model morphs into");
+    cmd->add_option("--grids", c->grids,
+                    "Comma-separated volume grid sizes, e.g. 64,128,192: measure --model -> --model-end as a "
+                    "volumetric morph on each (field build, blend and surface nets per frame, triangles made, the "
+                    "fields' fidelity), in place of the pair's frame rows");
     cmd->add_option("--modes", c->modes, "Comma-separated render modes (default surface,wire,wire+points)");
     cmd->add_option("--raster", c->raster,
                     "Comma-separated raster paths, each row measured on each in turn and labelled MODE/PATH: auto, "

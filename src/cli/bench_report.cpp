@@ -117,6 +117,7 @@ std::string toJson(const BenchReport& report) {
         {"encoder_threads", report.encoderThreads},
         {"rows", rows},
     };
+    if (!report.volumeRows.empty()) json["volume"] = volumeJson(report.volumeRows);
     if (report.stream)
         json["stream"] = {{"gb_per_s", report.stream->gigabytesPerSecond},
                           {"threads", report.stream->threads},

@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "cli/bench_run.h"
+#include "cli/bench_volume.h"
 #include "cli/startup_probe.h"
 #include "cli/stream_probe.h"
 
@@ -21,6 +22,7 @@ struct BenchReport {
     std::optional<StreamResult> stream;  // measured in the same run
     std::optional<StartupResult> startup;
     std::vector<BenchRow> rows;
+    std::vector<VolumeRow> volumeRows; // --grids: the model pair as a volume at each grid
 };
 
 // The CSV columns (see README: Performance): one header line, then one line per row.

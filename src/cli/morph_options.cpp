@@ -5,7 +5,7 @@
 namespace vkmorph::cli {
 
 void addMorphOptions(CLI::App& command, RenderJob& job) {
-    command.add_option("--align", job.align, "none, center or bounds")->capture_default_str();
+    command.add_option("--align", job.align, "none, center, bounds or principal")->capture_default_str();
     command.add_option("--correspondence", job.correspondence, "auto, vertex, sphere, volume, two-way, project or index")
         ->capture_default_str();
     command.add_option("--grid", job.grid, "The volume correspondence's grid: samples along the longest axis, 16..512")

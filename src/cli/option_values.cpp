@@ -127,7 +127,7 @@ void parseIndexedVec3(const std::string& option, const std::string& text, std::u
     value = {v[0], v[1], v[2]};
 }
 
-const std::vector<std::string> kAlignmentNames = {"none", "center", "bounds"};
+const std::vector<std::string> kAlignmentNames = {"none", "center", "bounds", "principal"};
 const std::vector<std::string> kCorrespondenceNames = {"auto", "vertex", "index", "project", "two-way", "sphere", "volume"};
 const std::vector<std::string> kNormalNames = {"auto", "recompute", "lerp"};
 const std::vector<std::string> kSweepNames = {"none", "x", "y", "z", "-x", "-y", "-z"};

@@ -187,7 +187,8 @@ std::vector<Field> makeFields() {
     f.push_back(option("easing", "--easing", &RenderJob::easing,
                        "linear, smoothstep, quad-in-out, cubic-in-out or sine-in-out, within each segment"));
     f.push_back(option("align", "--align", &RenderJob::align,
-                       "none, center, or bounds (centre all, scale each to the first mesh's bounding box)"));
+                       "none, center, bounds (centre all, scale each to the first mesh's bounding box), or principal "
+                       "(centroids, principal axes and spread, turned for the most overlap)"));
     f.push_back(option("correspondence", "--correspondence", &RenderJob::correspondence,
                        "auto (vertex by vertex for the same topology, else sphere for two closed genus-0 meshes, "
                        "else volume), vertex, sphere, volume, two-way, project, or index "

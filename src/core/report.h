@@ -38,6 +38,9 @@ using MorphProgressFn = std::function<void(const MorphProgress&)>;
 struct Fidelity {
     double start = 0; // the segment at t = 0 against its start keyframe (aligned)
     double end = 0;   // at t = 1 against its end keyframe
+    // A volumetric morph's blend halfway: the volume its surface encloses at t = 1/2 over the mean of what the
+    // fields' surfaces enclose at t = 0 and t = 1 (below 1 where the blend shrinks); 0 for other methods.
+    double middleVolume = 0;
 };
 
 } // namespace vkmorph

@@ -43,6 +43,10 @@ enum class Alignment {
     None,   // as given
     Center, // bounding-box centres moved to the origin
     Bounds, // centred, and each later keyframe scaled uniformly to the first one's bounding-box diagonal (default)
+    // Rigid, for the volumetric morph's blend: each later keyframe moved, turned and scaled uniformly to the first
+    // one's surface centroid, principal axes and spread, the turn the axis permutation and signs (or none) under
+    // which the two insides overlap most.
+    Principal,
 };
 
 // How two keyframes of different topology are made into one mesh in two shapes.

@@ -9,11 +9,13 @@
 
 namespace vkmorph {
 
-// "none", "center", "bounds": for reports.
+// "none", "center", "bounds", "principal": for reports.
 std::string_view alignmentName(Alignment alignment);
 
 // Aligns a and b in place by moving (and for Bounds scaling) their positions. Normals need no change: a uniform
 // scale and a translation leave them as they are. A mesh with a zero diagonal (one point) is centred, not scaled.
+// Principal also turns b (its normals with it) and centres both on their surface centroids; a mesh without
+// surface area is aligned by its bounds instead.
 void align(MeshData& a, MeshData& b, Alignment alignment = Alignment::Bounds);
 
 } // namespace vkmorph

@@ -256,6 +256,16 @@ struct Net {
 
 } // namespace
 
+double enclosedVolume(const MeshData& surface) {
+    double volume = 0.0; // six times it until the end
+    const std::vector<glm::vec3>& p = surface.positions;
+    for (std::size_t i = 0; i + 2 < surface.triangles.size(); i += 3) {
+        glm::dvec3 a(p[surface.triangles[i]]), b(p[surface.triangles[i + 1]]), c(p[surface.triangles[i + 2]]);
+        volume += glm::dot(a, glm::cross(b, c));
+    }
+    return volume / 6.0;
+}
+
 SurfaceNetCounts countSurfaceNet(const VolumeField& field, float t) {
     std::vector<float> g = blendField(field, t);
     Net net{field, g};

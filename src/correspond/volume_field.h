@@ -48,6 +48,9 @@ VolumeField buildVolumeField(const MeshData& a, const MeshData& b, std::uint32_t
 // their cells, quads in the order of their edges' lower samples (x, y, then z edges), as the device makes them.
 MeshData polygonise(const VolumeField& field, float t);
 
+// The volume a closed, outward-wound surface encloses (the divergence theorem over its triangles).
+double enclosedVolume(const MeshData& surface);
+
 // Vertices and quads of the surface at t, without making it (for the device's buffer sizes).
 struct SurfaceNetCounts {
     std::size_t vertices = 0, quads = 0;

@@ -140,6 +140,7 @@ void bindEnums(py::module_& m) {
         .value("None_", Alignment::None)
         .value("Center", Alignment::Center)
         .value("Bounds", Alignment::Bounds)
+        .value("Principal", Alignment::Principal)
         .finish();
     Enum<CorrespondenceMethod>(m, "CorrespondenceMethod",
                                "How two keyframes of different topology are made into one mesh in two shapes.")
@@ -371,6 +372,8 @@ void bindResults(py::module_& m) {
                               "Symmetric Hausdorff distance of a segment's ends to its keyframes, each as a "
                               "fraction of the keyframe's bounding-box diagonal.");
     fidelity.result("start", &Fidelity::start, "").result("end", &Fidelity::end, "");
+    fidelity.result("middleVolume", &Fidelity::middleVolume,
+                    "A volumetric morph: the volume enclosed at t = 1/2 over the mean of its ends'.");
     fidelity.finish();
 
     Struct<MorphPosition> position(m, "MorphPosition", "Which segment t falls in and where in it (eased).");

@@ -462,9 +462,13 @@ Fidelity Morph::fidelity(std::size_t segment) const {
     const MorphSegment& s = segmentOf(*impl_, segment);
     const std::vector<MeshData>& keys = impl_->prepared.keyframes;
     if (s.endKey >= keys.size()) throw settingError("segment", "the morph keeps no keyframes to compare with");
-    if (s.volume) // the ends draw the inputs: the fields' surface next to them is what can differ
-        return measureFidelity(polygonise(*s.volume, 0.0f), polygonise(*s.volume, 1.0f), keys[s.startKey],
-                               keys[s.endKey]);
+    if (s.volume) { // the ends draw the inputs: the fields' surface next to them is what can differ
+        MeshData start = polygonise(*s.volume, 0.0f), end = polygonise(*s.volume, 1.0f);
+        Fidelity f = measureFidelity(start, end, keys[s.startKey], keys[s.endKey]);
+        double ends = (enclosedVolume(start) + enclosedVolume(end)) / 2.0;
+        f.middleVolume = ends > 0.0 ? enclosedVolume(polygonise(*s.volume, 0.5f)) / ends : 0.0;
+        return f;
+    }
     return measureFidelity(s.start, s.end, keys[s.startKey], keys[s.endKey]);
 }
 
@@ -596,6 +600,9 @@ FrameTimings Renderer::renderMeasured(double t, RgbaImage& into) {
     FramePosition at = impl_->at(t);
     MorphRenderer::StageTimes times = impl_->renderer.renderFrameMeasured(at.segment, at.t, into, float(at.sequenceT));
     MorphRenderer::TriangleCounts counts = impl_->renderer.surfaceTriangles(at.segment);
+    if (at.t > 0.0f && at.t < 1.0f) // a volume's frame draws what its pass made, not the start mesh
+        if (MorphRenderer::VolumeCounts made = impl_->renderer.volumeCounts(at.segment); made.capacity > 0)
+            counts = {.triangles = made.triangles, .kept = made.triangles, .culled = false};
     return {.morphMs = times.morph,
             .cullMs = times.cull,
             .rasterMs = times.raster,

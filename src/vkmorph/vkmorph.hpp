@@ -282,7 +282,8 @@ struct TargetImage {
 // One frame measured stage by stage on the device (each stage its own submission, timed by GPU timestamps).
 struct FrameTimings {
     double morphMs = 0, cullMs = 0, rasterMs = 0, readbackMs = 0; // cull 0 without a cull pass
-    std::uint32_t triangles = 0, trianglesKept = 0; // surface triangles, and those the cull pass kept
+    // Surface triangles (between a volumetric morph's ends: those its pass made), and those the cull pass kept.
+    std::uint32_t triangles = 0, trianglesKept = 0;
     bool culled = false;                            // the surface went through the cull pass
     double morphBytesPerVertex = 0;                 // what the morph pass reads and writes per vertex
 };

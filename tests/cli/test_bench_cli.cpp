@@ -65,10 +65,48 @@ TEST_CASE("vkmorph bench measures start-up cold and warm, and a model", "[cli][g
     CHECK(json["rows"][0]["vertices"].get<int>() > 2000);
 }
 
+TEST_CASE("vkmorph bench measures a model pair as a volume at each grid", "[cli][gpu][bench][volume]") {
+    fs::path dir = test::testOutputDir("cli-bench-volume");
+    CliResult r = runCli("bench --model " VKMORPH_MODELS_DIR "/suzanne.obj --model-end " VKMORPH_MODELS_DIR
+                         "/spot.obj --grids 16,24 -s 32x32 --frames 1 --seconds 0 --no-startup --no-stream "
+                         "--csv v.csv --json v.json",
+                         dir);
+    INFO(r.output);
+    REQUIRE(r.exitCode == 0);
+    CHECK_THAT(r.output, Catch::Contains("suzanne.obj->spot.obj"));
+    nlohmann::json json = nlohmann::json::parse(readText(dir / "v.json"));
+    CHECK(json["rows"].empty()); // the pair's rows are the volume rows
+    REQUIRE(json["volume"].size() == 2);
+    for (int n = 0; n < 2; ++n) {
+        const auto& row = json["volume"][n];
+        CHECK(row["grid"].get<int>() == (n == 0 ? 16 : 24));
+        CHECK(row["build_ms"].get<double>() > 0);
+        CHECK(row["volume"]["median_ms"].get<double>() > 0);
+        CHECK(row["raster"]["median_ms"].get<double>() > 0);
+        CHECK(row["fidelity_start"].get<double>() > 0);
+        CHECK(row["middle_volume"].get<double>() > 0.3);
+        CHECK(row["middle_volume"].get<double>() < 1.5);
+    }
+    // A finer grid makes more triangles.
+    CHECK(json["volume"][1]["triangles"].get<int>() > json["volume"][0]["triangles"].get<int>());
+    CHECK(json["volume"][0]["triangles"].get<int>() > 100);
+    std::istringstream csv(readText(dir / "v.csv"));
+    std::string header, line;
+    std::getline(csv, header);
+    CHECK(header.find(",grid,lattice,build_ms,") != std::string::npos);
+    std::vector<std::string> rows;
+    while (std::getline(csv, line)) rows.push_back(line);
+    REQUIRE(rows.size() == 2);
+    CHECK(rows[1].find(",suzanne.obj->spot.obj,24,") != std::string::npos);
+}
+
 TEST_CASE("vkmorph bench refuses bad options", "[cli][bench]") {
     fs::path dir = test::testOutputDir("cli-bench-errors");
     for (const char* args : {"--counts 0", "--counts ten", "--counts 5G", "--modes nothing", "--size 0x0",
-                             "--frames 0", "--model-end x.obj", "--model missing.obj"}) {
+                             "--frames 0", "--model-end x.obj", "--model missing.obj",
+                             "--model " VKMORPH_MODELS_DIR "/spot.obj --grids 64",
+                             "--model " VKMORPH_MODELS_DIR "/spot.obj --model-end " VKMORPH_MODELS_DIR
+                             "/spot.obj --grids 8"}) {
         CliResult r = runCli(std::string("bench --no-startup --no-stream ") + args, dir);
         INFO(args << "\n" << r.output);
         CHECK(r.exitCode == 2);

@@ -1,0 +1,126 @@
+#include "cli/bench_volume.h"
+
+#include <algorithm>
+#include <chrono>
+
+#include <nlohmann/json.hpp>
+
+namespace vkmorph::bench {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+double msSince(Clock::time_point start) {
+    return std::chrono::duration<double, std::milli>(Clock::now() - start).count();
+}
+
+// "n x n x n" from the report's "volume: signed distance fields on a n x n x n grid ...".
+std::string latticeOf(const std::string& description) {
+    const std::string marker = " on a ";
+    std::size_t from = description.find(marker);
+    if (from == std::string::npos) return "";
+    from += marker.size();
+    std::size_t to = description.find(" grid", from);
+    return to == std::string::npos ? "" : description.substr(from, to - from);
+}
+
+nlohmann::json spreadJson(const Spread& s) {
+    return {{"median_ms", s.median}, {"p10_ms", s.p10}, {"p90_ms", s.p90}, {"samples", s.samples}};
+}
+
+std::string fixed(double value, int decimals) {
+    char text[64];
+    std::snprintf(text, sizeof text, "%.*f", decimals, value);
+    return text;
+}
+
+} // namespace
+
+VolumeRow measureVolumeRow(Engine& engine, const std::string& model, const Mesh& start, const Mesh& end,
+                           std::uint32_t grid, const BenchOptions& options) {
+    VolumeRow row;
+    row.model = model;
+    row.grid = grid;
+    Clock::time_point begin = Clock::now();
+    Morph morph({start, end}, {.correspondence = CorrespondenceMethod::Volume, .grid = grid});
+    row.buildMs = msSince(begin);
+    row.lattice = latticeOf(morph.report(0).description);
+    Fidelity fidelity = morph.fidelity(0);
+    row.fidelityStart = fidelity.start;
+    row.fidelityEnd = fidelity.end;
+    row.middleVolume = fidelity.middleVolume;
+
+    RenderSettings settings;
+    settings.width = options.width;
+    settings.height = options.height;
+    settings.raster = options.raster;
+    Renderer renderer(engine, std::move(morph), settings);
+    RgbaImage frame;
+    renderer.render(0.5, frame); // warm-up: first-use compilation, caches
+    row.triangles = renderer.renderMeasured(0.5, frame).triangles;
+    std::vector<double> volume, raster;
+    Clock::time_point first = Clock::now();
+    // Frames strictly between the ends (the ends draw the inputs), at least minFrames, then until `seconds`.
+    while (row.frames < options.maxFrames &&
+           (row.frames < options.minFrames || msSince(first) < options.seconds * 1e3)) {
+        FrameTimings timings = renderer.renderMeasured(((row.frames % 16) + 0.5) / 16.0, frame);
+        volume.push_back(timings.morphMs);
+        raster.push_back(timings.rasterMs);
+        ++row.frames;
+    }
+    row.volume = summarize(volume);
+    row.raster = summarize(raster);
+    return row;
+}
+
+std::string volumeCsvHeader() {
+    return "device,model,grid,lattice,build_ms,frames,volume_ms,volume_p10,volume_p90,raster_ms,raster_p10,"
+           "raster_p90,triangles,fidelity_start_pct,fidelity_end_pct,middle_volume_pct\n";
+}
+
+std::string volumeCsvLine(const std::string& device, const VolumeRow& row) {
+    std::string name = device;
+    std::replace(name.begin(), name.end(), ',', ';');
+    std::string line = name + "," + row.model + "," + std::to_string(row.grid) + "," + row.lattice + "," +
+                       fixed(row.buildMs, 1) + "," + std::to_string(row.frames);
+    for (const Spread* s : {&row.volume, &row.raster})
+        line += "," + fixed(s->median, 4) + "," + fixed(s->p10, 4) + "," + fixed(s->p90, 4);
+    line += "," + std::to_string(row.triangles) + "," + fixed(100.0 * row.fidelityStart, 3) + "," +
+            fixed(100.0 * row.fidelityEnd, 3) + "," + fixed(100.0 * row.middleVolume, 2);
+    return line + "\n";
+}
+
+nlohmann::json volumeJson(const std::vector<VolumeRow>& rows) {
+    nlohmann::json out = nlohmann::json::array();
+    for (const VolumeRow& row : rows)
+        out.push_back({{"model", row.model},
+                       {"grid", row.grid},
+                       {"lattice", row.lattice},
+                       {"build_ms", row.buildMs},
+                       {"frames", row.frames},
+                       {"volume", spreadJson(row.volume)},
+                       {"raster", spreadJson(row.raster)},
+                       {"triangles", row.triangles},
+                       {"fidelity_start", row.fidelityStart},
+                       {"fidelity_end", row.fidelityEnd},
+                       {"middle_volume", row.middleVolume}});
+    return out;
+}
+
+void printVolumeRow(std::FILE* out, const VolumeRow& row, bool header) {
+    if (header) {
+        std::fprintf(out, "volume rows: build = the morph's fields on the host; volume = blend + surface nets per "
+                          "frame on the device (GPU timestamps, medians); tri 1/2 = triangles made at t = 0.5; "
+                          "t=0, t=1 = the fields' surface against the inputs (%% of the diagonal); vol 1/2 = volume "
+                          "enclosed at t = 0.5 over the ends' mean\n");
+        std::fprintf(out, "%-24s %5s %-15s %10s %10s %9s %9s %8s %8s %7s\n", "volume pair", "grid", "lattice",
+                     "build ms", "volume ms", "raster ms", "tri 1/2", "t=0 %", "t=1 %", "vol 1/2");
+    }
+    std::string model = row.model.size() > 24 ? row.model.substr(0, 23) + "~" : row.model;
+    std::fprintf(out, "%-24s %5u %-15s %10.0f %10.3f %9.3f %9zu %8.3f %8.3f %6.1f%%\n", model.c_str(), row.grid,
+                 row.lattice.c_str(), row.buildMs, row.volume.median, row.raster.median, row.triangles,
+                 100.0 * row.fidelityStart, 100.0 * row.fidelityEnd, 100.0 * row.middleVolume);
+    std::fflush(out);
+}
+
+} // namespace vkmorph::bench
