@@ -122,6 +122,13 @@ TEST_CASE("the volume through the CLI: suzanne morphs into spot, the grid checke
                                "'", dir);
     CHECK(bad.exitCode == 2);
     CHECK_THAT(bad.output, Catch::Contains("--grid") && Catch::Contains("16..512"));
+    // The rigid alignment by name, and the blend's volume halfway reported.
+    CliResult principal = runCli("info --correspondence volume --grid 16 --align principal '" + model("suzanne.obj") +
+                                     "' '" + model("spot.obj") + "'", dir);
+    INFO(principal.output);
+    CHECK(principal.exitCode == 0);
+    CHECK_THAT(principal.output, Catch::Contains("(principal alignment)") &&
+                                     Catch::Contains("% of the mean volume of the fields' ends"));
 }
 
 TEST_CASE("finite but extreme coordinates: far from the origin renders like near it, too large or small is exit 2",
