@@ -22,6 +22,7 @@ constexpr float kExactBand = 2.5f;        // cells about a surface where every s
 // Clusters farther than this many radii count as their dipole: the sign needs the winding number only to well
 // within its jump of 1 at the surface.
 constexpr double kWindingAccuracy = 1.5;
+constexpr float kThinReach = 0.87f; // cells: every point is this close to some sample (half a cell's diagonal)
 
 // Runs body(z) for z in [0, count) on a few threads; each z is independent, so the result does not depend on them.
 template <class Body>
@@ -122,6 +123,34 @@ std::vector<float> bandDistances(const VolumeField& f, const MeshData& mesh, flo
     return squared;
 }
 
+// A part thinner than a cell can pass between the samples, all of them outside it, and vanish from the surface
+// (a tail, a horn's tip, a thin panel). A sample outside, within kThinReach cells of the surface, none of whose 26
+// neighbours is inside, is next to such a part: where the surface were locally flat and the part a cell thick or
+// more, one of them would be inside, since the best of the 26 steps goes at least a cell along any normal. It
+// becomes inside by what it lacks of the reach (d - reach), so the part keeps a thin body about those samples.
+// Decided on the field as it was, so the result does not depend on the order of the samples.
+void resolveThinParts(const VolumeField& f, const std::vector<float>& squared, std::vector<float>& out) {
+    const float reach = kThinReach * f.cell;
+    std::vector<std::size_t> thin;
+    for (std::uint32_t k = 0; k < f.nz; ++k)
+        for (std::uint32_t j = 0; j < f.ny; ++j)
+            for (std::uint32_t i = 0; i < f.nx; ++i) {
+                const std::size_t s = i + f.nx * (j + std::size_t(f.ny) * k);
+                if (!(out[s] >= 0.0f && squared[s] < reach * reach)) continue;
+                bool inside = false;
+                for (int dz = -1; dz <= 1 && !inside; ++dz)
+                    for (int dy = -1; dy <= 1 && !inside; ++dy)
+                        for (int dx = -1; dx <= 1 && !inside; ++dx) {
+                            const std::int64_t x = std::int64_t(i) + dx, y = std::int64_t(j) + dy,
+                                               z = std::int64_t(k) + dz;
+                            if (x < 0 || y < 0 || z < 0 || x >= f.nx || y >= f.ny || z >= f.nz) continue;
+                            inside = out[std::size_t(x) + f.nx * (std::size_t(y) + std::size_t(f.ny) * std::size_t(z))] < 0.0f;
+                        }
+                if (!inside) thin.push_back(s);
+            }
+    for (std::size_t s : thin) out[s] = std::sqrt(squared[s]) - reach;
+}
+
 // One mesh's field: within the band, the exact distance signed by the winding number; elsewhere the trilinear
 // blend of the exact coarse values (a signed distance is 1-Lipschitz and smooth away from the surface's medial
 // axis, so that is within a small part of a block of the true value, and it keeps the coarse samples' sign).
@@ -151,6 +180,7 @@ void fillField(const VolumeField& f, const MeshData& mesh, const MeshQueries& qu
                 out[s] = sum;
             }
     });
+    resolveThinParts(f, squared, out);
 }
 
 // See VolumeField::liveWords. A blend keeps the sign where a and b agree, so a word is dead when every corner of

@@ -140,3 +140,19 @@ TEST_CASE("Shared pairs morph through the volume with no open edges, exact ends 
         CHECK(f.end <= pair.fieldLimit);
     }
 }
+
+TEST_CASE("the fields keep a part thinner than a cell", "[correspond][volume]") {
+    // A unit cube with a rod a fifth of a cell thick beside it, on a grid of about 0.1 cells: every sample misses
+    // the rod, yet the fields' surface has it (a thin body about the samples next to it).
+    MeshData rod = correspondtest::cube(glm::vec3(1.3f, 0.5f, 0.5f), 1.0f);
+    for (glm::vec3& p : rod.positions) p = glm::vec3(1.3f, 0.5f, 0.5f) + (p - glm::vec3(1.3f, 0.5f, 0.5f)) *
+                                               glm::vec3(0.6f, 0.02f, 0.02f);
+    MeshData a = correspondtest::combined(correspondtest::cube(), rod);
+    vkmorph::VolumeField field = vkmorph::buildVolumeField(a, a, 24);
+    REQUIRE(field.cell > 0.05f);
+    MeshData surface = vkmorph::polygonise(field, 0.0f);
+    float nearest = INFINITY;
+    for (const glm::vec3& p : surface.positions) nearest = std::min(nearest, glm::length(p - glm::vec3(1.6f, 0.51f, 0.51f)));
+    CHECK(nearest < field.cell);
+    CHECK(openEdges(surface) == 0);
+}
