@@ -43,11 +43,17 @@ int exportMorph(const ExportOptions& options) {
     if (gltf && !options.tGiven) {
         // The morph itself: targets and the sequence's weights; no device work.
         const std::vector<double> times = sequenceTimes(morph, job.frames, job.hold);
-        saveGltf(job.out, morph, times, job.fps);
-        if (!job.quiet)
-            std::printf("vkmorph: wrote %s: one mesh of %zu morph target%s, a weights animation of %u frames at %g fps\n",
-                        job.out.c_str(), morph.keyframeCount() - 1, morph.keyframeCount() == 2 ? "" : "s", job.frames,
-                        job.fps);
+        const GltfMorphReport report = saveGltf(job.out, morph, times, job.fps);
+        if (job.quiet) return 0;
+        const std::size_t targets = report.targets.size();
+        std::printf("vkmorph: wrote %s: one mesh of %zu morph target%s, a weights animation of %u frames at %g fps\n",
+                    job.out.c_str(), targets, targets == 1 ? "" : "s", job.frames, job.fps);
+        for (const GltfTargetReport& t : report.targets)
+            if (t.carried)
+                std::printf("vkmorph: target %s carried onto the first segment's mesh: within %.3g %% of the diagonal "
+                            "of %s\n",
+                            t.name.c_str(), 100.0 * t.fidelity,
+                            morph.keyframeSource(t.keyframe).c_str());
         return 0;
     }
 

@@ -122,6 +122,20 @@ py::dict infoDict(const MeshInfo& info) {
     d["eulerCharacteristic"] = info.eulerCharacteristic;
     d["genus"] = info.genus;
     d["warnings"] = info.warnings;
+    d["format"] = info.format;
+    py::list meshes, targets, animations;
+    for (const SceneMeshInfo& s : info.sceneMeshes)
+        meshes.append(py::dict(py::arg("name") = s.name, py::arg("instances") = s.instances,
+                               py::arg("primitives") = s.primitives, py::arg("targets") = s.targets));
+    for (const MorphTargetInfo& t : info.targets)
+        targets.append(py::dict(py::arg("name") = t.name, py::arg("defaultWeight") = t.defaultWeight));
+    for (const AnimationInfo& a : info.animations)
+        animations.append(py::dict(py::arg("name") = a.name, py::arg("channels") = a.channels,
+                                   py::arg("movesWeights") = a.movesWeights, py::arg("interpolation") = a.interpolation,
+                                   py::arg("duration") = a.duration, py::arg("keyframes") = a.keyframes));
+    d["sceneMeshes"] = meshes;
+    d["targets"] = targets;
+    d["animations"] = animations;
     return d;
 }
 
@@ -228,6 +242,16 @@ void bindMesh(py::module_& m) {
         .def_static("load", &Mesh::load, py::arg("path"), py::call_guard<py::gil_scoped_release>(),
                     "A mesh file (OBJ, PLY, STL, OFF, glTF 2.0 .gltf/.glb), validated (errors name the file and "
                     "line); the format comes from the content where it says, else from the extension.")
+        .def_static(
+            "parse",
+            [](const py::bytes& data, const std::string& name) {
+                std::string bytes = data;
+                py::gil_scoped_release release;
+                return Mesh::parse(std::span(reinterpret_cast<const std::uint8_t*>(bytes.data()), bytes.size()), name);
+            },
+            py::arg("data"), py::arg("name"),
+            "The same from bytes in memory; `name` (its extension too) is what detection and messages use. A glTF "
+            "must hold its buffers (a .glb, or data: URIs).")
         .def_static("fromArrays", &meshFromNumpy, py::arg("positions"), py::arg("triangles"),
                     py::arg("normals") = py::none(), py::arg("name") = "mesh from memory",
                     "From arrays: positions N x 3 (float32 or float64), triangles M x 3 vertex indices (any "
@@ -247,6 +271,12 @@ void bindMesh(py::module_& m) {
         .def("positions", arrayView(&Mesh::positions, 3), "N x 3 float32, read-only.")
         .def("normals", arrayView(&Mesh::normals, 3), "N x 3 float32 unit normals, read-only.")
         .def("triangles", arrayView(&Mesh::triangles, 3), "M x 3 uint32, read-only.")
+        .def("targetCount", &Mesh::targetCount, "glTF morph targets (0 for other formats).")
+        .def("target", &Mesh::target, py::arg("k"), "The mesh with glTF morph target k's deltas added in full.")
+        .def("defaultWeights", &Mesh::defaultWeights, "The glTF node's weights, else its mesh's, else 0s.")
+        .def("animationWeights", &Mesh::animationWeights, py::arg("animation"), py::arg("seconds"),
+             "The weights of glTF animation `animation` (index) at `seconds` as its sampler interpolates them "
+             "(clamped to its keyframes).")
         .def(
             "info",
             [](const Mesh& mesh) {
@@ -287,6 +317,21 @@ void bindMesh(py::module_& m) {
                    std::to_string(g.triangles.size() / 3) + " triangles>";
         });
 
+    m.def("saveGltf", py::overload_cast<const std::filesystem::path&, const Geometry&>(&saveGltf), py::arg("path"),
+          py::arg("geometry"), py::call_guard<py::gil_scoped_release>(),
+          "Writes geometry as a glTF 2.0 file, atomically: binary (GLB) when the name ends in .glb, else JSON with "
+          "the buffer inside (a data: URI).");
+    m.def(
+        "saveGltf",
+        [](const std::filesystem::path& path, const Morph& morph, const std::vector<double>& times, double fps) {
+            return saveGltf(path, morph, times, fps);
+        },
+        py::arg("path"), py::arg("morph"), py::arg("times") = std::vector<double>{}, py::arg("fps") = 30.0,
+        py::call_guard<py::gil_scoped_release>(),
+        "Writes the morph as one glTF 2.0 mesh with morph targets, atomically: the base is the first keyframe's "
+        "shape, target k reaches keyframe k + 1; `times` (e.g. sequenceTimes(morph, 30)) played at `fps` become a "
+        "LINEAR weights animation. Keyframes of other topologies are carried onto the first segment's mesh; the "
+        "GltfMorphReport says how faithful each carried target is.");
     m.def("saveObj", &saveObj, py::arg("path"), py::arg("geometry"), py::call_guard<py::gil_scoped_release>(),
           "Writes geometry as a Wavefront OBJ file, atomically.");
     m.def(

@@ -373,6 +373,18 @@ void bindResults(py::module_& m) {
     fidelity.result("start", &Fidelity::start, "").result("end", &Fidelity::end, "");
     fidelity.finish();
 
+    Struct<GltfTargetReport> gltfTarget(m, "GltfTargetReport", "One morph target a glTF export wrote.");
+    gltfTarget.result("name", &GltfTargetReport::name, "Its keyframe's file stem.")
+        .result("keyframe", &GltfTargetReport::keyframe, "The keyframe it reaches.")
+        .result("carried", &GltfTargetReport::carried,
+                "Located through later segments' shared meshes (keyframes of other topologies).")
+        .result("fidelity", &GltfTargetReport::fidelity,
+                "Carried targets: symmetric Hausdorff distance to the keyframe as a fraction of its diagonal; else 0.");
+    gltfTarget.finish();
+    Struct<GltfMorphReport> gltfReport(m, "GltfMorphReport", "What saveGltf wrote for a morph.");
+    gltfReport.result("targets", &GltfMorphReport::targets, "One GltfTargetReport per morph target, in order.");
+    gltfReport.finish();
+
     Struct<MorphPosition> position(m, "MorphPosition", "Which segment t falls in and where in it (eased).");
     position.result("segment", &MorphPosition::segment, "")
         .result("local", &MorphPosition::local, "Eased: 0 is the segment's start keyframe, 1 its end.");

@@ -22,6 +22,7 @@
 #include "mesh/mesh_file.h"
 #include "mesh/scene.h"
 #include "mesh/sphere_pair.h"
+#include "morph/carried_shapes.h"
 #include "morph/morph_builder.h"
 #include "morph/timeline.h"
 #include "render/morph_pass.h"
@@ -291,43 +292,6 @@ void saveGltf(const std::filesystem::path& path, const Geometry& geometry) {
     saveFile(path, encodeGltf(gltfBase(geometry), isBinaryGltf(path)));
 }
 
-void saveGltf(const std::filesystem::path& path, const Morph& morph, std::span<const double> times, double fps) {
-    if (!(fps > 0.0 && std::isfinite(fps))) throw settingError("fps", "must be a positive number");
-    const std::size_t segments = morph.segmentCount(), keyframes = morph.keyframeCount();
-    if (keyframes < 2) throw Error(ErrorKind::Usage, "a glTF morph needs two keyframes or more");
-    const Geometry base = morph.segmentStart(0);
-    GltfMorphOut out = gltfBase(base);
-    for (std::size_t s = 0; s < segments; ++s) {
-        if (morph.report(s).method == CorrespondenceMethod::Volume)
-            throw Error(ErrorKind::Input,
-                        morph.keyframeSource(s) + " -> " + morph.keyframeSource((s + 1) % keyframes) +
-                            ": a volumetric morph, whose surface is made anew in every frame, so glTF morph targets "
-                            "cannot carry it (choose the two-way correspondence, or write one shape at a t)");
-        const Geometry start = morph.segmentStart(s), end = morph.segmentEnd(s);
-        if (start.positions.size() != base.positions.size() || start.triangles != base.triangles)
-            throw Error(ErrorKind::Input,
-                        morph.keyframeSource(s) + " -> " + morph.keyframeSource((s + 1) % keyframes) +
-                            ": its shared mesh is not the first segment's, so the keyframes cannot be targets of one "
-                            "glTF mesh (a glTF morph of more than two keyframes needs meshes of one topology)");
-        if (s + 1 < keyframes) {
-            out.targetPositions.push_back(vectors<glm::vec3>(end.positions));
-            out.targetNormals.push_back(vectors<glm::vec3>(end.normals));
-            out.targetNames.push_back(std::filesystem::path(morph.keyframeSource(s + 1)).stem().string());
-        }
-    }
-    // Each frame a keyframe of the animation: the segment's two ends weighted by where in it the frame is.
-    for (std::size_t i = 0; i < times.size(); ++i) {
-        const MorphPosition at = locate(morph, times[i]);
-        std::vector<float> w(keyframes - 1, 0.0f);
-        const std::size_t from = at.segment, to = (at.segment + 1) % keyframes;
-        if (from >= 1) w[from - 1] += 1.0f - at.local;
-        if (to >= 1) w[to - 1] += at.local;
-        out.times.push_back(float(double(i) / fps));
-        out.weights.insert(out.weights.end(), w.begin(), w.end());
-    }
-    saveFile(path, encodeGltf(out, isBinaryGltf(path)));
-}
-
 void saveObj(const std::filesystem::path& path, const Geometry& geometry) {
     std::ostringstream text;
     writeObj(text, fromGeometry(geometry));
@@ -514,6 +478,64 @@ Geometry Morph::geometry(Engine& engine, double t) const {
 MorphPosition locate(const Morph& morph, double t) {
     FramePosition at = locateChecked(t, std::uint32_t(morph.segmentCount()), morph.impl().prepared.easing);
     return {.segment = at.segment, .local = at.t};
+}
+
+GltfMorphReport saveGltf(const std::filesystem::path& path, const Morph& morph, std::span<const double> times,
+                         double fps) {
+    if (!(fps > 0.0 && std::isfinite(fps))) throw settingError("fps", "must be a positive number");
+    const std::size_t keyframes = morph.keyframeCount();
+    if (keyframes < 2) throw Error(ErrorKind::Usage, "a glTF morph needs two keyframes or more");
+    GltfMorphOut out = gltfBase(morph.segmentStart(0)); // an error for a morph moved into a renderer
+    const PreparedMorph& prepared = morph.impl().prepared;
+    for (const MorphSegment& segment : prepared.segments)
+        if (!segment.options.phase.empty())
+            throw Error(ErrorKind::Usage, "a morph with per-vertex timing (a sweep or a weight map) has no glTF form: "
+                                          "glTF weights move the whole mesh at once (write one shape at a t instead)");
+    const std::vector<CarriedShape> shapes = carryShapes(prepared.segments, morph.impl().sources);
+    GltfMorphReport report;
+    // Which target each segment ends at; -1: the base (a loop of one shared mesh back to the first keyframe).
+    std::vector<int> endTarget(shapes.size(), -1);
+    for (std::size_t s = 0; s < shapes.size(); ++s) {
+        const MorphSegment& segment = prepared.segments[s];
+        if (segment.endKey == 0 && shapes[s].positions == prepared.segments[0].start.positions) continue;
+        endTarget[s] = int(out.targetPositions.size());
+        out.targetPositions.push_back(shapes[s].positions);
+        out.targetNormals.push_back(shapes[s].normals);
+        GltfTargetReport target{.name = std::filesystem::path(morph.keyframeSource(segment.endKey)).stem().string(),
+                                .keyframe = segment.endKey,
+                                .carried = shapes[s].carried};
+        if (target.carried) {
+            MeshData shape;
+            shape.positions = shapes[s].positions;
+            shape.triangles = prepared.segments[0].start.triangles;
+            const MeshData& key = prepared.keyframes.at(segment.endKey);
+            const double diagonal = computeBounds(key).diagonal();
+            const double distance = hausdorff(shape, key, fidelitySpacing * diagonal);
+            target.fidelity = diagonal > 0.0 ? distance / diagonal : distance;
+        }
+        out.targetNames.push_back(target.name);
+        report.targets.push_back(std::move(target));
+        // Blend shapes (Morph::blendShapes): the targets beyond the first.
+        for (std::size_t k = 0; k < segment.moreShapes.size(); ++k) {
+            out.targetPositions.push_back(segment.moreShapes[k].positions);
+            out.targetNormals.push_back(segment.moreShapes[k].normals);
+            const std::size_t key = std::size_t(segment.endKey) + 1 + k;
+            report.targets.push_back({.name = std::filesystem::path(morph.keyframeSource(key)).stem().string(), .keyframe = key});
+            out.targetNames.push_back(report.targets.back().name);
+        }
+    }
+    // Each frame a keyframe of the animation: the segment's two ends weighted by where in it the frame is.
+    for (std::size_t i = 0; i < times.size(); ++i) {
+        const MorphPosition at = locate(morph, times[i]);
+        std::vector<float> w(out.targetPositions.size(), 0.0f);
+        const int from = at.segment == 0 ? -1 : endTarget[at.segment - 1], to = endTarget[at.segment];
+        if (from >= 0) w[std::size_t(from)] += 1.0f - at.local;
+        if (to >= 0) w[std::size_t(to)] += at.local;
+        out.times.push_back(float(double(i) / fps));
+        out.weights.insert(out.weights.end(), w.begin(), w.end());
+    }
+    saveFile(path, encodeGltf(out, isBinaryGltf(path)));
+    return report;
 }
 
 std::vector<double> sequenceTimes(const Morph& morph, std::uint32_t frames, std::uint32_t hold) {

@@ -248,13 +248,35 @@ private:
     std::unique_ptr<Impl> impl_;
 };
 
+// What a glTF export of a morph wrote: each morph target, the keyframe it reaches and, for a carried one, how near
+// its shape comes to that keyframe.
+struct GltfTargetReport {
+    std::string name;         // the target's name: its keyframe's file stem
+    std::size_t keyframe = 0; // the keyframe it reaches
+    // Located through the shared meshes of later segments, whose keyframes have other topologies than the first
+    // segment's (see saveGltf); false where the target is a segment's own end.
+    bool carried = false;
+    // Carried targets only (0 otherwise): the symmetric Hausdorff distance between the target's shape and the
+    // keyframe (aligned), as a fraction of the keyframe's bounding-box diagonal, measured as Morph::fidelity does.
+    double fidelity = 0.0;
+};
+struct GltfMorphReport {
+    std::vector<GltfTargetReport> targets;
+};
+
 // Writes the morph as one glTF 2.0 mesh with morph targets (GLB for .glb, else JSON with the buffer inside),
-// atomically: the base is the first keyframe's shape, target k reaches keyframe k + 1 (positions and normals), so
-// any correspondence becomes a plain blend-shape mesh. `times` (the t of each frame, e.g. sequenceTimes) played at
-// `fps` become a LINEAR weights animation that reproduces the sequence, holds and easing included; none when empty.
-// Every segment must morph one shared mesh (two keyframes, or keyframes of one topology): an Input error otherwise.
-VKMORPH_API void saveGltf(const std::filesystem::path& path, const Morph& morph, std::span<const double> times = {},
-                          double fps = 30.0);
+// atomically: the base is the first keyframe's shape, target k reaches keyframe k + 1 (positions and normals), and
+// a looping morph whose last segment ends elsewhere than the base has one more target, the first keyframe again;
+// so any correspondence becomes a plain blend-shape mesh. `times` (the t of each frame, e.g. sequenceTimes) played
+// at `fps` become a LINEAR weights animation that reproduces the sequence, holds and easing included; none when
+// empty. The mesh is the first segment's shared mesh. Where a later segment morphs another shared mesh (keyframes of
+// other topologies), the mesh's vertices are carried through it: each is located on that segment's start shape
+// (its closest point) and the target takes the same point of its end shape. Carried shapes lie on the keyframes'
+// surfaces at the mesh's vertices, so they are as faithful as the first mesh is dense (the report says how
+// faithful). An Input Error for a segment that cannot carry them (a volumetric one, one without triangles); a
+// Usage Error for per-vertex timing (a sweep, a weight map), which glTF weights cannot express.
+VKMORPH_API GltfMorphReport saveGltf(const std::filesystem::path& path, const Morph& morph,
+                                     std::span<const double> times = {}, double fps = 30.0);
 
 // Which segment t falls in and where in it (eased): the one mapping every frame uses.
 struct MorphPosition {

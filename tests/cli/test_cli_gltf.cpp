@@ -11,6 +11,7 @@
 #include "support/cli_runner.h"
 #include "support/image_compare.h"
 #include "vkmorph/vkmorph.hpp"
+#include "correspond/fidelity.h"
 #include "support/models.h"
 #include "support/validated_context.h"
 
@@ -204,4 +205,109 @@ TEST_CASE("glTF: a three-keyframe export plays back frame for frame like the OBJ
         CHECK(d.failingPixels == 0);
     }
     CHECK_FALSE(fs::exists(dir / "g/frame_0005.png"));
+}
+
+namespace {
+
+// A UV sphere of radius r (rings x segments quads, triangles at the poles), squashed by `sy` along y.
+void writeSphere(const fs::path& path, float r, float sy, int rings, int segments) {
+    std::ofstream out(path);
+    const float pi = 3.14159265f;
+    out << "v 0 " << r * sy << " 0\n";
+    for (int i = 1; i < rings; ++i)
+        for (int j = 0; j < segments; ++j) {
+            const float a = pi * float(i) / float(rings), b = 2.0f * pi * float(j) / float(segments);
+            out << "v " << r * std::sin(a) * std::cos(b) << " " << r * sy * std::cos(a) << " "
+                << -r * std::sin(a) * std::sin(b) << "\n";
+        }
+    out << "v 0 " << -r * sy << " 0\n";
+    auto at = [&](int i, int j) { return 2 + (i - 1) * segments + (j % segments); }; // 1-based, ring i >= 1
+    const int last = 2 + (rings - 1) * segments;
+    for (int j = 0; j < segments; ++j) {
+        out << "f 1 " << at(1, j) << " " << at(1, j + 1) << "\n";
+        for (int i = 1; i + 1 < rings; ++i)
+            out << "f " << at(i, j) << " " << at(i + 1, j) << " " << at(i + 1, j + 1) << " " << at(i, j + 1) << "\n";
+        out << "f " << at(rings - 1, j + 1) << " " << at(rings - 1, j) << " " << last << "\n";
+    }
+}
+
+MeshData shapeOf(std::span<const float> positions, std::span<const std::uint32_t> triangles) {
+    MeshData m;
+    for (std::size_t i = 0; i + 2 < positions.size(); i += 3)
+        m.positions.emplace_back(positions[i], positions[i + 1], positions[i + 2]);
+    m.triangles.assign(triangles.begin(), triangles.end());
+    return m;
+}
+
+} // namespace
+
+// Three keyframes of three topologies: each segment has its own shared mesh, and the first one's vertices are
+// carried through the second onto the third keyframe. The glTF's frames are the OBJ sequence's: exactly in the first
+// segment (the same mesh), and in the second within the carried target's stated fidelity (plus the spacing of the
+// Hausdorff samples) of the surface the sequence draws.
+TEST_CASE("glTF: a three-keyframe export of three topologies carries the first mesh through every segment",
+          "[cli][gltf]") {
+    const fs::path dir = test::testOutputDir("gltf-three-topologies");
+    writeBox(dir / "a.obj", 1.0f, 1.0f, 1.0f, 0.0f);
+    writeSphere(dir / "b.obj", 0.6f, 1.0f, 6, 12);
+    writeSphere(dir / "c.obj", 0.5f, 1.5f, 4, 7);
+    const test::CliResult e = test::runCli("export a.obj b.obj c.obj --frames 9 --fps 4 -o m.glb", dir);
+    INFO(e.output);
+    REQUIRE(e.exitCode == 0);
+    CHECK_THAT(e.output, Contains("one mesh of 2 morph targets") &&
+                             Contains("target c carried onto the first segment's mesh: within"));
+    const Mesh m = Mesh::load(dir / "m.glb");
+    REQUIRE(m.targetCount() == 2);
+
+    Morph morph({Mesh::load(dir / "a.obj"), Mesh::load(dir / "b.obj"), Mesh::load(dir / "c.obj")});
+    const GltfMorphReport report = saveGltf(dir / "again.glb", morph);
+    REQUIRE(report.targets.size() == 2);
+    CHECK_FALSE(report.targets[0].carried);
+    CHECK(report.targets[1].carried);
+    CHECK(report.targets[1].keyframe == 2);
+    INFO("carried target's fidelity " << report.targets[1].fidelity);
+    CHECK(report.targets[1].fidelity < 0.05);
+
+    const std::vector<double> times = sequenceTimes(morph, 9);
+    const std::span<const std::uint32_t> triangles = m.triangles();
+    const double diagonal = std::sqrt(3.0 * 0.5 * 0.5 + 1.5 * 1.5); // c's bounding box, 1 x 1.5 x 1 (close enough)
+    for (std::size_t i = 0; i < times.size(); ++i) {
+        const std::vector<float> w = m.animationWeights(0, double(i) / 4.0);
+        std::vector<float> played(m.positions().begin(), m.positions().end());
+        for (std::size_t k = 0; k < w.size(); ++k) {
+            const Mesh target = m.target(k);
+            for (std::size_t j = 0; j < played.size(); ++j)
+                played[j] += w[k] * (target.positions()[j] - m.positions()[j]);
+        }
+        const MorphPosition at = locate(morph, times[i]);
+        const Geometry start = morph.segmentStart(at.segment), end = morph.segmentEnd(at.segment);
+        std::vector<float> drawn(start.positions.size());
+        for (std::size_t j = 0; j < drawn.size(); ++j)
+            drawn[j] = start.positions[j] + at.local * (end.positions[j] - start.positions[j]);
+        INFO("frame " << i << " (segment " << at.segment << ", at " << at.local << ")");
+        if (at.segment == 0) {
+            REQUIRE(drawn.size() == played.size());
+            float worst = 0.0f;
+            for (std::size_t j = 0; j < drawn.size(); ++j) worst = std::max(worst, std::abs(drawn[j] - played[j]));
+            CHECK(worst < 1e-5f);
+        } else {
+            const double d = hausdorff(shapeOf(played, triangles), shapeOf(drawn, start.triangles), 0.001 * diagonal);
+            CHECK(d / diagonal <= report.targets[1].fidelity + 0.002);
+        }
+    }
+
+    // The render plays every frame of the animation.
+    fs::remove_all(dir / "g");
+    REQUIRE(test::runCli("render m.glb --fps 4 -q --size 32x32 -o g/", dir).exitCode == 0);
+    CHECK(fs::exists(dir / "g/frame_0008.png"));
+    CHECK_FALSE(fs::exists(dir / "g/frame_0009.png"));
+
+    const test::CliResult v = validate(dir / "m.glb", dir);
+    INFO(v.output);
+    if (v.exitCode == 3) {
+        WARN("the Khronos glTF Validator did not run: " << v.output);
+    } else {
+        CHECK(v.exitCode == 0);
+        CHECK_THAT(v.output, Contains("errors 0"));
+    }
 }
