@@ -296,6 +296,23 @@ TEST_CASE("glTF: a three-keyframe export of three topologies carries the first m
         }
     }
 
+    // A loop's last segment, carried, ends at one more target: the first keyframe reached again.
+    const test::CliResult loop = test::runCli("export a.obj b.obj c.obj --loop --frames 7 -q -o loop.glb", dir);
+    REQUIRE(loop.exitCode == 0);
+    const Mesh looped = Mesh::load(dir / "loop.glb");
+    REQUIRE(looped.targetCount() == 3);
+    CHECK(looped.info().targets[2].name == "a");
+    const std::vector<float> last = looped.animationWeights(0, 6.0 / 30.0); // the last frame: t = 1
+    CHECK(last[0] == Approx(0.0f).margin(1e-5));
+    CHECK(last[1] == Approx(0.0f).margin(1e-5));
+    CHECK(last[2] == Approx(1.0f));
+
+    // Per-vertex timing has no glTF form: refused, nothing written.
+    const test::CliResult sweep = test::runCli("export a.obj b.obj c.obj --sweep y -o s.glb", dir);
+    CHECK(sweep.exitCode == 2);
+    CHECK_THAT(sweep.output, Contains("per-vertex timing") && Contains("has no glTF form"));
+    CHECK_FALSE(fs::exists(dir / "s.glb"));
+
     // The render plays every frame of the animation.
     fs::remove_all(dir / "g");
     REQUIRE(test::runCli("render m.glb --fps 4 -q --size 32x32 -o g/", dir).exitCode == 0);
