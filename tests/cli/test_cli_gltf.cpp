@@ -86,6 +86,18 @@ test::CliResult validate(const fs::path& file, const fs::path& dir) {
                            dir);
 }
 
+// The validator finds no error in `file`; a warning where it is not installed.
+void checkValid(const fs::path& file, const fs::path& dir) {
+    const test::CliResult v = validate(file, dir);
+    INFO(v.output);
+    if (v.exitCode == 3) {
+        WARN("the Khronos glTF Validator did not run: " << v.output);
+    } else {
+        CHECK(v.exitCode == 0);
+        CHECK_THAT(v.output, Contains("errors 0"));
+    }
+}
+
 } // namespace
 
 // A morph between two topologies as one glTF mesh: the base is the first keyframe's shape of the shared mesh, the
@@ -124,14 +136,7 @@ TEST_CASE("glTF: export writes the morph as morph targets, valid and read back a
         CHECK(worst < 1e-5f);
         CHECK(std::vector<std::uint32_t>(m.triangles().begin(), m.triangles().end()) == start.triangles);
 
-        const test::CliResult v = validate(dir / name, dir);
-        INFO(v.output);
-        if (v.exitCode == 3) {
-            WARN("the Khronos glTF Validator did not run: " << v.output);
-        } else {
-            CHECK(v.exitCode == 0);
-            CHECK_THAT(v.output, Contains("errors 0"));
-        }
+        checkValid(dir / name, dir);
     }
     // --t: one static shape, no targets.
     const test::CliResult r = test::runCli("export " + a + " " + b + " --t 0.5 -o half.glb", dir); // the volume too
@@ -319,12 +324,5 @@ TEST_CASE("glTF: a three-keyframe export of three topologies carries the first m
     CHECK(fs::exists(dir / "g/frame_0008.png"));
     CHECK_FALSE(fs::exists(dir / "g/frame_0009.png"));
 
-    const test::CliResult v = validate(dir / "m.glb", dir);
-    INFO(v.output);
-    if (v.exitCode == 3) {
-        WARN("the Khronos glTF Validator did not run: " << v.output);
-    } else {
-        CHECK(v.exitCode == 0);
-        CHECK_THAT(v.output, Contains("errors 0"));
-    }
+    checkValid(dir / "m.glb", dir);
 }
