@@ -313,7 +313,7 @@ TEST_CASE("glTF: a three-keyframe export of three topologies carries the first m
     CHECK(last[2] == Approx(1.0f));
 
     // Per-vertex timing has no glTF form: refused, nothing written.
-    const test::CliResult sweep = test::runCli("export a.obj b.obj c.obj --sweep y -o s.glb", dir);
+    const test::CliResult sweep = test::runCli("export a.obj a.obj --sweep y -o s.glb", dir);
     CHECK(sweep.exitCode == 2);
     CHECK_THAT(sweep.output, Contains("per-vertex timing") && Contains("has no glTF form"));
     CHECK_FALSE(fs::exists(dir / "s.glb"));
