@@ -125,6 +125,18 @@ public:
         // Otherwise (a fill triangle split inside): the input's surface nearest to the fill.
         return real_.project(interpolatePoint(g_.mesh, hit.triangle, glm::vec3(hit.barycentric)).position);
     }
+    std::optional<SurfacePoint> rimVertex(const glm::dvec3& c) const override {
+        const SphereLocator::Hit hit = locator_.locate(toOwn_ * c);
+        if (!g_.filled[hit.triangle]) return std::nullopt;
+        const std::uint32_t* corner = &g_.mesh.triangles[3 * std::size_t(hit.triangle)];
+        int nearest = -1, offCount = 0;
+        for (int k = 0; k < 3; ++k) {
+            if (!onSurface_[corner[k]]) ++offCount;
+            else if (nearest < 0 || hit.barycentric[k] > hit.barycentric[nearest]) nearest = k;
+        }
+        if (offCount != 1) return std::nullopt;
+        return vertexPoint(g_.mesh, corner[nearest]);
+    }
     // Where the map puts own direction s, without the fall-back (for the search below).
     glm::vec3 position(const glm::dvec3& s) const {
         const SphereLocator::Hit hit = locator_.locate(s);

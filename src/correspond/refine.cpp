@@ -243,7 +243,8 @@ std::size_t tear(TwoEndedMesh& m, const ProjectionTarget (&targets)[2], const st
 // together at the exact end onto one point, the mean of its corners there (the disc is small: so the surface
 // there is closed and barely moved), so that the hole opens as one puncture from that point. Returns how many
 // triangles it removed.
-std::size_t puncture(TwoEndedMesh& m, const std::unordered_set<std::uint64_t>& torn) {
+std::size_t puncture(TwoEndedMesh& m, const std::unordered_set<std::uint64_t>& torn,
+                     const ChartTarget* const (&charts)[2]) {
     const std::size_t triangleCount = m.triangles.size() / 3;
     std::vector<std::uint8_t> drop(triangleCount, 0);
     std::size_t dropped = 0;
@@ -280,6 +281,12 @@ std::size_t puncture(TwoEndedMesh& m, const std::unordered_set<std::uint64_t>& t
         if (kept[v] && removed[v]) {
             const auto& [sum, n] = centre.at(find(v));
             m.ends[exactEnd[v]][v].position = glm::vec3(sum / n);
+            // At the projected end, onto the hole rim's nearest vertex: rim points that would lie on one edge of
+            // the hole's rim become one point at both ends, so the puncture's rim has no more edges than the
+            // hole's (they weld: the exact end has them at one point already).
+            if (const ChartTarget* chart = charts[1 - exactEnd[v]])
+                if (const std::optional<SurfacePoint> rim = chart->rimVertex(m.chart[v]))
+                    m.ends[1 - exactEnd[v]][v] = *rim;
         }
     std::vector<std::uint32_t> triangles;
     std::vector<std::uint8_t> projectedEnd;
@@ -393,7 +400,7 @@ RefineReport refine(TwoEndedMesh& m, const ProjectionTarget (&targets)[2], const
             }
     }
     report.tornEdges = torn.size();
-    report.detachedTriangles = m.chart.empty() ? tear(m, targets, torn) : puncture(m, torn);
+    report.detachedTriangles = m.chart.empty() ? tear(m, targets, torn) : puncture(m, torn, charts);
     return report;
 }
 

@@ -76,7 +76,8 @@ struct RefineReport {
 // centre); the rest are split until they lie on the surface or a limit stops it. There the triangles beside a torn
 // edge, a small disc about the hole's centre in the chart, are removed instead of detached, and the disc's rim is
 // drawn onto one point at the exact end (its corners' mean), so that the surface stays closed there and opens as
-// one puncture whose rim goes to the hole's rim.
+// one puncture whose rim goes to the hole's rim; at the projected end each of the disc's rim points goes onto the
+// hole rim's nearest vertex (ChartTarget::rimVertex), so that the puncture's rim has no more edges than the hole's.
 //
 // With `samples` (through a chart only), a triangle is also split at its longest edge while one of the samples in
 // it is farther than the tolerance from the triangle's point at the same place in the chart (central projection

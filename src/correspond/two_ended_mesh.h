@@ -6,6 +6,7 @@
 
 #include <cstddef>
 #include <cstdint>
+#include <optional>
 #include <vector>
 
 #include <glm/vec3.hpp>
@@ -37,6 +38,9 @@ public:
     // The surface point at parameter c, and in *viaClosest whether the map had to fall back (a filled hole: a
     // radial collapse onto its rim or a closest point), where it may jump.
     virtual SurfacePoint map(const glm::dvec3& c, bool* viaClosest) const = 0;
+    // Where c falls in a filled hole whose fill collapses onto the hole's rim: the rim's vertex nearest to where
+    // the map puts c (for drawing a puncture's rim onto the hole's own); otherwise none.
+    virtual std::optional<SurfacePoint> rimVertex(const glm::dvec3& /*c*/) const { return std::nullopt; }
 };
 
 // One end's surface: the mesh and the hierarchy for finding points on it.

@@ -1,6 +1,7 @@
 // The spherical parameterisation (sphere_param.h) and the crack-free morph through it (buildSphereMorph).
 #include <catch2/catch.hpp>
 
+#include <array>
 #include <chrono>
 #include <cstdio>
 #include <map>
@@ -11,6 +12,7 @@
 #include "correspond/mesh_stats.h"
 #include "correspond/projection.h"
 #include "correspond/sphere_param.h"
+#include "mesh/edge_key.h"
 #include "mesh/demo_shapes.h"
 #include "correspond_checks.h"
 
@@ -79,6 +81,41 @@ void checkOneClosedSurface(const MeshData& a, const MeshData& b) {
                 b.source.c_str(), 100 * f.start, 100 * f.end, m.start.triangleCount(), 1000 * m.seconds);
     CHECK(f.start < 0.0044);
     CHECK(f.end < 0.0044);
+}
+
+// The corners of the edges that only one triangle of `triangles` uses.
+std::vector<std::uint32_t> openEdgeCorners(const std::vector<std::uint32_t>& triangles) {
+    std::unordered_map<std::uint64_t, int> uses;
+    for (std::size_t t = 0; t + 2 < triangles.size(); t += 3)
+        for (int k = 0; k < 3; ++k) ++uses[vkmorph::edgeKey(triangles[t + k], triangles[t + (k + 1) % 3])];
+    std::vector<std::uint32_t> corners;
+    for (const auto& [key, n] : uses)
+        if (n == 1) corners.insert(corners.end(), {std::uint32_t(key >> 32), std::uint32_t(key & 0xffffffffu)});
+    return corners;
+}
+
+// A morph to the bunny through the sphere: the open edges of the shared mesh (the punctures' rims) end, at the
+// bunny's end, on vertices of the bunny's own rims (all but where a removed triangle reached out of the hole onto
+// the surface beside it: a few), and no frame has more open edges than the bunny's.
+void checkPuncturesOnRims(const vkmorph::MorphTopology& m, const MeshData& bunny, int bunnyEnd) {
+    std::map<std::array<float, 3>, int> rim;
+    for (const std::uint32_t v : openEdgeCorners(bunny.triangles))
+        rim[{bunny.positions[v].x, bunny.positions[v].y, bunny.positions[v].z}] = 1;
+    const MeshData& end = bunnyEnd == 0 ? m.start : m.end;
+    std::size_t offRim = 0;
+    const std::vector<std::uint32_t> corners = openEdgeCorners(end.triangles);
+    for (const std::uint32_t v : corners)
+        offRim += rim.count({end.positions[v].x, end.positions[v].y, end.positions[v].z}) == 0;
+    INFO(offRim << " of " << corners.size() << " corners of open edges off the bunny's rims");
+    CHECK(!corners.empty());
+    CHECK(offRim * 20 < corners.size());
+    const std::size_t own = vkmorph::weldedOpenEdges(bunny);
+    for (const float t : {0.25f, 0.5f, 0.75f}) {
+        const std::size_t open = openEdgesAt(m, t);
+        std::printf("%s -> %s, sphere map: %zu open edges at t = %.2f (the bunny's own: %zu)\n", m.start.source.c_str(),
+                    m.end.source.c_str(), open, double(t), own);
+        CHECK(open <= own);
+    }
 }
 
 } // namespace
@@ -158,12 +195,7 @@ TEST_CASE("spot -> bunny through the sphere: closed between the ends but for the
     // in each; no other crack may open, so no frame has more open edges than the bunny's own 223 (the rims of
     // those holes; the two-way projection has 7,787).
     CHECK_THAT(m.description, Catch::Contains("one surface, the start's"));
-    const vkmorph::MeshStats bunnyStats = vkmorph::analyse(bunny);
-    std::size_t open[3];
-    for (int i = 0; i < 3; ++i) open[i] = openEdgesAt(m, 0.25f * float(i + 1));
-    std::printf("spot -> bunny, sphere map: open edges at t = 0.25, 0.5, 0.75: %zu, %zu, %zu (the bunny's own: %zu)\n",
-                open[0], open[1], open[2], bunnyStats.boundaryEdges);
-    for (const std::size_t o : open) CHECK(o <= bunnyStats.boundaryEdges);
+    checkPuncturesOnRims(m, bunny, 1);
     CHECK(openEdgesAt(m, 0.0f) == 0); // spot itself: closed
     CHECK(m.edgesLeftOff == 0);
     CHECK_THAT(m.description, !Catch::Contains("refinement limit"));
@@ -173,6 +205,20 @@ TEST_CASE("spot -> bunny through the sphere: closed between the ends but for the
     // Goal 0.5 %; the measurement reads at most 0.058 % low (fidelity.h), so assert 0.44 %.
     CHECK(f.start < 0.0044);
     CHECK(f.end < 0.0044);
+}
+
+TEST_CASE("bunny -> decimated-knight: the punctures' rims are the bunny's own, drawn by the knight's coarse triangles",
+          "[correspond][sphere][shared]") {
+    // The knight's 1,000 triangles are split near each hole's centre until they are short enough to tear there;
+    // puncture rims drawn onto points in the middle of the bunny's rim edges gave this pair 230 open edges.
+    MeshData bunny = loadModel("stanford-bunny"), knight = loadTestMesh("more/decimated-knight");
+    vkmorph::align(bunny, knight);
+    const auto m = vkmorph::buildCorrespondence(bunny, knight, CorrespondenceMethod::Auto);
+    INFO(m.description);
+    CHECK(m.method == CorrespondenceMethod::Sphere);
+    CHECK(m.edgesLeftOff == 0);
+    checkPuncturesOnRims(m, bunny, 0);
+    CHECK(openEdgesAt(m, 1.0f) == 0); // the knight itself: closed
 }
 
 TEST_CASE("closed genus-0 pairs through the sphere morph as one closed surface with faithful ends",
