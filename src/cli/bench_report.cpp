@@ -40,7 +40,7 @@ std::string csvHeader() {
            "morph_ms,morph_p10,morph_p90,raster_ms,raster_p10,raster_p90,readback_ms,readback_p10,readback_p90,"
            "encode_ms,encode_p10,encode_p90,frame_ms,serial_ms,pipelined_ms,slowest_stage_ms,pipeline_efficiency,"
            "morph_vertices_per_s,raster_triangles_per_s,morph_gb_per_s,stream_gb_per_s,morph_pct_of_stream,"
-           "cull_ms,cull_p10,cull_p90,triangles_kept\n";
+           "cull_ms,cull_p10,cull_p90,triangles_kept,build_ms\n";
 }
 
 std::string csvLine(const BenchReport& report, const BenchRow& row) {
@@ -77,6 +77,7 @@ std::string csvLine(const BenchReport& report, const BenchRow& row) {
     add(number(row.cull.p10));
     add(number(row.cull.p90));
     add(std::to_string(row.trianglesKept));
+    add(number(row.buildMs, 1));
     return line + "\n";
 }
 
@@ -109,6 +110,7 @@ std::string toJson(const BenchReport& report) {
             {"raster_triangles_per_s", row.rasterTrianglesPerSecond()},
             {"morph_gb_per_s", row.morphGigabytesPerSecond()},
             {"morph_pct_of_stream", percentOfStream(report, row)},
+            {"build_ms", row.buildMs},
         });
     nlohmann::json json = {
         {"device", report.device},
@@ -130,18 +132,19 @@ std::string toJson(const BenchReport& report) {
 
 void printRow(std::FILE* out, const BenchReport& report, const BenchRow& row, bool header) {
     if (header)
-        std::fprintf(out, "%-12s %8s %-12s %9s %8s %6s %9s %8s %8s %9s %9s %9s %6s %9s %9s %6s\n", "model",
+        std::fprintf(out, "%-12s %8s %-12s %9s %8s %6s %9s %8s %8s %9s %9s %9s %6s %9s %9s %6s %9s\n", "model",
                      "vertices", "mode", "morph ms", "cull ms", "kept", "raster ms", "copy ms", "png ms", "frame ms",
-                     "serial ms", "piped ms", "eff", "Mvert/s", "Mtri/s", report.stream ? "%STREAM" : "");
+                     "serial ms", "piped ms", "eff", "Mvert/s", "Mtri/s", report.stream ? "%STREAM" : "", "build ms");
     std::string model = row.model.size() > 12 ? row.model.substr(0, 11) + "~" : row.model;
     std::string kept =
         row.culled && row.triangles ? number(100.0 * double(row.trianglesKept) / double(row.triangles), 0) + "%" : "";
-    std::fprintf(out, "%-12s %8s %-12s %9.3f %8.3f %6s %9.3f %8.3f %8.3f %9.3f %9.3f %9.3f %6.2f %9.1f %9.1f %6s\n",
+    const std::string build = row.buildMs > 0 ? number(row.buildMs, 0) : "";
+    std::fprintf(out, "%-12s %8s %-12s %9.3f %8.3f %6s %9.3f %8.3f %8.3f %9.3f %9.3f %9.3f %6.2f %9.1f %9.1f %6s %9s\n",
                  model.c_str(), shortCount(row.vertices).c_str(), row.mode.c_str(), row.morph.median,
                  row.cull.median, kept.c_str(), row.raster.median, row.readback.median, row.encode.median,
                  row.frameMs(), row.serial.median, row.pipelinedMs, efficiency(report, row), row.morphVerticesPerSecond() / 1e6,
                  row.rasterTrianglesPerSecond() / 1e6,
-                 report.stream ? number(percentOfStream(report, row), 1).c_str() : "");
+                 report.stream ? number(percentOfStream(report, row), 1).c_str() : "", build.c_str());
     std::fflush(out);
 }
 
@@ -156,7 +159,8 @@ void printSummary(std::FILE* out, const BenchReport& report) {
                      report.startup->coldMs.median, report.startup->warmMs.median, report.startup->coldMs.samples);
     std::fprintf(out, "times are medians; frame = morph + cull + raster + copy (GPU timestamps); kept = surface "
                       "triangles the cull pass keeps; serial = one frame, one submission, host clock; piped = "
-                      "steady-state frame time into PNG files; eff = slowest stage / piped\n");
+                      "steady-state frame time into PNG files; eff = slowest stage / piped; build = the "
+                      "correspondence of a model pair, host clock\n");
 }
 
 } // namespace vkmorph::bench

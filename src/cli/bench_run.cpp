@@ -42,6 +42,7 @@ BenchRow measureRow(Engine& engine, const std::string& model, Morph morph, std::
     row.vertices = shared.vertices;
     row.triangles = shared.triangles;
     row.edges = edges;
+    row.buildMs = 1000.0 * shared.seconds;
 
     RenderSettings settings;
     settings.width = options.width;

@@ -37,6 +37,8 @@ struct BenchRow {
     Spread serial;                   // ms, host: one whole frame, one submission, waited for and read
     double pipelinedMs = 0;          // ms per frame, host: frames in flight into PNG files, in steady state
     double bytesPerVertex = 0;       // what the morph pass reads and writes per vertex
+    double buildMs = 0;              // ms, host: building the morph's correspondence (its first segment's; 0 when
+                                     // nothing is built, as for the generated morph)
 
     double frameMs() const { return morph.median + cull.median + raster.median + readback.median; }
     // The stage that bounds the pipelined rate: the device's work (its stages run one after another on one

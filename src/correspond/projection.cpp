@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <future>
 #include <string_view>
 #include <cmath>
 #include <unordered_set>
@@ -313,20 +314,40 @@ std::optional<MorphTopology> buildSphereMorph(const MeshData& a, const MeshData&
     auto reached = [&options](std::string_view what, double done) {
         if (options.stage) options.stage(what, done);
     };
-    std::string why;
-    std::optional<GenusZeroMesh> ga = makeGenusZero(a, &why);
-    if (!ga) return refuse(a, why);
-    std::optional<GenusZeroMesh> gb = makeGenusZero(b, &why);
-    if (!gb) return refuse(b, why);
+    // The two meshes are made genus 0, embedded and indexed each on a thread of its own (they share nothing).
+    struct Side {
+        std::optional<GenusZeroMesh> g;
+        std::optional<SphereEmbedding> e;
+        std::optional<SphereLocator> locator;
+        std::optional<TriangleBvh> bvh;
+        std::string why;
+    };
+    auto prepare = [](const MeshData& mesh) {
+        Side side;
+        side.g = makeGenusZero(mesh, &side.why);
+        if (side.g) side.e = embedOnSphere(*side.g, &side.why);
+        if (!side.e) return side;
+        side.locator.emplace(side.g->mesh.triangles, side.e->points);
+        side.bvh.emplace(mesh.positions, mesh.triangles);
+        return side;
+    };
+    std::future<Side> endSide = std::async(std::launch::async, prepare, std::cref(b));
     reached("sphere map: embedding the start mesh", 0.05);
-    std::optional<SphereEmbedding> ea = embedOnSphere(*ga, &why);
-    if (!ea) return refuse(a, why);
+    Side sideA = prepare(a);
     reached("sphere map: embedding the end mesh", 0.25);
-    std::optional<SphereEmbedding> eb = embedOnSphere(*gb, &why);
-    if (!eb) return refuse(b, why);
+    Side sideB = endSide.get();
+    // Refused in the order they would be found one after the other.
+    if (!sideA.g) return refuse(a, sideA.why);
+    if (!sideB.g) return refuse(b, sideB.why);
+    if (!sideA.e) return refuse(a, sideA.why);
+    if (!sideB.e) return refuse(b, sideB.why);
     reached("sphere map: aligning the embeddings", 0.45);
-    const SphereLocator locateA(ga->mesh.triangles, ea->points), locateB(gb->mesh.triangles, eb->points);
-    const TriangleBvh bvhA(a.positions, a.triangles), bvhB(b.positions, b.triangles);
+    std::optional<GenusZeroMesh>& ga = sideA.g;
+    std::optional<GenusZeroMesh>& gb = sideB.g;
+    std::optional<SphereEmbedding>& ea = sideA.e;
+    std::optional<SphereEmbedding>& eb = sideB.e;
+    const SphereLocator &locateA = *sideA.locator, &locateB = *sideB.locator;
+    const TriangleBvh &bvhA = *sideA.bvh, &bvhB = *sideB.bvh;
     const ProjectionTarget targets[2] = {{a, bvhA}, {b, bvhB}};
     const SphereTarget ownA(*ga, locateA, targets[0]), ownB(*gb, locateB, targets[1]);
     const glm::dmat3 rotation = bestRotation(alignEmbeddings(*ga, ea->points, *gb, eb->points), *ga, ea->points,

@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <functional>
 #include <numeric>
 #include <queue>
 #include <unordered_map>
@@ -621,14 +622,48 @@ std::optional<SphereEmbedding> embedFrom(GenusZeroMesh& g, int axis, std::string
         }
         return true;
     };
-    const std::size_t flippedAtFirst = flippedTriangles(m.triangles, s);
-    for (int round = 0; round < 200 && flippedTriangles(m.triangles, s) > 0; ++round)
-        for (std::uint32_t v = 0; v < n; ++v)
-            if (badAround(v) > 0) {
-                relax(v, 1.0);
-                for (std::uint32_t k = offsets[v]; k < offsets[v + 1]; ++k) relax(adjacency[k], 1.0);
+    // Rounds of sweeps in vertex order over the vertices of flipped triangles, as a sweep over every vertex would
+    // act (on those only), without looking at every vertex: the flipped triangles are kept up to date as vertices
+    // move, and a vertex that a move leaves beside a flipped triangle is queued if the sweep has not passed it.
+    auto isFlipped = [&](std::uint32_t t) {
+        return !(det(s[m.triangles[3 * std::size_t(t)]], s[m.triangles[3 * std::size_t(t) + 1]],
+                     s[m.triangles[3 * std::size_t(t) + 2]]) > 0.0);
+    };
+    const std::size_t repairTriangles = m.triangles.size() / 3; // after the cut's splits
+    std::vector<std::uint8_t> flippedNow(repairTriangles, 0);
+    std::size_t flipped = 0;
+    for (std::uint32_t t = 0; t < repairTriangles; ++t) flipped += flippedNow[t] = isFlipped(t);
+    const std::size_t flippedAtFirst = flipped;
+    std::priority_queue<std::uint32_t, std::vector<std::uint32_t>, std::greater<>> sweep;
+    std::vector<int> queuedIn(n, -1);
+    for (int round = 0; round < 200 && flipped > 0; ++round) {
+        std::uint32_t cursor = 0;
+        auto queue = [&](std::uint32_t v) {
+            if (queuedIn[v] != round) queuedIn[v] = round, sweep.push(v);
+        };
+        auto move = [&](std::uint32_t v) {
+            if (!relax(v, 1.0)) return;
+            for (std::uint32_t k = triOffsets[v]; k < triOffsets[v + 1]; ++k) {
+                const std::uint32_t t = vertexTris[k];
+                const std::uint8_t now = isFlipped(t);
+                flipped += now, flipped -= flippedNow[t];
+                flippedNow[t] = now;
+                if (now)
+                    for (int c = 0; c < 3; ++c)
+                        if (m.triangles[3 * std::size_t(t) + c] > cursor) queue(m.triangles[3 * std::size_t(t) + c]);
             }
-    const std::size_t flipped = flippedTriangles(m.triangles, s);
+        };
+        for (std::uint32_t t = 0; t < repairTriangles; ++t)
+            if (flippedNow[t])
+                for (int c = 0; c < 3; ++c) queue(m.triangles[3 * std::size_t(t) + c]);
+        while (!sweep.empty()) {
+            const std::uint32_t v = cursor = sweep.top();
+            sweep.pop();
+            if (badAround(v) == 0) continue;
+            move(v);
+            for (std::uint32_t k = offsets[v]; k < offsets[v + 1]; ++k) move(adjacency[k]);
+        }
+    }
     out.repairedFlips = flippedAtFirst > flipped ? flippedAtFirst - flipped : 0;
     if (flipped > 0) {
         if (whyNot) *whyNot = std::to_string(flipped) + " triangles flipped on the sphere";

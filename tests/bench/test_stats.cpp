@@ -34,6 +34,7 @@ TEST_CASE("a benchmark row's CSV line has every column of the header", "[bench]"
     row.encode.median = 8;
     row.pipelinedMs = 40;
     row.bytesPerVertex = 72;
+    row.buildMs = 1234.5;    // the correspondence, built on the host
     auto columns = [](const std::string& line) { return std::count(line.begin(), line.end(), ',') + 1; };
     std::string header = csvHeader(), line = csvLine(report, row);
     CHECK(columns(header) == columns(line));
@@ -42,8 +43,8 @@ TEST_CASE("a benchmark row's CSV line has every column of the header", "[bench]"
     CHECK(row.morphVerticesPerSecond() == Approx(1e8));
     CHECK(row.morphGigabytesPerSecond() == Approx(7.2));
     CHECK(line.find(",72.00,4.0000,") != std::string::npos); // % of STREAM, then the cull pass's columns
-    CHECK(line.size() > 8);
-    CHECK(line.substr(line.size() - 8) == ",250000\n");
+    CHECK(line.size() > 15);
+    CHECK(line.substr(line.size() - 15) == ",250000,1234.5\n"); // the cull pass's kept triangles, the build
     CHECK(row.slowestStageMs(1) == 31);
     CHECK(row.slowestStageMs(0) == 31);
 }

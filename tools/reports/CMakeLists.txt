@@ -5,3 +5,6 @@ target_link_libraries(vkmorph_pair_tables PRIVATE vkmorph_mesh)
 # What each output format costs a frame (encode_cost.cpp): the table in docs/performance.md.
 add_executable(vkmorph_encode_cost encode_cost.cpp)
 target_link_libraries(vkmorph_encode_cost PRIVATE vkmorph::vkmorph)
+# A finer copy of a mesh, same surface (subdivide.cpp): the 100k-triangle pair of docs/performance.md.
+add_executable(vkmorph_subdivide subdivide.cpp)
+target_link_libraries(vkmorph_subdivide PRIVATE vkmorph_mesh)
