@@ -314,7 +314,8 @@ std::optional<MorphTopology> buildSphereMorph(const MeshData& a, const MeshData&
     auto reached = [&options](std::string_view what, double done) {
         if (options.stage) options.stage(what, done);
     };
-    // The two meshes are made genus 0, embedded and indexed each on a thread of its own (they share nothing).
+    // The two meshes are made genus 0, embedded and indexed each on a thread of its own (they share nothing); the
+    // stages are told, and refusals found, in the order of doing one after the other.
     struct Side {
         std::optional<GenusZeroMesh> g;
         std::optional<SphereEmbedding> e;
@@ -322,24 +323,35 @@ std::optional<MorphTopology> buildSphereMorph(const MeshData& a, const MeshData&
         std::optional<TriangleBvh> bvh;
         std::string why;
     };
-    auto prepare = [](const MeshData& mesh) {
-        Side side;
-        side.g = makeGenusZero(mesh, &side.why);
-        if (side.g) side.e = embedOnSphere(*side.g, &side.why);
-        if (!side.e) return side;
+    auto embed = [](const MeshData& mesh, Side& side) {
+        side.e = embedOnSphere(*side.g, &side.why);
+        if (!side.e) return;
         side.locator.emplace(side.g->mesh.triangles, side.e->points);
         side.bvh.emplace(mesh.positions, mesh.triangles);
-        return side;
     };
-    std::future<Side> endSide = std::async(std::launch::async, prepare, std::cref(b));
+    std::promise<bool> endGenusZero; // whether the end mesh could be made genus 0
+    std::future<bool> endIsGenusZero = endGenusZero.get_future();
+    std::future<Side> endSide = std::async(std::launch::async, [&b, &endGenusZero, &embed] {
+        Side side;
+        try {
+            side.g = makeGenusZero(b, &side.why);
+        } catch (...) {
+            endGenusZero.set_exception(std::current_exception());
+            throw;
+        }
+        endGenusZero.set_value(side.g.has_value());
+        if (side.g) embed(b, side);
+        return side;
+    });
+    Side sideA;
+    sideA.g = makeGenusZero(a, &sideA.why);
+    if (!sideA.g) return refuse(a, sideA.why);
+    if (!endIsGenusZero.get()) return refuse(b, endSide.get().why);
     reached("sphere map: embedding the start mesh", 0.05);
-    Side sideA = prepare(a);
+    embed(a, sideA);
+    if (!sideA.e) return refuse(a, sideA.why);
     reached("sphere map: embedding the end mesh", 0.25);
     Side sideB = endSide.get();
-    // Refused in the order they would be found one after the other.
-    if (!sideA.g) return refuse(a, sideA.why);
-    if (!sideB.g) return refuse(b, sideB.why);
-    if (!sideA.e) return refuse(a, sideA.why);
     if (!sideB.e) return refuse(b, sideB.why);
     reached("sphere map: aligning the embeddings", 0.45);
     std::optional<GenusZeroMesh>& ga = sideA.g;

@@ -83,6 +83,14 @@ void checkOneClosedSurface(const MeshData& a, const MeshData& b) {
     CHECK(f.end < 0.0044);
 }
 
+// a -> b under auto after aligning them, which must go through the sphere map.
+vkmorph::MorphTopology alignedSphereMorph(MeshData& a, MeshData& b) {
+    vkmorph::align(a, b);
+    auto m = vkmorph::buildCorrespondence(a, b, CorrespondenceMethod::Auto);
+    CHECK(m.method == CorrespondenceMethod::Sphere);
+    return m;
+}
+
 // The corners of the edges that only one triangle of `triangles` uses.
 std::vector<std::uint32_t> openEdgeCorners(const std::vector<std::uint32_t>& triangles) {
     std::unordered_map<std::uint64_t, int> uses;
@@ -185,15 +193,13 @@ TEST_CASE("the sphere embedding is valid: every vertex on the unit sphere, no tr
 TEST_CASE("spot -> bunny through the sphere: closed between the ends but for the bunny's own holes, ends within 0.5 %",
           "[correspond][sphere]") {
     MeshData spot = loadModel("spot"), bunny = loadModel("stanford-bunny");
-    vkmorph::align(spot, bunny);
-    const auto m = vkmorph::buildCorrespondence(spot, bunny, CorrespondenceMethod::Auto);
+    const auto m = alignedSphereMorph(spot, bunny);
     INFO(m.description);
     checkMorphable(m);
-    CHECK(m.method == CorrespondenceMethod::Sphere);
     // The frames are one surface, spot's triangles refined to carry the bunny (the bunny's holes would leave
-    // holes in spot at t = 0). Where the map falls into the bunny's 5 filled holes, that surface opens one puncture
-    // in each; no other crack may open, so no frame has more open edges than the bunny's own 223 (the rims of
-    // those holes; the two-way projection has 7,787).
+    // holes in spot at t = 0). Where the map falls into the bunny's 5 filled holes, that surface opens punctures
+    // whose rims are drawn onto the holes' rims; no other crack may open, so no frame has more open edges than
+    // the bunny's own 223 (the rims of those holes; the two-way projection has 7,787).
     CHECK_THAT(m.description, Catch::Contains("one surface, the start's"));
     checkPuncturesOnRims(m, bunny, 1);
     CHECK(openEdgesAt(m, 0.0f) == 0); // spot itself: closed
@@ -212,10 +218,8 @@ TEST_CASE("bunny -> decimated-knight: the punctures' rims are the bunny's own, d
     // The knight's 1,000 triangles are split near each hole's centre until they are short enough to tear there;
     // puncture rims drawn onto points in the middle of the bunny's rim edges gave this pair 230 open edges.
     MeshData bunny = loadModel("stanford-bunny"), knight = loadTestMesh("more/decimated-knight");
-    vkmorph::align(bunny, knight);
-    const auto m = vkmorph::buildCorrespondence(bunny, knight, CorrespondenceMethod::Auto);
+    const auto m = alignedSphereMorph(bunny, knight);
     INFO(m.description);
-    CHECK(m.method == CorrespondenceMethod::Sphere);
     CHECK(m.edgesLeftOff == 0);
     checkPuncturesOnRims(m, bunny, 0);
     CHECK(openEdgesAt(m, 1.0f) == 0); // the knight itself: closed
