@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <future>
 #include <string_view>
 #include <cmath>
 #include <unordered_set>
@@ -124,6 +125,18 @@ public:
         }
         // Otherwise (a fill triangle split inside): the input's surface nearest to the fill.
         return real_.project(interpolatePoint(g_.mesh, hit.triangle, glm::vec3(hit.barycentric)).position);
+    }
+    std::optional<SurfacePoint> rimVertex(const glm::dvec3& c) const override {
+        const SphereLocator::Hit hit = locator_.locate(toOwn_ * c);
+        if (!g_.filled[hit.triangle]) return std::nullopt;
+        const std::uint32_t* corner = &g_.mesh.triangles[3 * std::size_t(hit.triangle)];
+        int nearest = -1, offCount = 0;
+        for (int k = 0; k < 3; ++k) {
+            if (!onSurface_[corner[k]]) ++offCount;
+            else if (nearest < 0 || hit.barycentric[k] > hit.barycentric[nearest]) nearest = k;
+        }
+        if (offCount != 1) return std::nullopt;
+        return vertexPoint(g_.mesh, corner[nearest]);
     }
     // Where the map puts own direction s, without the fall-back (for the search below).
     glm::vec3 position(const glm::dvec3& s) const {
@@ -301,20 +314,52 @@ std::optional<MorphTopology> buildSphereMorph(const MeshData& a, const MeshData&
     auto reached = [&options](std::string_view what, double done) {
         if (options.stage) options.stage(what, done);
     };
-    std::string why;
-    std::optional<GenusZeroMesh> ga = makeGenusZero(a, &why);
-    if (!ga) return refuse(a, why);
-    std::optional<GenusZeroMesh> gb = makeGenusZero(b, &why);
-    if (!gb) return refuse(b, why);
+    // The two meshes are made genus 0, embedded and indexed each on a thread of its own (they share nothing); the
+    // stages are told, and refusals found, in the order of doing one after the other.
+    struct Side {
+        std::optional<GenusZeroMesh> g;
+        std::optional<SphereEmbedding> e;
+        std::optional<SphereLocator> locator;
+        std::optional<TriangleBvh> bvh;
+        std::string why;
+    };
+    auto embed = [](const MeshData& mesh, Side& side) {
+        side.e = embedOnSphere(*side.g, &side.why);
+        if (!side.e) return;
+        side.locator.emplace(side.g->mesh.triangles, side.e->points);
+        side.bvh.emplace(mesh.positions, mesh.triangles);
+    };
+    std::promise<bool> endGenusZero; // whether the end mesh could be made genus 0
+    std::future<bool> endIsGenusZero = endGenusZero.get_future();
+    std::future<Side> endSide = std::async(std::launch::async, [&b, &endGenusZero, &embed] {
+        Side side;
+        try {
+            side.g = makeGenusZero(b, &side.why);
+        } catch (...) {
+            endGenusZero.set_exception(std::current_exception());
+            throw;
+        }
+        endGenusZero.set_value(side.g.has_value());
+        if (side.g) embed(b, side);
+        return side;
+    });
+    Side sideA;
+    sideA.g = makeGenusZero(a, &sideA.why);
+    if (!sideA.g) return refuse(a, sideA.why);
+    if (!endIsGenusZero.get()) return refuse(b, endSide.get().why);
     reached("sphere map: embedding the start mesh", 0.05);
-    std::optional<SphereEmbedding> ea = embedOnSphere(*ga, &why);
-    if (!ea) return refuse(a, why);
+    embed(a, sideA);
+    if (!sideA.e) return refuse(a, sideA.why);
     reached("sphere map: embedding the end mesh", 0.25);
-    std::optional<SphereEmbedding> eb = embedOnSphere(*gb, &why);
-    if (!eb) return refuse(b, why);
+    Side sideB = endSide.get();
+    if (!sideB.e) return refuse(b, sideB.why);
     reached("sphere map: aligning the embeddings", 0.45);
-    const SphereLocator locateA(ga->mesh.triangles, ea->points), locateB(gb->mesh.triangles, eb->points);
-    const TriangleBvh bvhA(a.positions, a.triangles), bvhB(b.positions, b.triangles);
+    std::optional<GenusZeroMesh>& ga = sideA.g;
+    std::optional<GenusZeroMesh>& gb = sideB.g;
+    std::optional<SphereEmbedding>& ea = sideA.e;
+    std::optional<SphereEmbedding>& eb = sideB.e;
+    const SphereLocator &locateA = *sideA.locator, &locateB = *sideB.locator;
+    const TriangleBvh &bvhA = *sideA.bvh, &bvhB = *sideB.bvh;
     const ProjectionTarget targets[2] = {{a, bvhA}, {b, bvhB}};
     const SphereTarget ownA(*ga, locateA, targets[0]), ownB(*gb, locateB, targets[1]);
     const glm::dmat3 rotation = bestRotation(alignEmbeddings(*ga, ea->points, *gb, eb->points), *ga, ea->points,
