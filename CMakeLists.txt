@@ -55,6 +55,7 @@ endif()
 # --- Shaders: GLSL -> SPIR-V at build time, embedded as uint32_t arrays (glslangValidator --vn) ---------------
 set(SHADER_SOURCES
   shaders/morph.comp
+  shaders/morph_reference.comp
   shaders/normals.comp
   shaders/cull.comp
   shaders/volume.comp

@@ -32,6 +32,9 @@ const bool hasTexcoords = (flags & MORPH_FLAG_TEXCOORDS) != 0u;
 // The same shapes as texels: lavapipe gathers texel fetches, while it loads through addresses lane by lane.
 layout(constant_id = SPEC_TEXEL_SHAPES) const uint texelShapes = 1;
 layout(set = 0, binding = 0) uniform samplerBuffer shapeTexels;
+// The morphed vertices through a descriptor: lavapipe stores through an address one lane at a time.
+layout(constant_id = SPEC_STORAGE_OUTPUT) const uint storageOutput = 1;
+layout(std430, set = 0, binding = 1) writeonly buffer MorphedVertices { vec4 morphedVertices[]; };
 
 vec3 load3(Floats data, uint k, uint i) {
     uint o = 3 * (k * params.vertexCount + i);
@@ -87,9 +90,14 @@ void main() {
         float len = length(n);
         n = len > 1e-20 ? n / len : vec3(0.0, 0.0, 1.0);
 
-        OutVec4s morphed = OutVec4s(buffers.morphed);
-        morphed.v[2 * i] = vec4(p, n.x);
-        morphed.v[2 * i + 1] = vec4(n.yz, 0.0, 0.0);
+        if (storageOutput != 0u) {
+            morphedVertices[2 * i] = vec4(p, n.x);
+            morphedVertices[2 * i + 1] = vec4(n.yz, 0.0, 0.0);
+        } else {
+            OutVec4s morphed = OutVec4s(buffers.morphed);
+            morphed.v[2 * i] = vec4(p, n.x);
+            morphed.v[2 * i + 1] = vec4(n.yz, 0.0, 0.0);
+        }
         if (hasColors) {
             OutFloats morphedColors = OutFloats(buffers.morphedColors);
             morphedColors.v[3 * i] = c.r;

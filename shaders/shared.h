@@ -48,9 +48,13 @@ struct NormalsParams {
 // SPEC_TEXEL_SHAPES: 1 = read the shapes through the uniform texel buffer at set 0, binding 0 (RGBA32F, two texels
 // per vertex), 0 = by address (when they are more texels than the device allows);
 // SPEC_MORPH_SHAPES: the number of shapes (2 .. MORPH_MAX_SHAPES); SPEC_MORPH_FLAGS: MORPH_FLAG_* bits.
+// SPEC_STORAGE_OUTPUT: 1 = write the morphed vertices through the storage buffer at set 0, binding 1, 0 = by
+// address (when they are more bytes than maxStorageBufferRange). lavapipe stores through an address lane by lane,
+// about 4x slower than through a descriptor (the pass then ran at a fifth of the reference: README: Performance).
 #define SPEC_TEXEL_SHAPES 0
 #define SPEC_MORPH_SHAPES 1
 #define SPEC_MORPH_FLAGS 2
+#define SPEC_STORAGE_OUTPUT 3
 
 // At most this many shapes (keyframes or blend-shape targets, the base included) in one morph pass.
 #define MORPH_MAX_SHAPES 8

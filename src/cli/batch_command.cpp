@@ -64,7 +64,7 @@ int runOne(const std::string& line, std::size_t number, const BatchOptions& opti
 // stops the batch: the job in progress stops between frames, and no further job starts.
 int batch(const BatchOptions& options) {
     LineReader in(options.file, "batch file", {.maxLine = kMaxJobLine, .maxTotal = kMaxBatchBytes});
-    Engine engine(deviceOptions(options.device, options.validate));
+    Engine engine = openEngine(options.device, options.validate);
     installInterruptHandlers();
     std::size_t jobs = 0, failed = 0;
     std::string line;

@@ -4,6 +4,7 @@
 #include <cstdlib>
 #include <filesystem>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -155,7 +156,7 @@ int runBench(const BenchCommand& c) {
     }
     if (!c.noStream) report.stream = bench::measureStream();
 
-    Engine engine(deviceOptions(c.device, c.validate));
+    Engine engine = openEngine(c.device, c.validate);
     report.device = engine.device().name;
     report.driver = engine.device().driver;
     printSummary(stdout, report);
@@ -174,12 +175,21 @@ int runBench(const BenchCommand& c) {
             }
         }
     };
-    for (std::size_t n : counts) run("generated", [&](const RenderModes& m) { return generatedMorph(n, m); });
+    for (std::size_t n : counts) {
+        run("generated", [&](const RenderModes& m) { return generatedMorph(n, m); });
+        // The reference morph at the rows' own vertex count, right after them.
+        if (std::optional<bench::BenchRow> reference =
+                bench::measureReferenceRow(engine, "generated", report.rows.back().vertices, options)) {
+            report.rows.push_back(*reference);
+            printRow(stdout, report, report.rows.back(), false);
+        }
+    }
     if (!c.model.empty()) {
         std::string name = fs::path(c.model).filename().string();
         if (!c.modelEnd.empty()) name += "->" + fs::path(c.modelEnd).filename().string();
         run(name, [&](const RenderModes&) { return modelMorph(c); });
     }
+    printReferenceSummary(stdout, report);
     std::string csv = bench::csvHeader();
     for (const bench::BenchRow& row : report.rows) csv += bench::csvLine(report, row);
     writeOutput(c.csv, csv);

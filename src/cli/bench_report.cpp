@@ -159,4 +159,21 @@ void printSummary(std::FILE* out, const BenchReport& report) {
                       "steady-state frame time into PNG files; eff = slowest stage / piped\n");
 }
 
+void printReferenceSummary(std::FILE* out, const BenchReport& report) {
+    for (const BenchRow& reference : report.rows) {
+        if (reference.mode != "morph-ref" || reference.morph.median <= 0) continue;
+        std::vector<double> morph;
+        for (const BenchRow& row : report.rows)
+            if (row.mode != "morph-ref" && row.model == reference.model && row.vertices == reference.vertices)
+                morph.push_back(row.morph.median);
+        if (morph.empty()) continue;
+        Spread spread = summarize(morph);
+        std::fprintf(out, "morph pass at %s vertices: %.2f ms (median of %zu rows), %.1f M vertices/s = %.0f %% of "
+                          "morph-ref (%.2f ms, %.1f M vertices/s)\n",
+                     shortCount(reference.vertices).c_str(), spread.median, morph.size(),
+                     double(reference.vertices) / spread.median / 1e3, 100.0 * reference.morph.median / spread.median,
+                     reference.morph.median, reference.morphVerticesPerSecond() / 1e6);
+    }
+}
+
 } // namespace vkmorph::bench

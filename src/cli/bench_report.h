@@ -31,5 +31,7 @@ std::string toJson(const BenchReport& report);
 // A fixed-width table of the rows, then the STREAM and startup figures.
 void printRow(std::FILE* out, const BenchReport& report, const BenchRow& row, bool header);
 void printSummary(std::FILE* out, const BenchReport& report);
+// The morph pass against the reference morph (rows of mode "morph-ref") at each vertex count that has both.
+void printReferenceSummary(std::FILE* out, const BenchReport& report);
 
 } // namespace vkmorph::bench

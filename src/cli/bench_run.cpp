@@ -107,4 +107,22 @@ BenchRow measureRow(Engine& engine, const std::string& model, Morph morph, std::
     return row;
 }
 
+std::optional<BenchRow> measureReferenceRow(Engine& engine, const std::string& model, std::size_t vertices,
+                                            const BenchOptions& options) {
+    // As many runs as a row's frames at least, more where they are quick (a row of the size takes about as long).
+    std::uint32_t runs = std::max(options.minFrames, 15u);
+    std::vector<double> ms = measureReferenceMorph(engine, vertices, runs);
+    if (ms.empty()) return std::nullopt;
+    BenchRow row;
+    row.model = model;
+    row.vertices = vertices;
+    row.mode = "morph-ref";
+    row.width = options.width;
+    row.height = options.height;
+    row.frames = std::uint32_t(ms.size());
+    row.morph = summarize(ms);
+    row.bytesPerVertex = 96;
+    return row;
+}
+
 } // namespace vkmorph::bench

@@ -5,6 +5,7 @@
 
 #include <cstdint>
 #include <filesystem>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -55,5 +56,10 @@ struct BenchRow {
 // `modes` and measures it.
 BenchRow measureRow(Engine& engine, const std::string& model, Morph morph, std::size_t edges, const RenderModes& modes,
                     const BenchOptions& options);
+
+// The reference morph (measureReferenceMorph) at `vertices`, as a row of mode "morph-ref" that has only the morph
+// stage; nothing where the count exceeds the device's ranges for it.
+std::optional<BenchRow> measureReferenceRow(Engine& engine, const std::string& model, std::size_t vertices,
+                                            const BenchOptions& options);
 
 } // namespace vkmorph::bench

@@ -1,5 +1,6 @@
 #include "cli/environment.h"
 
+#include <cctype>
 #include <charconv>
 #include <cstdlib>
 #include <filesystem>
@@ -28,7 +29,40 @@ std::uint32_t number(const char* name, std::uint32_t fallback, std::uint32_t lo,
     return value;
 }
 
+// The loader's driver manifest pattern (VK_LOADER_DRIVERS_SELECT) for a device name that says its driver.
+const char* driverPattern(std::string device) {
+    for (char& c : device) c = char(std::tolower(static_cast<unsigned char>(c)));
+    struct Driver {
+        const char* name;
+        const char* pattern;
+    };
+    static const Driver drivers[] = {{"llvmpipe", "*lvp*"},      {"lavapipe", "*lvp*"}, {"radv", "*radeon*"},
+                                     {"intel", "*intel*"},       {"nvidia", "*nvidia*"},
+                                     {"swiftshader", "*swiftshader*"}};
+    for (const Driver& d : drivers)
+        if (device.find(d.name) != std::string::npos) return d.pattern;
+    return nullptr;
+}
+
 } // namespace
+
+Engine openEngine(const std::string& device, bool validate) {
+    DeviceOptions options = deviceOptions(device, validate);
+    const char* pattern = driverPattern(options.device);
+    for (const char* chosen : {"VK_LOADER_DRIVERS_SELECT", "VK_LOADER_DRIVERS_DISABLE", "VK_DRIVER_FILES",
+                               "VK_ICD_FILENAMES", "VK_ADD_DRIVER_FILES"})
+        if (!variable(chosen).empty()) pattern = nullptr;
+    if (!pattern) return Engine(options);
+    ::setenv("VK_LOADER_DRIVERS_SELECT", pattern, 1);
+    try {
+        Engine engine(options);
+        ::unsetenv("VK_LOADER_DRIVERS_SELECT");
+        return engine;
+    } catch (const Error&) {
+        ::unsetenv("VK_LOADER_DRIVERS_SELECT");
+    }
+    return Engine(options);
+}
 
 DeviceOptions deviceOptions(const std::string& device, bool validate) {
     DeviceOptions options{.validation = validate || on("VKMORPH_VALIDATE"),

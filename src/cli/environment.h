@@ -22,6 +22,12 @@
 namespace vkmorph::cli {
 
 DeviceOptions deviceOptions(const std::string& device, bool validate);
+// The Engine of deviceOptions(device, validate). Where a device is asked for by a name that says its driver
+// (llvmpipe or lavapipe, radv, intel, nvidia, swiftshader) and the user has not chosen the loader's drivers
+// (VK_LOADER_DRIVERS_SELECT, VK_DRIVER_FILES, ...), only that driver is loaded (VK_LOADER_DRIVERS_SELECT while the
+// Engine is made): the loader otherwise loads every installed driver to list the devices. Should the device not
+// be found that way, every driver is tried as usual.
+Engine openEngine(const std::string& device, bool validate);
 RasterSettings rasterSettings();
 std::uint32_t encoderThreads();
 

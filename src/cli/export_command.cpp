@@ -51,7 +51,7 @@ int exportMorph(const ExportOptions& options) {
         return 0;
     }
 
-    Engine engine(deviceOptions(job.device, job.validate));
+    Engine engine = openEngine(job.device, job.validate);
     Geometry geometry = morph.geometry(engine, options.t);
     if (gltf) saveGltf(job.out, geometry);
     else saveObj(job.out, geometry);

@@ -228,7 +228,7 @@ int renderJob(const RenderJob& job, Engine* shared) {
 
     clock = std::chrono::steady_clock::now();
     std::optional<Engine> own;
-    if (!shared) own.emplace(deviceOptions(job.device, job.validate));
+    if (!shared) own.emplace(openEngine(job.device, job.validate));
     Engine& engine = shared ? *shared : *own;
     std::uint32_t messagesBefore = engine.validationMessages();
     Renderer renderer(engine, std::move(morph), settings);

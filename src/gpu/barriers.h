@@ -1,12 +1,17 @@
 // One-line synchronization2 barriers: the passes say what they wait for, not how VkDependencyInfo is filled.
 #pragma once
 
+#include <initializer_list>
+
 #include <vulkan/vulkan.h>
 
 namespace vkmorph::gpu {
 
 void bufferBarrier(VkCommandBuffer cmd, VkBuffer buffer, VkPipelineStageFlags2 srcStage, VkAccessFlags2 srcAccess,
                    VkPipelineStageFlags2 dstStage, VkAccessFlags2 dstAccess);
+// The same for several buffers in one command (lavapipe flushes and waits at each barrier command).
+void bufferBarrier(VkCommandBuffer cmd, std::initializer_list<VkBuffer> buffers, VkPipelineStageFlags2 srcStage,
+                   VkAccessFlags2 srcAccess, VkPipelineStageFlags2 dstStage, VkAccessFlags2 dstAccess);
 
 // A global memory barrier: every resource the stages touched.
 void memoryBarrier(VkCommandBuffer cmd, VkPipelineStageFlags2 srcStage, VkAccessFlags2 srcAccess,

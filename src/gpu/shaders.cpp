@@ -9,6 +9,7 @@
 #include "shaders/line.frag.spv.h"
 #include "shaders/line.vert.spv.h"
 #include "shaders/morph.comp.spv.h"
+#include "shaders/morph_reference.comp.spv.h"
 #include "shaders/normals.comp.spv.h"
 #include "shaders/overlay.frag.spv.h"
 #include "shaders/overlay.vert.spv.h"
@@ -19,6 +20,7 @@
 namespace vkmorph::gpu::shaders {
 
 std::span<const std::uint32_t> morphCompute() { return spv_morph_comp; }
+std::span<const std::uint32_t> morphReferenceCompute() { return spv_morph_reference_comp; }
 std::span<const std::uint32_t> normalsCompute() { return spv_normals_comp; }
 std::span<const std::uint32_t> cullCompute() { return spv_cull_comp; }
 std::span<const std::uint32_t> volumeCompute() { return spv_volume_comp; }

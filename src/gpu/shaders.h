@@ -7,6 +7,7 @@
 namespace vkmorph::gpu::shaders {
 
 std::span<const std::uint32_t> morphCompute();
+std::span<const std::uint32_t> morphReferenceCompute(); // the reference the morph pass is measured against
 std::span<const std::uint32_t> normalsCompute();
 std::span<const std::uint32_t> cullCompute();
 std::span<const std::uint32_t> volumeCompute();

@@ -9,7 +9,7 @@
 namespace vkmorph::gpu {
 
 TexelBufferSet::TexelBufferSet(Context& context, const std::vector<TexelView>& views, VkShaderStageFlags stages,
-                               const SampledImage* image) {
+                               const SampledImage* image, const std::vector<const Buffer*>& storage) {
     VkDevice device = context.device();
     std::vector<VkDescriptorSetLayoutBinding> bindings;
     for (std::uint32_t i = 0; i < views.size(); ++i) {
@@ -33,6 +33,12 @@ TexelBufferSet::TexelBufferSet(Context& context, const std::vector<TexelView>& v
                             .descriptorType = VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER,
                             .descriptorCount = 1,
                             .stageFlags = stages});
+    std::uint32_t storageBinding = imageBinding + (image ? 1 : 0);
+    for (std::uint32_t i = 0; i < storage.size(); ++i)
+        bindings.push_back({.binding = storageBinding + i,
+                            .descriptorType = VK_DESCRIPTOR_TYPE_STORAGE_BUFFER,
+                            .descriptorCount = 1,
+                            .stageFlags = stages});
     VkDescriptorSetLayoutCreateInfo layoutInfo{
         .sType = VK_STRUCTURE_TYPE_DESCRIPTOR_SET_LAYOUT_CREATE_INFO,
         .bindingCount = std::uint32_t(bindings.size()),
@@ -40,15 +46,16 @@ TexelBufferSet::TexelBufferSet(Context& context, const std::vector<TexelView>& v
     };
     check(vkCreateDescriptorSetLayout(device, &layoutInfo, nullptr, layout_.replace(device)),
           "vkCreateDescriptorSetLayout");
-    VkDescriptorPoolSize sizes[] = {
-        {.type = VK_DESCRIPTOR_TYPE_UNIFORM_TEXEL_BUFFER, .descriptorCount = std::uint32_t(views.size())},
-        {.type = VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, .descriptorCount = 1},
-    };
+    std::vector<VkDescriptorPoolSize> sizes = {
+        {.type = VK_DESCRIPTOR_TYPE_UNIFORM_TEXEL_BUFFER, .descriptorCount = std::uint32_t(views.size())}};
+    if (image) sizes.push_back({.type = VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, .descriptorCount = 1});
+    if (!storage.empty())
+        sizes.push_back({.type = VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, .descriptorCount = std::uint32_t(storage.size())});
     VkDescriptorPoolCreateInfo poolInfo{
         .sType = VK_STRUCTURE_TYPE_DESCRIPTOR_POOL_CREATE_INFO,
         .maxSets = 1,
-        .poolSizeCount = image ? 2u : 1u,
-        .pPoolSizes = sizes,
+        .poolSizeCount = std::uint32_t(sizes.size()),
+        .pPoolSizes = sizes.data(),
     };
     check(vkCreateDescriptorPool(device, &poolInfo, nullptr, pool_.replace(device)), "vkCreateDescriptorPool");
     VkDescriptorSetLayout setLayout = layout_;
@@ -79,6 +86,15 @@ TexelBufferSet::TexelBufferSet(Context& context, const std::vector<TexelView>& v
                           .descriptorType = VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER,
                           .pImageInfo = &imageInfo});
     }
+    std::vector<VkDescriptorBufferInfo> buffers;
+    for (const Buffer* buffer : storage) buffers.push_back({.buffer = buffer->handle(), .offset = 0, .range = VK_WHOLE_SIZE});
+    for (std::uint32_t i = 0; i < buffers.size(); ++i)
+        writes.push_back({.sType = VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET,
+                          .dstSet = set_,
+                          .dstBinding = storageBinding + i,
+                          .descriptorCount = 1,
+                          .descriptorType = VK_DESCRIPTOR_TYPE_STORAGE_BUFFER,
+                          .pBufferInfo = &buffers[i]});
     vkUpdateDescriptorSets(device, std::uint32_t(writes.size()), writes.data(), 0, nullptr);
 }
 

@@ -29,9 +29,10 @@ class TexelBufferSet {
 public:
     TexelBufferSet() = default;
     // The buffers must have VK_BUFFER_USAGE_UNIFORM_TEXEL_BUFFER_BIT and hold at most maxTexelBufferElements texels.
-    // `image`, where given, is one more binding (after the views): a combined image sampler.
+    // `image`, where given, is one more binding (after the views): a combined image sampler. `storage` buffers
+    // come after those, one storage-buffer binding each (whole buffer, within maxStorageBufferRange).
     TexelBufferSet(Context& context, const std::vector<TexelView>& views, VkShaderStageFlags stages,
-                   const SampledImage* image = nullptr);
+                   const SampledImage* image = nullptr, const std::vector<const Buffer*>& storage = {});
 
     VkDescriptorSetLayout layout() const { return layout_; }
     VkDescriptorSet set() const { return set_; }

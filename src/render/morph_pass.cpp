@@ -148,9 +148,12 @@ MorphPass::MorphPass(gpu::Context& context, const std::vector<const MeshData*>& 
     // Texel fetches where the device has room for the shapes' texels (the index is a 32-bit int in the shader).
     std::uint64_t texels = std::uint64_t(shapes.size()) * vertexCount_ * (MORPHED_VERTEX_FLOATS / 4);
     texelShapes_ = texels <= std::min<std::uint64_t>(context.limits().maxTexelBufferElements, 0x7fffffff);
+    morphed_ = gpu::Buffer(context, outputBytes, kOutputUsage, gpu::MemoryUse::DeviceLocal);
+    // The output through a storage-buffer descriptor where its range allows (see SPEC_STORAGE_OUTPUT).
+    storageOutput_ = outputBytes <= context.limits().maxStorageBufferRange;
     shapeTexels_ = gpu::TexelBufferSet(
         context, {{texelShapes_ ? &shapes_ : &placeholder_, VK_FORMAT_R32G32B32A32_SFLOAT}},
-        VK_SHADER_STAGE_COMPUTE_BIT);
+        VK_SHADER_STAGE_COMPUTE_BIT, nullptr, {storageOutput_ ? &morphed_ : &placeholder_});
     colors_ = hasColors_ ? uploadShapes(context, shapes, 3, [](const MeshData& m) { return &m.colors[0].x; })
                          : placeholder(context);
     texcoords_ = hasTexcoords_ ? uploadShapes(context, shapes, 2, [](const MeshData& m) { return &m.texcoords[0].x; })
@@ -159,7 +162,6 @@ MorphPass::MorphPass(gpu::Context& context, const std::vector<const MeshData*>& 
                                            kInputUsage)
                        : placeholder(context);
 
-    morphed_ = gpu::Buffer(context, outputBytes, kOutputUsage, gpu::MemoryUse::DeviceLocal);
     morphedColors_ = gpu::Buffer(context, hasColors_ ? VkDeviceSize(vertexCount_) * 12 : 16, kOutputUsage,
                                  gpu::MemoryUse::DeviceLocal);
     morphedTexcoords_ = gpu::Buffer(context, hasTexcoords_ ? VkDeviceSize(vertexCount_) * 8 : 16, kOutputUsage,
@@ -171,6 +173,7 @@ MorphPass::MorphPass(gpu::Context& context, const std::vector<const MeshData*>& 
     pipeline_ = gpu::createComputePipeline(context, gpu::shaders::morphCompute(), shapeTexels_.layout(),
                                            sizeof(shader::MorphParams),
                                            {{SPEC_TEXEL_SHAPES, texelShapes_ ? 1u : 0u},
+                                            {SPEC_STORAGE_OUTPUT, storageOutput_ ? 1u : 0u},
                                             {SPEC_MORPH_SHAPES, shapeCount_},
                                             {SPEC_MORPH_FLAGS, (hasPhase_ ? MORPH_FLAG_PHASE : 0u) |
                                                                    (hasColors_ ? MORPH_FLAG_COLORS : 0u) |
@@ -191,9 +194,8 @@ void MorphPass::record(VkCommandBuffer cmd, const MorphWeights& weights) const {
     if (weights.from.size() != shapeCount_ || weights.to.size() != shapeCount_)
         throw Error(ErrorKind::Usage, "morph weights: " + std::to_string(shapeCount_) + " shapes need as many weights");
     // Write-after-read: the previous frame's draws must be done before this frame overwrites the buffers.
-    for (const gpu::Buffer* out : {&morphed_, &morphedColors_})
-        gpu::bufferBarrier(cmd, out->handle(), kReaders, 0, VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT,
-                           VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT);
+    gpu::bufferBarrier(cmd, {morphed_.handle(), morphedColors_.handle()}, kReaders, 0,
+                       VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT, VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT);
 
     shader::MorphParams params{
         .buffers = table_.address(),
@@ -227,10 +229,9 @@ void MorphPass::record(VkCommandBuffer cmd, const MorphWeights& weights) const {
         gpu::dispatchLinear(cmd, context_->limits(), vertexCount_, NORMALS_WORKGROUP_SIZE);
     }
 
-    for (const gpu::Buffer* out : {&morphed_, &morphedColors_})
-        gpu::bufferBarrier(cmd, out->handle(), VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT,
-                           VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT, kReaders,
-                           VK_ACCESS_2_VERTEX_ATTRIBUTE_READ_BIT | VK_ACCESS_2_SHADER_STORAGE_READ_BIT);
+    gpu::bufferBarrier(cmd, {morphed_.handle(), morphedColors_.handle()}, VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT,
+                       VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT, kReaders,
+                       VK_ACCESS_2_VERTEX_ATTRIBUTE_READ_BIT | VK_ACCESS_2_SHADER_STORAGE_READ_BIT);
 }
 
 } // namespace vkmorph

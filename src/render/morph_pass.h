@@ -50,6 +50,9 @@ public:
     // Blended colours (3 floats per vertex) and texture coordinates (2), when every shape has them.
     const gpu::Buffer* colors() const { return hasColors_ ? &morphedColors_ : nullptr; }
     const gpu::Buffer* texcoords() const { return hasTexcoords_ ? &morphedTexcoords_ : nullptr; }
+    // Whether the morphed vertices are written through a storage-buffer descriptor (see SPEC_STORAGE_OUTPUT), as
+    // they are wherever they fit its range; else by address.
+    bool outputByDescriptor() const { return storageOutput_; }
     std::uint32_t vertexCount() const { return vertexCount_; }
     std::uint32_t shapeCount() const { return shapeCount_; }
 
@@ -64,7 +67,8 @@ private:
     gpu::Buffer table_; // the addresses of the buffers above, for the shader
     gpu::Buffer placeholder_;
     bool texelShapes_ = false;      // the shapes are read as texels (see SPEC_TEXEL_SHAPES)
-    gpu::TexelBufferSet shapeTexels_;
+    bool storageOutput_ = false;    // the morphed vertices are written through a descriptor (SPEC_STORAGE_OUTPUT)
+    gpu::TexelBufferSet shapeTexels_; // binding 0 the shapes' texels, binding 1 the morphed vertices
     gpu::Pipeline pipeline_;
     // The normal pass, with MorphPassOptions::recomputeNormals.
     std::uint32_t triangleCount_ = 0;

@@ -25,6 +25,7 @@
 #include "morph/morph_builder.h"
 #include "morph/timeline.h"
 #include "render/morph_pass.h"
+#include "render/morph_reference.h"
 #include "render/morph_renderer.h"
 #include "shared.h"
 
@@ -610,6 +611,18 @@ void Renderer::record(VkCommandBuffer cmd, double t, const TargetImage& target) 
     FramePosition at = impl_->at(t);
     impl_->renderer.recordFrame(cmd, at.segment, at.t, {.image = target.image, .view = target.view, .layout = target.layout},
                                 float(at.sequenceT));
+}
+
+std::vector<double> measureReferenceMorph(Engine& engine, std::size_t vertices, std::uint32_t repeats) {
+    gpu::Context& context = engine.impl().context;
+    if (!MorphReference::fits(context, vertices)) return {};
+    MorphReference reference(context, std::uint32_t(vertices));
+    std::vector<double> ms;
+    for (std::uint32_t n = 0; n < repeats + 2; ++n) {
+        double measured = reference.measure(float((n % 16) + 0.5f) / 16.0f);
+        if (n >= 2) ms.push_back(measured);
+    }
+    return ms;
 }
 
 // --- Outputs -------------------------------------------------------------------------------------------------------

@@ -319,6 +319,15 @@ private:
     std::unique_ptr<Impl> impl_;
 };
 
+// --- Benchmarks ----------------------------------------------------------------------------------------------------
+
+// The reference the morph pass is measured against (`vkmorph bench`, row morph-ref): the least a morph of
+// `vertices` vertices can do on the engine's device, two shapes of positions and normals read as texel buffers,
+// o = mix(a, b, t), normals normalised, written to a storage buffer (96 bytes a vertex). `repeats` runs after two
+// to warm up, each timed as FrameTimings::morphMs is (GPU timestamps, a submission of its own), in milliseconds.
+// Empty where the count exceeds the device's texel or storage buffer ranges (the morph pass has no such limit).
+VKMORPH_API std::vector<double> measureReferenceMorph(Engine& engine, std::size_t vertices, std::uint32_t repeats);
+
 // --- Outputs -------------------------------------------------------------------------------------------------------
 
 // Writes frames 0 .. frameCount - 1 as the settings say: PNG files, a stream, an animated WebP or GIF, an mp4 or

@@ -38,6 +38,7 @@ TEST_CASE("a morph past maxStorageBufferRange is blended to its last vertex", "[
     end.normals = start.normals;
 
     MorphPass pass(context, start, end);
+    CHECK_FALSE(pass.outputByDescriptor()); // past the descriptor's range: written by address
     gpu::FrameCommands commands(context);
     pass.record(commands.begin(), 0.25f);
     commands.submitAndWait();

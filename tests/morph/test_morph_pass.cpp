@@ -9,6 +9,7 @@
 #include "core/error.h"
 #include "gpu/buffer.h"
 #include "render/morph_pass.h"
+#include "render/morph_reference.h"
 #include "shared.h"
 #include "support/validated_context.h"
 
@@ -47,6 +48,7 @@ TEST_CASE("the morph pass matches a CPU reference, exactly at t=0 and t=1", "[gp
     MeshData a = randomMesh(n, 1), b = randomMesh(n, 2);
     MorphPass pass(context, a, b);
     REQUIRE(pass.vertexCount() == n);
+    CHECK(pass.outputByDescriptor()); // the fast path; the limits test covers the one by address
 
     for (float t : {0.0f, 0.25f, 0.5f, 0.7311f, 1.0f}) {
         INFO("t = " << t);
@@ -98,4 +100,15 @@ TEST_CASE("meshes of different vertex counts are an input error for now", "[gpu]
         CHECK(e.kind() == ErrorKind::Input);
         CHECK_THAT(e.what(), Catch::Contains("10 vertices") && Catch::Contains("11"));
     }
+}
+
+TEST_CASE("the reference morph the benchmark compares with runs clean under validation", "[gpu][morph]") {
+    gpu::Context& context = test::validatedContext();
+    test::ValidationScope validation(context);
+    REQUIRE(MorphReference::fits(context, 1000));
+    // 32 bytes a vertex in one storage buffer: a morph of as many vertices as the range has bytes cannot fit.
+    CHECK_FALSE(MorphReference::fits(context, context.limits().maxStorageBufferRange));
+    MorphReference reference(context, 1000);
+    for (float t : {0.25f, 0.75f}) CHECK(reference.measure(t) >= 0.0);
+    REQUIRE(validation.messages() == 0);
 }
