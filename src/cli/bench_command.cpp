@@ -176,11 +176,20 @@ int runBench(const BenchCommand& c) {
         }
     };
     for (std::size_t n : counts) {
+        // The reference morph at the rows' own vertex count, once after each of their measured frames.
+        std::optional<ReferenceMorph> reference;
+        std::vector<double> referenceMs;
+        options.afterFrame = [&](const bench::BenchRow& row) {
+            if (!reference && ReferenceMorph::fits(engine, row.vertices)) reference.emplace(engine, row.vertices);
+            if (!reference) return;
+            float t = float(referenceMs.size() % 16 + 0.5) / 16.0f;
+            if (referenceMs.empty()) reference->measure(t); // warm-up: the first use compiles
+            referenceMs.push_back(reference->measure(t));
+        };
         run("generated", [&](const RenderModes& m) { return generatedMorph(n, m); });
-        // The reference morph at the rows' own vertex count, right after them.
-        if (std::optional<bench::BenchRow> reference =
-                bench::measureReferenceRow(engine, "generated", report.rows.back().vertices, options)) {
-            report.rows.push_back(*reference);
+        options.afterFrame = nullptr;
+        if (!referenceMs.empty()) {
+            report.rows.push_back(bench::referenceRow("generated", reference->vertices(), referenceMs, options));
             printRow(stdout, report, report.rows.back(), false);
         }
     }

@@ -68,6 +68,7 @@ BenchRow measureRow(Engine& engine, const std::string& model, Morph morph, std::
         start = Clock::now();
         renderer.render(at(n + 1), frame);
         serial.push_back(millisecondsSince(start));
+        if (options.afterFrame) options.afterFrame(row);
     });
     row.bytesPerVertex = last.morphBytesPerVertex;
     row.morph = summarize(morphMs);
@@ -107,12 +108,8 @@ BenchRow measureRow(Engine& engine, const std::string& model, Morph morph, std::
     return row;
 }
 
-std::optional<BenchRow> measureReferenceRow(Engine& engine, const std::string& model, std::size_t vertices,
-                                            const BenchOptions& options) {
-    // As many runs as a row's frames at least, more where they are quick (a row of the size takes about as long).
-    std::uint32_t runs = std::max(options.minFrames, 15u);
-    std::vector<double> ms = measureReferenceMorph(engine, vertices, runs);
-    if (ms.empty()) return std::nullopt;
+BenchRow referenceRow(const std::string& model, std::size_t vertices, std::vector<double> ms,
+                      const BenchOptions& options) {
     BenchRow row;
     row.model = model;
     row.vertices = vertices;
@@ -120,7 +117,7 @@ std::optional<BenchRow> measureReferenceRow(Engine& engine, const std::string& m
     row.width = options.width;
     row.height = options.height;
     row.frames = std::uint32_t(ms.size());
-    row.morph = summarize(ms);
+    row.morph = summarize(std::move(ms));
     row.bytesPerVertex = 96;
     return row;
 }

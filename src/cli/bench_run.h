@@ -5,7 +5,7 @@
 
 #include <cstdint>
 #include <filesystem>
-#include <optional>
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -13,6 +13,8 @@
 #include "vkmorph/vkmorph.hpp"
 
 namespace vkmorph::bench {
+
+struct BenchRow;
 
 struct BenchOptions {
     std::uint32_t width = 512;
@@ -24,6 +26,9 @@ struct BenchOptions {
     std::uint32_t encoderThreads = 1; // PNG encoder threads of the pipelined path
     std::filesystem::path scratch;    // where the pipelined path writes its PNG files (emptied after each row)
     RasterSettings raster;            // how the device does the work
+    // Called after each measured frame of a row (the reference morph is measured there, so that it and the rows
+    // see the same machine); may be empty.
+    std::function<void(const BenchRow&)> afterFrame;
 };
 
 struct BenchRow {
@@ -57,9 +62,9 @@ struct BenchRow {
 BenchRow measureRow(Engine& engine, const std::string& model, Morph morph, std::size_t edges, const RenderModes& modes,
                     const BenchOptions& options);
 
-// The reference morph (measureReferenceMorph) at `vertices`, as a row of mode "morph-ref" that has only the morph
-// stage; nothing where the count exceeds the device's ranges for it.
-std::optional<BenchRow> measureReferenceRow(Engine& engine, const std::string& model, std::size_t vertices,
-                                            const BenchOptions& options);
+// The reference morph's timings (ReferenceMorph::measure) at `vertices`, as a row of mode "morph-ref" that has
+// only the morph stage.
+BenchRow referenceRow(const std::string& model, std::size_t vertices, std::vector<double> ms,
+                      const BenchOptions& options);
 
 } // namespace vkmorph::bench

@@ -613,17 +613,22 @@ void Renderer::record(VkCommandBuffer cmd, double t, const TargetImage& target) 
                                 float(at.sequenceT));
 }
 
-std::vector<double> measureReferenceMorph(Engine& engine, std::size_t vertices, std::uint32_t repeats) {
-    gpu::Context& context = engine.impl().context;
-    if (!MorphReference::fits(context, vertices)) return {};
-    MorphReference reference(context, std::uint32_t(vertices));
-    std::vector<double> ms;
-    for (std::uint32_t n = 0; n < repeats + 2; ++n) {
-        double measured = reference.measure(float((n % 16) + 0.5f) / 16.0f);
-        if (n >= 2) ms.push_back(measured);
-    }
-    return ms;
+struct ReferenceMorph::Impl {
+    MorphReference reference;
+    std::size_t vertices;
+};
+
+bool ReferenceMorph::fits(Engine& engine, std::size_t vertices) {
+    return MorphReference::fits(engine.impl().context, vertices);
 }
+ReferenceMorph::ReferenceMorph(Engine& engine, std::size_t vertices)
+    : impl_(new Impl{MorphReference(engine.impl().context, std::uint32_t(std::min<std::size_t>(vertices, 0xffffffffu))),
+                     vertices}) {}
+ReferenceMorph::~ReferenceMorph() = default;
+ReferenceMorph::ReferenceMorph(ReferenceMorph&&) noexcept = default;
+ReferenceMorph& ReferenceMorph::operator=(ReferenceMorph&&) noexcept = default;
+std::size_t ReferenceMorph::vertices() const { return impl_->vertices; }
+double ReferenceMorph::measure(float t) { return impl_->reference.measure(t); }
 
 // --- Outputs -------------------------------------------------------------------------------------------------------
 

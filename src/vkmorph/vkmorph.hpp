@@ -323,10 +323,26 @@ private:
 
 // The reference the morph pass is measured against (`vkmorph bench`, row morph-ref): the least a morph of
 // `vertices` vertices can do on the engine's device, two shapes of positions and normals read as texel buffers,
-// o = mix(a, b, t), normals normalised, written to a storage buffer (96 bytes a vertex). `repeats` runs after two
-// to warm up, each timed as FrameTimings::morphMs is (GPU timestamps, a submission of its own), in milliseconds.
-// Empty where the count exceeds the device's texel or storage buffer ranges (the morph pass has no such limit).
-VKMORPH_API std::vector<double> measureReferenceMorph(Engine& engine, std::size_t vertices, std::uint32_t repeats);
+// o = mix(a, b, t), normals normalised, written to a storage buffer (96 bytes a vertex). Each measure() is timed as
+// FrameTimings::morphMs is (GPU timestamps, a submission of its own), in milliseconds; a benchmark interleaves
+// them with its frames so that both see the same machine.
+class VKMORPH_API ReferenceMorph {
+public:
+    // Whether the count fits the device's texel and storage buffer ranges (the morph pass has no such limit).
+    static bool fits(Engine& engine, std::size_t vertices);
+    // A Usage Error where it does not fit.
+    ReferenceMorph(Engine& engine, std::size_t vertices);
+    ~ReferenceMorph();
+    ReferenceMorph(ReferenceMorph&&) noexcept;
+    ReferenceMorph& operator=(ReferenceMorph&&) noexcept;
+    std::size_t vertices() const;
+    double measure(float t);
+
+    struct Impl;
+
+private:
+    std::unique_ptr<Impl> impl_;
+};
 
 // --- Outputs -------------------------------------------------------------------------------------------------------
 
