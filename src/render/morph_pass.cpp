@@ -32,8 +32,10 @@ static_assert(offsetof(shader::MorphParams, softness) == 80, "std430: the float 
 static_assert(sizeof(shader::MorphParams) <= 128, "push constants: 128 bytes on every device");
 // The surface pass fetches the morphed vertices as vertex attributes, the overlay passes read them in the vertex
 // shader as a storage buffer.
-constexpr VkPipelineStageFlags2 kReaders =
-    VK_PIPELINE_STAGE_2_VERTEX_ATTRIBUTE_INPUT_BIT | VK_PIPELINE_STAGE_2_VERTEX_SHADER_BIT;
+// The cull pass and the compute raster pass read them in compute shaders (as texels, or by address).
+constexpr VkPipelineStageFlags2 kReaders = VK_PIPELINE_STAGE_2_VERTEX_ATTRIBUTE_INPUT_BIT |
+                                           VK_PIPELINE_STAGE_2_VERTEX_SHADER_BIT |
+                                           VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT;
 
 // All shapes' values of one attribute, shape after shape, as floats; `width` floats per vertex.
 template <class Get>
@@ -231,7 +233,8 @@ void MorphPass::record(VkCommandBuffer cmd, const MorphWeights& weights) const {
 
     gpu::bufferBarrier(cmd, {morphed_.handle(), morphedColors_.handle()}, VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT,
                        VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT, kReaders,
-                       VK_ACCESS_2_VERTEX_ATTRIBUTE_READ_BIT | VK_ACCESS_2_SHADER_STORAGE_READ_BIT);
+                       VK_ACCESS_2_VERTEX_ATTRIBUTE_READ_BIT | VK_ACCESS_2_SHADER_STORAGE_READ_BIT |
+                           VK_ACCESS_2_SHADER_SAMPLED_READ_BIT);
 }
 
 } // namespace vkmorph

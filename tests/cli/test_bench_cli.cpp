@@ -32,16 +32,21 @@ TEST_CASE("vkmorph bench measures every count and mode into CSV and JSON", "[cli
     auto columns = [](const std::string& text) { return std::count(text.begin(), text.end(), ',') + 1; };
     std::vector<std::string> rows;
     while (std::getline(csv, line)) rows.push_back(line);
-    REQUIRE(rows.size() == 4);
+    // Each count's rows, then its reference morph (measured once after every frame of them).
+    REQUIRE(rows.size() == 6);
     for (const std::string& row : rows) CHECK(columns(row) == columns(header));
     CHECK(rows[0].find(",generated,8,12,0,surface,64,48,") != std::string::npos);
-    CHECK(rows[3].find(",generated,2210,4416,6624,wire+points,64,48,") != std::string::npos);
+    CHECK(rows[2].find(",generated,8,0,0,morph-ref,64,48,4,") != std::string::npos);
+    CHECK(rows[4].find(",generated,2210,4416,6624,wire+points,64,48,") != std::string::npos);
+    CHECK(rows[5].find(",generated,2210,0,0,morph-ref,64,48,4,") != std::string::npos);
+    CHECK_THAT(r.output, Catch::Contains("morph pass at 2210 vertices:") && Catch::Contains("% of morph-ref"));
 
     nlohmann::json json = nlohmann::json::parse(readText(dir / "b.json"));
-    REQUIRE(json["rows"].size() == 4);
+    REQUIRE(json["rows"].size() == 6);
     CHECK(json["stream"]["gb_per_s"].get<double>() > 0);
     for (const auto& row : json["rows"]) {
         CHECK(row["morph"]["median_ms"].get<double>() > 0);
+        if (row["mode"] == "morph-ref") continue;
         CHECK(row["raster"]["median_ms"].get<double>() > 0);
         CHECK(row["readback"]["median_ms"].get<double>() > 0);
         CHECK(row["encode"]["median_ms"].get<double>() > 0);
