@@ -4,6 +4,7 @@
 #include <cstdlib>
 #include <filesystem>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -175,7 +176,7 @@ int runBench(const BenchCommand& c) {
     }
     if (!c.noStream) report.stream = bench::measureStream();
 
-    Engine engine(deviceOptions(c.device, c.validate));
+    Engine engine = openEngine(c.device, c.validate);
     report.device = engine.device().name;
     report.driver = engine.device().driver;
     printSummary(stdout, report);
@@ -194,7 +195,24 @@ int runBench(const BenchCommand& c) {
             }
         }
     };
-    for (std::size_t n : counts) run("generated", [&](const RenderModes& m) { return generatedMorph(n, m); });
+    for (std::size_t n : counts) {
+        // The reference morph at the rows' own vertex count, once after each of their measured frames.
+        std::optional<ReferenceMorph> reference;
+        std::vector<double> referenceMs;
+        options.afterFrame = [&](const bench::BenchRow& row) {
+            if (!reference && ReferenceMorph::fits(engine, row.vertices)) reference.emplace(engine, row.vertices);
+            if (!reference) return;
+            float t = float(referenceMs.size() % 16 + 0.5) / 16.0f;
+            if (referenceMs.empty()) reference->measure(t); // warm-up: the first use compiles
+            referenceMs.push_back(reference->measure(t));
+        };
+        run("generated", [&](const RenderModes& m) { return generatedMorph(n, m); });
+        options.afterFrame = nullptr;
+        if (!referenceMs.empty()) {
+            report.rows.push_back(bench::referenceRow("generated", reference->vertices(), referenceMs, options));
+            printRow(stdout, report, report.rows.back(), false);
+        }
+    }
     if (!c.model.empty()) {
         std::string name = fs::path(c.model).filename().string();
         if (!c.modelEnd.empty()) name += "->" + fs::path(c.modelEnd).filename().string();
@@ -217,6 +235,7 @@ int runBench(const BenchCommand& c) {
         csv += csv.empty() ? bench::volumeCsvHeader() : "\n" + bench::volumeCsvHeader();
         for (const bench::VolumeRow& row : report.volumeRows) csv += bench::volumeCsvLine(report.device, row);
     }
+    printReferenceSummary(stdout, report);
     writeOutput(c.csv, csv);
     writeOutput(c.json, bench::toJson(report));
     if (std::uint32_t messages = engine.validationMessages()) {

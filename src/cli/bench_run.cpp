@@ -69,6 +69,7 @@ BenchRow measureRow(Engine& engine, const std::string& model, Morph morph, std::
         start = Clock::now();
         renderer.render(at(n + 1), frame);
         serial.push_back(millisecondsSince(start));
+        if (options.afterFrame) options.afterFrame(row);
     });
     row.bytesPerVertex = last.morphBytesPerVertex;
     row.morph = summarize(morphMs);
@@ -105,6 +106,20 @@ BenchRow measureRow(Engine& engine, const std::string& model, Morph morph, std::
     std::error_code ignored;
     for (const auto& entry : std::filesystem::directory_iterator(options.scratch, ignored))
         std::filesystem::remove(entry.path(), ignored);
+    return row;
+}
+
+BenchRow referenceRow(const std::string& model, std::size_t vertices, std::vector<double> ms,
+                      const BenchOptions& options) {
+    BenchRow row;
+    row.model = model;
+    row.vertices = vertices;
+    row.mode = "morph-ref";
+    row.width = options.width;
+    row.height = options.height;
+    row.frames = std::uint32_t(ms.size());
+    row.morph = summarize(std::move(ms));
+    row.bytesPerVertex = 96;
     return row;
 }
 

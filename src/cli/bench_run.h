@@ -5,6 +5,7 @@
 
 #include <cstdint>
 #include <filesystem>
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -12,6 +13,8 @@
 #include "vkmorph/vkmorph.hpp"
 
 namespace vkmorph::bench {
+
+struct BenchRow;
 
 struct BenchOptions {
     std::uint32_t width = 512;
@@ -23,6 +26,9 @@ struct BenchOptions {
     std::uint32_t encoderThreads = 1; // PNG encoder threads of the pipelined path
     std::filesystem::path scratch;    // where the pipelined path writes its PNG files (emptied after each row)
     RasterSettings raster;            // how the device does the work
+    // Called after each measured frame of a row (the reference morph is measured there, so that it and the rows
+    // see the same machine); may be empty.
+    std::function<void(const BenchRow&)> afterFrame;
 };
 
 struct BenchRow {
@@ -57,5 +63,10 @@ struct BenchRow {
 // `modes` and measures it.
 BenchRow measureRow(Engine& engine, const std::string& model, Morph morph, std::size_t edges, const RenderModes& modes,
                     const BenchOptions& options);
+
+// The reference morph's timings (ReferenceMorph::measure) at `vertices`, as a row of mode "morph-ref" that has
+// only the morph stage.
+BenchRow referenceRow(const std::string& model, std::size_t vertices, std::vector<double> ms,
+                      const BenchOptions& options);
 
 } // namespace vkmorph::bench

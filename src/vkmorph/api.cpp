@@ -26,6 +26,7 @@
 #include "morph/morph_builder.h"
 #include "morph/timeline.h"
 #include "render/morph_pass.h"
+#include "render/morph_reference.h"
 #include "render/morph_renderer.h"
 #include "shared.h"
 
@@ -640,6 +641,23 @@ void Renderer::record(VkCommandBuffer cmd, double t, const TargetImage& target) 
     impl_->renderer.recordFrame(cmd, at.segment, at.t, {.image = target.image, .view = target.view, .layout = target.layout},
                                 float(at.sequenceT));
 }
+
+struct ReferenceMorph::Impl {
+    MorphReference reference;
+    std::size_t vertices;
+};
+
+bool ReferenceMorph::fits(Engine& engine, std::size_t vertices) {
+    return MorphReference::fits(engine.impl().context, vertices);
+}
+ReferenceMorph::ReferenceMorph(Engine& engine, std::size_t vertices)
+    : impl_(new Impl{MorphReference(engine.impl().context, std::uint32_t(std::min<std::size_t>(vertices, 0xffffffffu))),
+                     vertices}) {}
+ReferenceMorph::~ReferenceMorph() = default;
+ReferenceMorph::ReferenceMorph(ReferenceMorph&&) noexcept = default;
+ReferenceMorph& ReferenceMorph::operator=(ReferenceMorph&&) noexcept = default;
+std::size_t ReferenceMorph::vertices() const { return impl_->vertices; }
+double ReferenceMorph::measure(float t) { return impl_->reference.measure(t); }
 
 // --- Outputs -------------------------------------------------------------------------------------------------------
 
