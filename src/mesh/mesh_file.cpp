@@ -148,6 +148,7 @@ std::string readMeshBytes(const fs::path& path, const std::string& name, MeshFor
     std::ifstream in(path, std::ios::binary);
     if (!in) throw inputError(name, 0, std::string("cannot be read: ") + (errno ? std::strerror(errno) : "open failed"));
     std::string bytes;
+    if (size) bytes.reserve(*size); // one allocation, no copies as it grows
     char chunk[kDetectBytes];
     const bool decided = format != MeshFormat::Unknown;
     ObjLineLimit lineLimit; // checked as the bytes come: a file of one endless line stops here, not in the memory

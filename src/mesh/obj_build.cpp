@@ -12,38 +12,44 @@
 namespace vkmorph {
 namespace {
 
-Error mismatch(const std::string& source, const std::string& what) {
-    return Error(ErrorKind::Input, source + ": tinyobjloader and the checking pass disagree about " + what);
+Error badElements(const std::string& source, const std::string& what) {
+    return Error(ErrorKind::Input, source + ": the OBJ reader returned " + what + " (a bug in vkmorph)");
 }
 
-// Every face corner in file order, each index checked so that nothing below can read out of bounds.
-std::vector<tinyobj::index_t> faceCorners(const tinyobj::attrib_t& attrib, const std::vector<tinyobj::shape_t>& shapes,
-                                          const ObjScan& scan, const std::string& source) {
-    std::vector<tinyobj::index_t> corners;
-    for (const tinyobj::shape_t& shape : shapes)
-        corners.insert(corners.end(), shape.mesh.indices.begin(), shape.mesh.indices.end());
-    if (corners.size() != std::accumulate(scan.faceSizes.begin(), scan.faceSizes.end(), std::size_t{0}))
-        throw mismatch(source, "the number of face vertices");
-    const auto inRange = [](int i, std::size_t n) { return i < 0 || static_cast<std::size_t>(i) < n; };
-    for (const tinyobj::index_t& c : corners) {
-        if (c.vertex_index < 0 || !inRange(c.vertex_index, scan.positionCount) ||
-            !inRange(c.normal_index, attrib.normals.size() / 3) || !inRange(c.texcoord_index, attrib.texcoords.size() / 2))
-            throw mismatch(source, "a face index");
-    }
-    return corners;
+// Every index in range, so that nothing below can read out of bounds.
+void checkElements(const ObjElements& e, const std::string& source) {
+    const std::size_t n = e.vertexCount();
+    if (e.positions.size() != 3 * n || (!e.positionsAsRead.empty() && e.positionsAsRead.size() != 3 * n) ||
+        (!e.colors.empty() && e.colors.size() != 3 * n))
+        throw badElements(source, "per-vertex arrays of different sizes");
+    if (e.corners.size() != std::accumulate(e.faceSizes.begin(), e.faceSizes.end(), std::size_t{0}) ||
+        e.lineVertices.size() != std::accumulate(e.lineSizes.begin(), e.lineSizes.end(), std::size_t{0}))
+        throw badElements(source, "a wrong number of face or line vertices");
+    auto below = [](const std::vector<std::uint32_t>& indices, std::size_t limit) {
+        return std::all_of(indices.begin(), indices.end(), [limit](std::uint32_t i) { return i < limit; });
+    };
+    if (!below(e.corners, n) || !below(e.lineVertices, n) || !below(e.pointVertices, n))
+        throw badElements(source, "a vertex index out of range");
+    auto attribute = [&](const std::vector<std::int32_t>& indices, std::size_t limit) {
+        if (!indices.empty() && indices.size() != e.corners.size()) return false;
+        return std::all_of(indices.begin(), indices.end(),
+                           [limit](std::int32_t i) { return i < 0 || static_cast<std::size_t>(i) < limit; });
+    };
+    if (!attribute(e.cornerNormals, e.normals.size() / 3) || !attribute(e.cornerTexcoords, e.texcoords.size() / 2))
+        throw badElements(source, "a normal or texture coordinate index out of range");
 }
 
 // Per vertex, the sum of the normalised file normals it is used with, normalised; the computed normal where
 // that is nothing.
-std::vector<glm::vec3> fileNormals(const MeshData& mesh, const tinyobj::attrib_t& attrib,
-                                   const std::vector<tinyobj::index_t>& corners) {
+std::vector<glm::vec3> fileNormals(const MeshData& mesh, const ObjElements& e) {
     std::vector<glm::vec3> sums(mesh.positions.size(), glm::vec3(0.0f));
-    for (const tinyobj::index_t& c : corners) {
-        if (c.normal_index < 0) continue;
-        const float* n = &attrib.normals[3 * static_cast<std::size_t>(c.normal_index)];
+    for (std::size_t k = 0; k < e.corners.size(); ++k) {
+        const std::int32_t index = e.cornerNormals[k];
+        if (index < 0) continue;
+        const float* n = &e.normals[3 * static_cast<std::size_t>(index)];
         const glm::vec3 normal(n[0], n[1], n[2]);
         const float len = glm::length(normal);
-        if (len > 0.0f && std::isfinite(len)) sums[static_cast<std::size_t>(c.vertex_index)] += normal / len;
+        if (len > 0.0f && std::isfinite(len)) sums[e.corners[k]] += normal / len;
     }
     std::vector<glm::vec3> computed;
     for (std::size_t i = 0; i < sums.size(); ++i) {
@@ -59,49 +65,49 @@ std::vector<glm::vec3> fileNormals(const MeshData& mesh, const tinyobj::attrib_t
 }
 
 // The first texture coordinate each vertex is used with; (0, 0) for those never used with one.
-std::vector<glm::vec2> firstTexcoords(std::size_t vertexCount, const tinyobj::attrib_t& attrib,
-                                      const std::vector<tinyobj::index_t>& corners) {
+std::vector<glm::vec2> firstTexcoords(std::size_t vertexCount, const ObjElements& e) {
     std::vector<glm::vec2> texcoords(vertexCount, glm::vec2(0.0f));
     std::vector<bool> seen(vertexCount, false);
-    for (const tinyobj::index_t& c : corners) {
-        const auto v = static_cast<std::size_t>(c.vertex_index);
-        if (c.texcoord_index < 0 || seen[v]) continue;
-        const float* t = &attrib.texcoords[2 * static_cast<std::size_t>(c.texcoord_index)];
+    for (std::size_t k = 0; k < e.corners.size(); ++k) {
+        const std::int32_t index = e.cornerTexcoords[k];
+        const std::uint32_t v = e.corners[k];
+        if (index < 0 || seen[v]) continue;
+        const float* t = &e.texcoords[2 * static_cast<std::size_t>(index)];
         texcoords[v] = glm::vec2(t[0], t[1]);
         seen[v] = true;
     }
     return texcoords;
 }
 
+bool anyIndex(const std::vector<std::int32_t>& indices) {
+    return std::any_of(indices.begin(), indices.end(), [](std::int32_t i) { return i >= 0; });
+}
+
 } // namespace
 
-MeshData buildObjMesh(const tinyobj::attrib_t& attrib, const std::vector<tinyobj::shape_t>& shapes, const ObjScan& scan,
-                  const std::string& sourceName) {
-    const std::size_t vertexCount = scan.positionCount;
-    if (attrib.vertices.size() != 3 * vertexCount) throw mismatch(sourceName, "the number of vertices");
-    const std::vector<tinyobj::index_t> corners = faceCorners(attrib, shapes, scan, sourceName);
+MeshData buildObjMesh(ObjElements&& e, const std::string& sourceName) {
+    checkElements(e, sourceName);
+    const std::size_t vertexCount = e.vertexCount();
 
     MeshData mesh;
     mesh.source = sourceName;
-    // The file's doubles for placing (centring) the positions, tinyobjloader's floats as they are otherwise.
-    if (scan.positions.size() != 3 * vertexCount) throw mismatch(sourceName, "the number of vertices");
-    placePositions(mesh, scan.positions, attrib.vertices, sourceName);
+    // The file's doubles for placing (centring) the positions, the reader's floats (if any) as they are otherwise.
+    placePositions(mesh, e.positions, e.positionsAsRead, sourceName);
+    e.positions = {};
+    e.positionsAsRead = {};
 
-    std::vector<std::uint32_t> cornerVertices(corners.size());
-    for (std::size_t k = 0; k < corners.size(); ++k) cornerVertices[k] = static_cast<std::uint32_t>(corners[k].vertex_index);
-    addElements(mesh, scan.faceSizes, cornerVertices, scan.lineSizes, scan.lineVertices, scan.pointVertices);
+    addElements(mesh, e.faceSizes, e.corners, e.lineSizes, e.lineVertices, std::move(e.pointVertices));
 
-    const bool hasNormals = std::any_of(corners.begin(), corners.end(), [](const auto& c) { return c.normal_index >= 0; });
+    const bool hasNormals = anyIndex(e.cornerNormals);
     mesh.normalsFromFile = hasNormals;
-    mesh.normals = hasNormals ? fileNormals(mesh, attrib, corners) : computeNormals(mesh.positions, mesh.triangles);
+    mesh.normals = hasNormals ? fileNormals(mesh, e) : computeNormals(mesh.positions, mesh.triangles);
 
-    if (std::any_of(corners.begin(), corners.end(), [](const auto& c) { return c.texcoord_index >= 0; }))
-        mesh.texcoords = firstTexcoords(vertexCount, attrib, corners);
+    if (anyIndex(e.cornerTexcoords)) mesh.texcoords = firstTexcoords(vertexCount, e);
 
-    if (scan.coloredPositions == vertexCount && attrib.colors.size() == 3 * vertexCount) {
+    if (e.colors.size() == 3 * vertexCount) {
         mesh.colors.resize(vertexCount);
         for (std::size_t i = 0; i < vertexCount; ++i)
-            mesh.colors[i] = glm::vec3(attrib.colors[3 * i], attrib.colors[3 * i + 1], attrib.colors[3 * i + 2]);
+            mesh.colors[i] = glm::vec3(e.colors[3 * i], e.colors[3 * i + 1], e.colors[3 * i + 2]);
     }
     return mesh;
 }

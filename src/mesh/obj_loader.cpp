@@ -6,6 +6,7 @@
 #include <fstream>
 #include <istream>
 #include <map>
+#include <numeric>
 #include <new>
 #include <optional>
 #include <streambuf>
@@ -15,6 +16,7 @@
 #include "core/error.h"
 #include "mesh/mesh_file.h"
 #include "mesh/obj_build.h"
+#include "mesh/obj_fast.h"
 #include "mesh/obj_scan.h"
 #include "mesh/obj_text.h"
 
@@ -85,32 +87,95 @@ void keepWarnings(const std::string& tinyobjWarnings, const std::string& source,
     }
 }
 
+Error mismatch(const std::string& source, const std::string& what) {
+    return Error(ErrorKind::Input, source + ": tinyobjloader and the checking pass disagree about " + what);
+}
+
+// What tinyobjloader parsed and the checking pass found, as one set of elements. Throws where the two disagree,
+// which would be a bug in one of them rather than in the file.
+ObjElements checkedElements(const tinyobj::attrib_t& attrib, const std::vector<tinyobj::shape_t>& shapes,
+                            ObjScan&& scan, const std::string& source) {
+    const std::size_t n = scan.positionCount;
+    if (attrib.vertices.size() != 3 * n || scan.positions.size() != 3 * n)
+        throw mismatch(source, "the number of vertices");
+    ObjElements e;
+    std::size_t cornerCount = 0;
+    for (const tinyobj::shape_t& shape : shapes) cornerCount += shape.mesh.indices.size();
+    if (cornerCount != std::accumulate(scan.faceSizes.begin(), scan.faceSizes.end(), std::size_t{0}))
+        throw mismatch(source, "the number of face vertices");
+    e.corners.reserve(cornerCount);
+    e.cornerNormals.reserve(cornerCount);
+    e.cornerTexcoords.reserve(cornerCount);
+    const auto inRange = [](int i, std::size_t count) { return i < 0 || static_cast<std::size_t>(i) < count; };
+    for (const tinyobj::shape_t& shape : shapes)
+        for (const tinyobj::index_t& c : shape.mesh.indices) {
+            if (c.vertex_index < 0 || !inRange(c.vertex_index, n) || !inRange(c.normal_index, attrib.normals.size() / 3) ||
+                !inRange(c.texcoord_index, attrib.texcoords.size() / 2))
+                throw mismatch(source, "a face index");
+            e.corners.push_back(static_cast<std::uint32_t>(c.vertex_index));
+            e.cornerNormals.push_back(c.normal_index);
+            e.cornerTexcoords.push_back(c.texcoord_index);
+        }
+    e.positions = std::move(scan.positions);
+    e.positionsAsRead = attrib.vertices;
+    if (scan.coloredPositions == n && attrib.colors.size() == 3 * n) e.colors = attrib.colors;
+    e.normals = attrib.normals;
+    e.texcoords = attrib.texcoords;
+    e.faceSizes = std::move(scan.faceSizes);
+    e.lineSizes = std::move(scan.lineSizes);
+    e.lineVertices = std::move(scan.lineVertices);
+    e.pointVertices = std::move(scan.pointVertices);
+    return e;
+}
+
+// tinyobjloader over `text` (the careful path: after the checking pass, which reports what is wrong with file and
+// line), or over just the `mtllib` lines (after the fast reader), where it reads the material libraries.
+void runTinyobj(std::string_view text, const std::string& source, std::optional<fs::path> directory,
+                std::vector<std::string>& warnings, tinyobj::attrib_t& attrib, std::vector<tinyobj::shape_t>& shapes) {
+    ViewStreamBuf buffer(text);
+    std::istream stream(&buffer);
+    std::vector<tinyobj::material_t> materials;
+    std::string tinyobjWarnings, tinyobjErrors;
+    MaterialsBeside materialReader(std::move(directory), source, warnings);
+    // No triangulation: tinyobjloader's own splits concave polygons wrongly.
+    const bool ok = tinyobj::LoadObj(&attrib, &shapes, &materials, &tinyobjWarnings, &tinyobjErrors, &stream,
+                                     &materialReader, /*triangulate=*/false, /*default_vcols_fallback=*/false);
+    if (!ok || !tinyobjErrors.empty())
+        throw inputError(source, 0, "tinyobjloader: " + tinyobjErrors.substr(0, tinyobjErrors.find('\n')));
+    keepWarnings(tinyobjWarnings, source, warnings);
+}
+
+ObjElements readCarefully(std::string_view text, const std::string& source, std::optional<fs::path> directory,
+                          std::vector<std::string>& warnings) {
+    ObjScan scan = scanObj(text, source);
+    const std::string clean = scan.needsCleanText ? cleanObjText(text) : std::string();
+    tinyobj::attrib_t attrib;
+    std::vector<tinyobj::shape_t> shapes;
+    runTinyobj(scan.needsCleanText ? std::string_view(clean) : text, source, std::move(directory), warnings, attrib,
+               shapes);
+    return checkedElements(attrib, shapes, std::move(scan), source);
+}
+
 MeshData parse(std::string_view bytes, const std::string& source, std::optional<fs::path> directory,
-           std::vector<std::string>* warningsOut) {
+               std::vector<std::string>* warningsOut, ObjReader reader) {
     std::vector<std::string> warnings;
     MeshData mesh;
     try {
         std::string decoded;
         const std::string_view text = decodeObjText(bytes, source, decoded);
-        const ObjScan scan = scanObj(text, source);
-
-        const std::string clean = scan.needsCleanText ? cleanObjText(text) : std::string();
-        ViewStreamBuf buffer(scan.needsCleanText ? std::string_view(clean) : text);
-        std::istream stream(&buffer);
-
-        tinyobj::attrib_t attrib;
-        std::vector<tinyobj::shape_t> shapes;
-        std::vector<tinyobj::material_t> materials;
-        std::string tinyobjWarnings, tinyobjErrors;
-        MaterialsBeside materialReader(std::move(directory), source, warnings);
-        // No triangulation: tinyobjloader's own splits concave polygons wrongly.
-        const bool ok = tinyobj::LoadObj(&attrib, &shapes, &materials, &tinyobjWarnings, &tinyobjErrors, &stream,
-                                         &materialReader, /*triangulate=*/false, /*default_vcols_fallback=*/false);
-        if (!ok || !tinyobjErrors.empty())
-            throw inputError(source, 0, "tinyobjloader: " + tinyobjErrors.substr(0, tinyobjErrors.find('\n')));
-        keepWarnings(tinyobjWarnings, source, warnings);
-
-        mesh = buildObjMesh(attrib, shapes, scan, source);
+        std::optional<ObjFastResult> fast = reader == ObjReader::Fast ? readObjFast(text) : std::nullopt;
+        ObjElements elements;
+        if (fast) {
+            if (!fast->materialLines.empty()) {
+                tinyobj::attrib_t attrib;
+                std::vector<tinyobj::shape_t> shapes;
+                runTinyobj(fast->materialLines, source, std::move(directory), warnings, attrib, shapes);
+            }
+            elements = std::move(fast->elements);
+        } else {
+            elements = readCarefully(text, source, std::move(directory), warnings);
+        }
+        mesh = buildObjMesh(std::move(elements), source);
         mesh.format = "OBJ";
     } catch (const Error&) {
         throw;
@@ -138,11 +203,13 @@ MeshData loadObj(const fs::path& path, std::vector<std::string>* warnings) {
 }
 
 MeshData loadObjBytes(std::string_view bytes, const fs::path& path, std::vector<std::string>* warnings) {
-    return parse(bytes, path.string(), path.parent_path().empty() ? fs::path(".") : path.parent_path(), warnings);
+    return parse(bytes, path.string(), path.parent_path().empty() ? fs::path(".") : path.parent_path(), warnings,
+                 ObjReader::Fast);
 }
 
-MeshData parseObj(std::string_view bytes, const std::string& sourceName, std::vector<std::string>* warnings) {
-    return parse(bytes, sourceName, std::nullopt, warnings);
+MeshData parseObj(std::string_view bytes, const std::string& sourceName, std::vector<std::string>* warnings,
+                  ObjReader reader) {
+    return parse(bytes, sourceName, std::nullopt, warnings, reader);
 }
 
 } // namespace vkmorph

@@ -27,6 +27,13 @@ MeshData loadObjBytes(std::string_view bytes, const std::filesystem::path& path,
 // One mesh vertex per `v` line, in file order. Faces are ear-clipped into triangles; edges are those of the faces
 // as written plus the `l` segments; points those of `p` elements (every vertex, for a file of bare vertices).
 // Normals: the file's `vn` as the faces use them, else area-weighted from the triangles.
-MeshData parseObj(std::string_view bytes, const std::string& sourceName, std::vector<std::string>* warnings = nullptr);
+//
+// Two readers give the same mesh (the tests compare them on every OBJ test file). `Fast` reads the text in one
+// pass split across the cores (mesh/obj_fast.h) and leaves to the careful one whatever it does not handle,
+// errors above all; `Careful` always reads it with the checking pass (mesh/obj_scan.h) and tinyobjloader.
+// tinyobjloader reads the material libraries either way.
+enum class ObjReader { Fast, Careful };
+MeshData parseObj(std::string_view bytes, const std::string& sourceName, std::vector<std::string>* warnings = nullptr,
+                  ObjReader reader = ObjReader::Fast);
 
 } // namespace vkmorph

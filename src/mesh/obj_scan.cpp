@@ -1,6 +1,7 @@
 #include "mesh/obj_scan.h"
 
 #include "core/error.h"
+#include "mesh/text_lines.h"
 #include "mesh/obj_numbers.h"
 
 namespace vkmorph {
@@ -20,7 +21,7 @@ bool forEachLine(std::string_view text, F&& f) {
     bool joining = false, anyJoined = false;
     std::size_t number = 0, joinedNumber = 0, pos = 0;
     while (pos < text.size()) {
-        std::size_t end = text.find_first_of("\r\n", pos);
+        std::size_t end = findLineEnd(text, pos);
         if (end == std::string_view::npos) end = text.size();
         std::string_view line = text.substr(pos, end - pos);
         ++number;

@@ -2,8 +2,10 @@
 
 #include <algorithm>
 #include <cstdint>
+#include <cstring>
 
 #include "core/error.h"
+#include "mesh/text_lines.h"
 
 namespace vkmorph {
 namespace {
@@ -64,9 +66,25 @@ bool isBinary(unsigned char c) {
 } // namespace
 
 void ObjLineLimit::add(std::string_view bytes, const std::string& sourceName) {
+    if (!afterCarriageReturn_ && !std::memchr(bytes.data(), '\r', bytes.size())) {
+        // Only "\n" ends lines here: one memchr per line.
+        const char* p = bytes.data();
+        const char* end = p + bytes.size();
+        while (p < end) {
+            const void* found = std::memchr(p, '\n', static_cast<std::size_t>(end - p));
+            const char* newline = found ? static_cast<const char*>(found) : end;
+            length_ += static_cast<std::size_t>(newline - p);
+            if (length_ > kMaxObjLineBytes) throw inputError(sourceName, line_, kObjLineTooLong);
+            if (!found) return;
+            ++line_;
+            length_ = 0;
+            p = newline + 1;
+        }
+        return;
+    }
     std::size_t pos = 0;
     while (pos < bytes.size()) {
-        const std::size_t end = bytes.find_first_of("\r\n", pos);
+        const std::size_t end = findLineEnd(bytes, pos);
         const std::size_t run = (end == std::string_view::npos ? bytes.size() : end) - pos;
         if (run > 0) afterCarriageReturn_ = false;
         length_ += run;

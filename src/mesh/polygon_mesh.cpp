@@ -92,12 +92,28 @@ void addPolygons(MeshData& mesh, std::span<const std::uint32_t> faceSizes, std::
     }
 }
 
-std::vector<Edge> uniqueEdges(std::vector<std::uint64_t>& keys) {
-    std::sort(keys.begin(), keys.end());
-    keys.erase(std::unique(keys.begin(), keys.end()), keys.end());
-    std::vector<Edge> edges(keys.size());
-    for (std::size_t i = 0; i < keys.size(); ++i)
-        edges[i] = {static_cast<std::uint32_t>(keys[i] >> 32), static_cast<std::uint32_t>(keys[i])};
+// The keys (edgeKey: smaller vertex in the high half) as unique edges in ascending order, in time linear in their
+// number: a counting sort by the smaller vertex, then each vertex's few neighbours sorted and deduplicated.
+std::vector<Edge> uniqueEdges(std::vector<std::uint64_t>& keys, std::size_t vertexCount) {
+    std::vector<std::size_t> start(vertexCount + 1, 0);
+    for (std::uint64_t key : keys) ++start[(key >> 32) + 1];
+    std::partial_sum(start.begin(), start.end(), start.begin());
+    std::vector<std::uint32_t> other(keys.size());
+    {
+        std::vector<std::size_t> next(start.begin(), start.end() - 1);
+        for (std::uint64_t key : keys) other[next[key >> 32]++] = static_cast<std::uint32_t>(key);
+    }
+    std::vector<std::uint64_t>().swap(keys);
+    std::vector<Edge> edges;
+    edges.reserve(other.size());
+    for (std::size_t a = 0; a < vertexCount; ++a) {
+        const auto first = other.begin() + static_cast<std::ptrdiff_t>(start[a]);
+        const auto last = other.begin() + static_cast<std::ptrdiff_t>(start[a + 1]);
+        std::sort(first, last);
+        for (auto b = first; b != last; ++b)
+            if (b == first || *b != b[-1]) edges.push_back({static_cast<std::uint32_t>(a), *b});
+    }
+    edges.shrink_to_fit();
     return edges;
 }
 
@@ -116,7 +132,7 @@ void addElements(MeshData& mesh, std::span<const std::uint32_t> faceSizes, std::
         }
         offset += size;
     }
-    mesh.edges = uniqueEdges(edgeKeys);
+    mesh.edges = uniqueEdges(edgeKeys, mesh.positions.size());
     const bool bare = faceSizes.empty() && lineSizes.empty() && points.empty();
     mesh.points = std::move(points);
     std::sort(mesh.points.begin(), mesh.points.end());

@@ -3,10 +3,24 @@
 #pragma once
 
 #include <cstddef>
+#include <cstring>
 #include <string_view>
 #include <vector>
 
 namespace vkmorph {
+
+// Where the first "\r" or "\n" at or after `pos` is, npos for none: what text.find_first_of("\r\n", pos) returns,
+// at memchr's speed rather than a call per byte.
+inline std::size_t findLineEnd(std::string_view text, std::size_t pos) {
+    if (pos >= text.size()) return std::string_view::npos;
+    const char* begin = text.data() + pos;
+    const std::size_t rest = text.size() - pos;
+    const void* newline = std::memchr(begin, '\n', rest);
+    const std::size_t span = newline ? static_cast<std::size_t>(static_cast<const char*>(newline) - begin) : rest;
+    const void* carriage = std::memchr(begin, '\r', span);
+    if (carriage) return pos + static_cast<std::size_t>(static_cast<const char*>(carriage) - begin);
+    return newline ? pos + span : std::string_view::npos;
+}
 
 class TextLines {
 public:
@@ -15,7 +29,7 @@ public:
     // The next line (without its end), false at the end of the text. `line()` is then its number.
     bool next(std::string_view& out) {
         if (pos_ >= text_.size()) return false;
-        std::size_t end = text_.find_first_of("\r\n", pos_);
+        std::size_t end = findLineEnd(text_, pos_);
         if (end == std::string_view::npos) end = text_.size();
         out = text_.substr(pos_, end - pos_);
         pos_ = end + (text_.substr(end, 2) == "\r\n" ? 2 : 1);
