@@ -79,13 +79,19 @@ std::pair<Morph, std::size_t> generatedMorph(std::size_t vertices, const RenderM
 
 // A model to another (through the correspondence `vkmorph render` would use), or to itself scaled by 1.5 about
 // the centre of its bounds.
-std::pair<Morph, std::size_t> modelMorph(const BenchCommand& c) {
-    Mesh start = Mesh::load(c.model);
+std::pair<Morph, std::size_t> modelMorph(const BenchCommand& c, std::vector<StageTime>& load) {
+    auto loaded = [&load](const std::string& path) {
+        Mesh mesh = Mesh::load(path);
+        for (const StageTime& s : mesh.loadStages())
+            load.push_back({fs::path(path).filename().string() + ": " + s.stage, s.ms});
+        return mesh;
+    };
+    Mesh start = loaded(c.model);
     auto withEdges = [](Morph morph) {
         std::size_t edges = morph.segmentStart(0).edges.size() / 2;
         return std::pair<Morph, std::size_t>{std::move(morph), edges};
     };
-    if (!c.modelEnd.empty()) return withEdges(Morph({start, Mesh::load(c.modelEnd)}));
+    if (!c.modelEnd.empty()) return withEdges(Morph({start, loaded(c.modelEnd)}));
     Mesh end;
     {
         MeshInfo info = start.info();
@@ -160,16 +166,20 @@ int runBench(const BenchCommand& c) {
     report.driver = engine.device().driver;
     printSummary(stdout, report);
     bool header = true;
+    std::vector<StageTime> load; // of the model files, for the rows that load them
     auto run = [&](const std::string& model, auto make) {
         for (const RenderModes& m : modes) {
             // Each path in turn on the same morph, so that they are compared in the same run.
             for (const std::string& path : paths) {
+                load.clear();
                 auto [morph, edges] = make(m);
                 bench::BenchOptions rowOptions = options;
                 rowOptions.raster.path = RasterPath(parseChoice("raster", path, pathNames));
                 report.rows.push_back(bench::measureRow(engine, model, std::move(morph), edges, m, rowOptions));
                 if (labelled) report.rows.back().mode += "/" + path;
+                report.rows.back().load = load;
                 printRow(stdout, report, report.rows.back(), header);
+                printStages(stdout, report.rows.back());
                 header = false;
             }
         }
@@ -178,7 +188,7 @@ int runBench(const BenchCommand& c) {
     if (!c.model.empty()) {
         std::string name = fs::path(c.model).filename().string();
         if (!c.modelEnd.empty()) name += "->" + fs::path(c.modelEnd).filename().string();
-        run(name, [&](const RenderModes&) { return modelMorph(c); });
+        run(name, [&](const RenderModes&) { return modelMorph(c, load); });
     }
     std::string csv = bench::csvHeader();
     for (const bench::BenchRow& row : report.rows) csv += bench::csvLine(report, row);

@@ -40,7 +40,7 @@ std::string csvHeader() {
            "morph_ms,morph_p10,morph_p90,raster_ms,raster_p10,raster_p90,readback_ms,readback_p10,readback_p90,"
            "encode_ms,encode_p10,encode_p90,frame_ms,serial_ms,pipelined_ms,slowest_stage_ms,pipeline_efficiency,"
            "morph_vertices_per_s,raster_triangles_per_s,morph_gb_per_s,stream_gb_per_s,morph_pct_of_stream,"
-           "cull_ms,cull_p10,cull_p90,triangles_kept\n";
+           "cull_ms,cull_p10,cull_p90,triangles_kept,load_ms,setup_ms,first_frame_ms\n";
 }
 
 std::string csvLine(const BenchReport& report, const BenchRow& row) {
@@ -77,12 +77,21 @@ std::string csvLine(const BenchReport& report, const BenchRow& row) {
     add(number(row.cull.p10));
     add(number(row.cull.p90));
     add(std::to_string(row.trianglesKept));
+    add(row.load.empty() ? "" : number(BenchRow::totalMs(row.load)));
+    add(number(BenchRow::totalMs(row.setup)));
+    add(number(row.firstFrameMs));
     return line + "\n";
+}
+
+static nlohmann::json stagesJson(const std::vector<StageTime>& stages) {
+    nlohmann::json list = nlohmann::json::array();
+    for (const StageTime& s : stages) list.push_back({{"stage", s.stage}, {"ms", s.ms}});
+    return list;
 }
 
 std::string toJson(const BenchReport& report) {
     nlohmann::json rows = nlohmann::json::array();
-    for (const BenchRow& row : report.rows)
+    for (const BenchRow& row : report.rows) {
         rows.push_back({
             {"model", row.model},
             {"vertices", row.vertices},
@@ -110,6 +119,10 @@ std::string toJson(const BenchReport& report) {
             {"morph_gb_per_s", row.morphGigabytesPerSecond()},
             {"morph_pct_of_stream", percentOfStream(report, row)},
         });
+        rows.back()["load_stages"] = stagesJson(row.load);
+        rows.back()["setup_stages"] = stagesJson(row.setup);
+        rows.back()["first_frame_ms"] = row.firstFrameMs;
+    }
     nlohmann::json json = {
         {"device", report.device},
         {"driver", report.driver},
@@ -142,6 +155,18 @@ void printRow(std::FILE* out, const BenchReport& report, const BenchRow& row, bo
                  row.frameMs(), row.serial.median, row.pipelinedMs, efficiency(report, row), row.morphVerticesPerSecond() / 1e6,
                  row.rasterTrianglesPerSecond() / 1e6,
                  report.stream ? number(percentOfStream(report, row), 1).c_str() : "");
+    std::fflush(out);
+}
+
+void printStages(std::FILE* out, const BenchRow& row) {
+    auto line = [&](const char* what, const std::vector<StageTime>& stages, double extraMs, const char* extra) {
+        std::fprintf(out, "  %-6s %9.1f ms:", what, BenchRow::totalMs(stages) + extraMs);
+        for (const StageTime& s : stages) std::fprintf(out, " %s %.1f;", s.stage.c_str(), s.ms);
+        if (extra) std::fprintf(out, " %s %.1f", extra, extraMs);
+        std::fputc('\n', out);
+    };
+    if (!row.load.empty()) line("load", row.load, 0, nullptr);
+    line("set-up", row.setup, row.firstFrameMs, "first frame");
     std::fflush(out);
 }
 

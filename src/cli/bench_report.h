@@ -31,5 +31,7 @@ std::string toJson(const BenchReport& report);
 // A fixed-width table of the rows, then the STREAM and startup figures.
 void printRow(std::FILE* out, const BenchReport& report, const BenchRow& row, bool header);
 void printSummary(std::FILE* out, const BenchReport& report);
+// Under a row: its load stages (model files) and set-up stages, each with its time, host clock.
+void printStages(std::FILE* out, const BenchRow& row);
 
 } // namespace vkmorph::bench

@@ -50,8 +50,14 @@ BenchRow measureRow(Engine& engine, const std::string& model, Morph morph, std::
     settings.vertexSize = options.vertexSize;
     settings.raster = options.raster;
     Renderer renderer(engine, std::move(morph), settings);
+    row.setup = renderer.setupStages();
     RgbaImage frame;
-    for (double t : {0.25, 0.75}) renderer.render(t, frame); // warm-up: first-use compilation, caches
+    {
+        const auto first = std::chrono::steady_clock::now();
+        renderer.render(0.25, frame);
+        row.firstFrameMs = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - first).count();
+    }
+    renderer.render(0.75, frame); // warm-up: first-use compilation, caches
 
     std::vector<double> morphMs, cull, raster, readback, encode, serial;
     auto at = [&](std::uint32_t n) { return ((n % 16) + 0.5) / 16.0; }; // t across the morph

@@ -37,6 +37,16 @@ struct BenchRow {
     Spread serial;                   // ms, host: one whole frame, one submission, waited for and read
     double pipelinedMs = 0;          // ms per frame, host: frames in flight into PNG files, in steady state
     double bytesPerVertex = 0;       // what the morph pass reads and writes per vertex
+    // Loading and set-up, host clock: each stage of loading the model files (empty for the generated meshes; the
+    // file name before each stage), of setting up the renderer, and the first frame after it.
+    std::vector<StageTime> load, setup;
+    double firstFrameMs = 0;
+
+    static double totalMs(const std::vector<StageTime>& stages) {
+        double ms = 0;
+        for (const StageTime& s : stages) ms += s.ms;
+        return ms;
+    }
 
     double frameMs() const { return morph.median + cull.median + raster.median + readback.median; }
     // The stage that bounds the pipelined rate: the device's work (its stages run one after another on one

@@ -33,6 +33,12 @@ struct MorphProgress {
 // Called on the building thread, at each stage; an exception thrown from it stops the build and is passed on.
 using MorphProgressFn = std::function<void(const MorphProgress&)>;
 
+// One stage of loading a mesh or setting up a renderer, and the wall-clock time it took.
+struct StageTime {
+    std::string stage; // "read", "parse", "triangles and edges", "vertex-cache order", ...
+    double ms = 0;
+};
+
 // How faithful a segment's ends are to its keyframes: symmetric Hausdorff distance between the surfaces, each as a
 // fraction of the keyframe's bounding-box diagonal (sampled to within 0.06 % of the diagonal, never above).
 struct Fidelity {

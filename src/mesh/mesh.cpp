@@ -1,6 +1,7 @@
 #include "mesh/mesh.h"
 
 #include <algorithm>
+#include <numeric>
 
 #include <cmath>
 
@@ -55,19 +56,38 @@ bool sameTopology(const MeshData& a, const MeshData& b) {
 bool isClosedSurface(const MeshData& mesh) {
     if (mesh.closed) return *mesh.closed;
     if (mesh.triangles.empty()) return false;
-    std::vector<std::uint64_t> directed;
-    directed.reserve(mesh.triangles.size());
+    // The directed edges bucketed by their first vertex (a counting sort: linear in the size), each bucket sorted:
+    // then every edge must be unique in its bucket and its reverse in the bucket of its second vertex.
+    const std::size_t n = mesh.positions.size();
+    std::vector<std::size_t> start(n + 1, 0);
     for (std::size_t i = 0; i < mesh.triangles.size(); i += 3)
         for (int k = 0; k < 3; ++k) {
-            std::uint64_t a = mesh.triangles[i + k], b = mesh.triangles[i + (k + 1) % 3];
-            if (a == b) return false; // a degenerate triangle
-            directed.push_back(a << 32 | b);
+            const std::uint32_t a = mesh.triangles[i + k], b = mesh.triangles[i + (k + 1) % 3];
+            if (a == b || a >= n || b >= n) return false; // a degenerate triangle
+            ++start[a + 1];
         }
-    std::sort(directed.begin(), directed.end());
-    for (std::size_t i = 0; i < directed.size(); ++i) {
-        if (i > 0 && directed[i] == directed[i - 1]) return false; // an edge used twice the same way
-        std::uint64_t reverse = directed[i] << 32 | directed[i] >> 32;
-        if (!std::binary_search(directed.begin(), directed.end(), reverse)) return false; // a boundary
+    std::partial_sum(start.begin(), start.end(), start.begin());
+    std::vector<std::uint32_t> to(mesh.triangles.size());
+    {
+        std::vector<std::size_t> next(start.begin(), start.end() - 1);
+        for (std::size_t i = 0; i < mesh.triangles.size(); i += 3)
+            for (int k = 0; k < 3; ++k) to[next[mesh.triangles[i + k]]++] = mesh.triangles[i + (k + 1) % 3];
+    }
+    auto bucket = [&](std::uint32_t a) {
+        return std::pair(to.begin() + static_cast<std::ptrdiff_t>(start[a]),
+                         to.begin() + static_cast<std::ptrdiff_t>(start[a + 1]));
+    };
+    for (std::uint32_t a = 0; a < n; ++a) {
+        auto [first, last] = bucket(a);
+        std::sort(first, last);
+        if (std::adjacent_find(first, last) != last) return false; // an edge used twice the same way
+    }
+    for (std::uint32_t a = 0; a < n; ++a) {
+        auto [first, last] = bucket(a);
+        for (auto b = first; b != last; ++b) {
+            auto [rfirst, rlast] = bucket(*b);
+            if (!std::binary_search(rfirst, rlast, a)) return false; // a boundary
+        }
     }
     return true;
 }

@@ -11,6 +11,8 @@
 #include <glm/vec2.hpp>
 #include <glm/vec3.hpp>
 
+#include "core/report.h"
+
 namespace vkmorph {
 
 struct SceneContents; // mesh/scene.h
@@ -42,6 +44,7 @@ struct MeshData {
     // (its positions would lose their precision as floats), and this is the centre taken off. (0, 0, 0) otherwise.
     glm::dvec3 origin{0.0};
     std::vector<std::string> warnings;  // from loading (a missing material file, ...)
+    std::vector<StageTime> loadStages;  // how long each stage of loading it took (empty for meshes not from a file)
     std::string format;                 // the file format it was read from ("OBJ", "PLY", ...; empty for none)
     // A glTF scene's meshes, morph targets and animations; null for other formats.
     std::shared_ptr<const SceneContents> scene;

@@ -8,6 +8,7 @@
 #include <new>
 
 #include "core/error.h"
+#include "core/stage_clock.h"
 #include "mesh/gltf_loader.h"
 #include "mesh/mesh_readers.h"
 #include "mesh/obj_loader.h"
@@ -170,6 +171,8 @@ MeshData loadMeshFile(const fs::path& path, std::vector<std::string>* warnings) 
     const std::string name = path.string();
     MeshFormat format = MeshFormat::Unknown;
     std::string bytes;
+    std::vector<StageTime> stages;
+    StageClock clock(stages);
     try {
         bytes = readMeshBytes(path, name, format);
     } catch (const std::bad_alloc&) {
@@ -179,8 +182,13 @@ MeshData loadMeshFile(const fs::path& path, std::vector<std::string>* warnings) 
         // A stream's size is known only now: a binary STL is recognised by it.
         format = detectFormat(std::string_view(bytes).substr(0, kDetectBytes), path, bytes.size());
     }
-    if (format == MeshFormat::Obj) return loadObjBytes(bytes, path, warnings);
-    return parseAs(format, bytes, name, &path, warnings);
+    clock.lap("read");
+    MeshData mesh = format == MeshFormat::Obj ? loadObjBytes(bytes, path, warnings)
+                                              : parseAs(format, bytes, name, &path, warnings);
+    if (mesh.loadStages.empty()) clock.lap("parse and build");
+    stages.insert(stages.end(), mesh.loadStages.begin(), mesh.loadStages.end());
+    mesh.loadStages = std::move(stages);
+    return mesh;
 }
 
 MeshData parseMeshBytes(std::string_view bytes, const std::string& sourceName, std::vector<std::string>* warnings) {

@@ -7,6 +7,7 @@
 #include <glm/geometric.hpp>
 
 #include "core/error.h"
+#include "core/stage_clock.h"
 #include "mesh/polygon_mesh.h"
 
 namespace vkmorph {
@@ -85,7 +86,9 @@ bool anyIndex(const std::vector<std::int32_t>& indices) {
 
 } // namespace
 
-MeshData buildObjMesh(ObjElements&& e, const std::string& sourceName) {
+MeshData buildObjMesh(ObjElements&& e, const std::string& sourceName, std::vector<StageTime>* stages) {
+    std::vector<StageTime> ignored;
+    StageClock clock(stages ? *stages : ignored);
     checkElements(e, sourceName);
     const std::size_t vertexCount = e.vertexCount();
 
@@ -95,8 +98,10 @@ MeshData buildObjMesh(ObjElements&& e, const std::string& sourceName) {
     placePositions(mesh, e.positions, e.positionsAsRead, sourceName);
     e.positions = {};
     e.positionsAsRead = {};
+    clock.lap("positions (bounds, centring)");
 
     addElements(mesh, e.faceSizes, e.corners, e.lineSizes, e.lineVertices, std::move(e.pointVertices));
+    clock.lap("triangles and unique edges");
 
     const bool hasNormals = anyIndex(e.cornerNormals);
     mesh.normalsFromFile = hasNormals;
@@ -104,6 +109,7 @@ MeshData buildObjMesh(ObjElements&& e, const std::string& sourceName) {
 
     if (anyIndex(e.cornerTexcoords)) mesh.texcoords = firstTexcoords(vertexCount, e);
 
+    clock.lap("normals and texture coordinates");
     if (e.colors.size() == 3 * vertexCount) {
         mesh.colors.resize(vertexCount);
         for (std::size_t i = 0; i < vertexCount; ++i)

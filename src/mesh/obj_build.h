@@ -30,6 +30,7 @@ struct ObjElements {
 
 // The mesh of `elements` (consumed). Throws an Input error naming `sourceName` when an index is out of range,
 // which would be a bug in the reader rather than in the file (the readers check them all).
-MeshData buildObjMesh(ObjElements&& elements, const std::string& sourceName);
+// Each stage's time is appended to `stages` where given.
+MeshData buildObjMesh(ObjElements&& elements, const std::string& sourceName, std::vector<StageTime>* stages = nullptr);
 
 } // namespace vkmorph

@@ -12,9 +12,9 @@
 namespace vkmorph {
 namespace {
 
-// Within these magnitudes a double rounds to a finite float as the checking pass's float parse does; outside
-// them (and for the subnormal floats) the careful path decides.
-constexpr double kFastLargest = 3.0e38, kFastSmallest = 1.2e-38;
+// Up to this magnitude a double rounds to a finite float, as the checking pass requires; past it the careful path
+// decides. Smaller numbers than a float holds become 0 (or a subnormal float), as they do there.
+constexpr double kFastLargest = 3.0e38;
 constexpr unsigned kFastMostThreads = 8;
 
 struct FastGiveUp {}; // thrown within a chunk, caught by its thread
@@ -97,7 +97,7 @@ private:
         const auto [end, ec] = std::from_chars(first, last, d, std::chars_format::general);
         if (ec != std::errc() || end != last) giveUp();
         const double magnitude = std::fabs(d);
-        if (!(magnitude <= kFastLargest) || (magnitude != 0.0 && magnitude < kFastSmallest)) giveUp();
+        if (!(magnitude <= kFastLargest)) giveUp();
         return d;
     }
 

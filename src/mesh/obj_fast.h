@@ -4,7 +4,7 @@
 // obj_loader.cpp): `v`, `vt`, `vn`, `f`, `l` and `p` lines whose numbers and indices are all valid, other lines
 // skipped. It gives up (returns nothing) at the first thing it does not handle: anything the checking pass would
 // reject, and the rare forms it leaves to that pass (line continuations, comments after elements, a lone carriage
-// return, numbers at the edge of the float range, `+` before an index). The loader then reads the file the
+// return, numbers past the range of a float or below that of a double, `+` before an index). The loader then reads the file the
 // careful way, which reports the problem with its file and line, so every error message comes from one place.
 #pragma once
 

@@ -14,6 +14,7 @@
 #include <tiny_obj_loader.h>
 
 #include "core/error.h"
+#include "core/stage_clock.h"
 #include "mesh/mesh_file.h"
 #include "mesh/obj_build.h"
 #include "mesh/obj_fast.h"
@@ -157,12 +158,15 @@ ObjElements readCarefully(std::string_view text, const std::string& source, std:
 }
 
 MeshData parse(std::string_view bytes, const std::string& source, std::optional<fs::path> directory,
-               std::vector<std::string>* warningsOut, ObjReader reader) {
+               std::vector<std::string>* warningsOut, ObjReader reader, bool linesChecked) {
     std::vector<std::string> warnings;
     MeshData mesh;
+    std::vector<StageTime> stages;
+    StageClock clock(stages);
     try {
         std::string decoded;
-        const std::string_view text = decodeObjText(bytes, source, decoded);
+        const std::string_view text = decodeObjText(bytes, source, decoded, linesChecked);
+        clock.lap("check text");
         std::optional<ObjFastResult> fast = reader == ObjReader::Fast ? readObjFast(text) : std::nullopt;
         ObjElements elements;
         if (fast) {
@@ -175,7 +179,8 @@ MeshData parse(std::string_view bytes, const std::string& source, std::optional<
         } else {
             elements = readCarefully(text, source, std::move(directory), warnings);
         }
-        mesh = buildObjMesh(std::move(elements), source);
+        clock.lap(fast ? "parse (fast reader)" : "parse (checking pass + tinyobjloader)");
+        mesh = buildObjMesh(std::move(elements), source, &stages);
         mesh.format = "OBJ";
     } catch (const Error&) {
         throw;
@@ -185,6 +190,7 @@ MeshData parse(std::string_view bytes, const std::string& source, std::optional<
         throw Error(ErrorKind::Runtime, source + ": " + e.what());
     }
     if (warningsOut) warningsOut->insert(warningsOut->end(), warnings.begin(), warnings.end());
+    mesh.loadStages.insert(mesh.loadStages.end(), stages.begin(), stages.end());
     return mesh;
 }
 
@@ -204,12 +210,12 @@ MeshData loadObj(const fs::path& path, std::vector<std::string>* warnings) {
 
 MeshData loadObjBytes(std::string_view bytes, const fs::path& path, std::vector<std::string>* warnings) {
     return parse(bytes, path.string(), path.parent_path().empty() ? fs::path(".") : path.parent_path(), warnings,
-                 ObjReader::Fast);
+                 ObjReader::Fast, /*linesChecked=*/true);
 }
 
 MeshData parseObj(std::string_view bytes, const std::string& sourceName, std::vector<std::string>* warnings,
                   ObjReader reader) {
-    return parse(bytes, sourceName, std::nullopt, warnings, reader);
+    return parse(bytes, sourceName, std::nullopt, warnings, reader, /*linesChecked=*/false);
 }
 
 } // namespace vkmorph

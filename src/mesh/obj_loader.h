@@ -15,7 +15,8 @@ namespace vkmorph {
 // Harmless oddities (a material library that is not there) are appended to `warnings`, each naming the file.
 MeshData loadObj(const std::filesystem::path& path, std::vector<std::string>* warnings = nullptr);
 
-// The OBJ file at `path` whose bytes have been read already (material libraries are looked for beside it).
+// The OBJ file at `path` whose bytes readMeshBytes has read already (its line lengths checked as they came;
+// material libraries are looked for beside it).
 MeshData loadObjBytes(std::string_view bytes, const std::filesystem::path& path,
                       std::vector<std::string>* warnings = nullptr);
 

@@ -1,6 +1,7 @@
 #include "mesh/obj_text.h"
 
 #include <algorithm>
+#include <array>
 #include <cstdint>
 #include <cstring>
 
@@ -58,9 +59,21 @@ std::string transcodeUtf16(std::string_view body, bool bigEndian, const std::str
     return out;
 }
 
-bool isBinary(unsigned char c) {
+constexpr bool isBinary(unsigned char c) {
     // Tab, line feed, vertical tab, form feed and carriage return are the only control characters text has.
     return (c < 0x20 && (c < '\t' || c > '\r')) || c == 0x7F;
+}
+
+// Whether any byte isBinary: a table lookup per byte OR-ed together, without a branch per byte.
+bool anyBinary(std::string_view text) {
+    static constexpr auto kTable = [] {
+        std::array<unsigned char, 256> table{};
+        for (unsigned c = 0; c < 256; ++c) table[c] = isBinary(static_cast<unsigned char>(c));
+        return table;
+    }();
+    unsigned char any = 0;
+    for (const char c : text) any |= kTable[static_cast<unsigned char>(c)];
+    return any != 0;
 }
 
 } // namespace
@@ -98,7 +111,8 @@ void ObjLineLimit::add(std::string_view bytes, const std::string& sourceName) {
     }
 }
 
-std::string_view decodeObjText(std::string_view bytes, const std::string& sourceName, std::string& storage) {
+std::string_view decodeObjText(std::string_view bytes, const std::string& sourceName, std::string& storage,
+                               bool lineLengthsChecked) {
     std::string_view text = bytes;
     if (bytes.starts_with("\xEF\xBB\xBF")) {
         text.remove_prefix(3);
@@ -107,7 +121,9 @@ std::string_view decodeObjText(std::string_view bytes, const std::string& source
         text = storage;
     }
 
-    const auto bad = std::find_if(text.begin(), text.end(), [](char c) { return isBinary(static_cast<unsigned char>(c)); });
+    const auto bad = !anyBinary(text) ? text.end() : std::find_if(text.begin(), text.end(), [](char c) {
+        return isBinary(static_cast<unsigned char>(c));
+    });
     if (bad != text.end()) {
         const auto offset = static_cast<std::size_t>(bad - text.begin());
         std::string problem = "binary data, not a text OBJ file";
@@ -115,7 +131,9 @@ std::string_view decodeObjText(std::string_view bytes, const std::string& source
             problem += " (UTF-16 text needs a byte-order mark)";
         throw inputError(sourceName, lineOf(text, offset), problem);
     }
-    ObjLineLimit().add(text, sourceName);
+    // Transcoded text has lines of other lengths than the bytes had.
+    if (!lineLengthsChecked || text.data() != bytes.data() + (bytes.size() - text.size()))
+        ObjLineLimit().add(text, sourceName);
     return text;
 }
 

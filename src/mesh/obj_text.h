@@ -34,7 +34,8 @@ private:
 // The text of `bytes` as UTF-8 without a byte-order mark: UTF-8 (BOM or not) is returned as it is, UTF-16 with
 // a BOM is transcoded into `storage` (the result then points there). Throws an Input error when the bytes are
 // not text: control characters other than whitespace (NUL above all), or broken UTF-16, or a line longer than
-// kMaxObjLineBytes.
-std::string_view decodeObjText(std::string_view bytes, const std::string& sourceName, std::string& storage);
+// kMaxObjLineBytes (unless `lineLengthsChecked`: an ObjLineLimit has seen the bytes already, as they were read).
+std::string_view decodeObjText(std::string_view bytes, const std::string& sourceName, std::string& storage,
+                               bool lineLengthsChecked = false);
 
 } // namespace vkmorph

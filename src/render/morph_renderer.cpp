@@ -131,6 +131,7 @@ MorphRenderer::MorphRenderer(gpu::Context& context, const MeshData& start, const
 MorphRenderer::MorphRenderer(gpu::Context& context, std::vector<MorphSegment> segments,
                              const RenderSettings& settings)
     : settings_(settings) {
+    StageClock clock(setupStages_);
     if (segments.empty()) throw Error(ErrorKind::Usage, "a morph needs at least one segment");
     checkRenderSettings(settings);
     bool first = true;
@@ -157,6 +158,7 @@ MorphRenderer::MorphRenderer(gpu::Context& context, std::vector<MorphSegment> se
         for (MeshData& extra : segment.moreShapes) applyTransform(extra, settings.scene, bounds_.center());
     }
 
+    clock.lap("transforms and bounds");
     ComputeRasterChoice computeRaster = chooseRaster(context, settings, segments);
     passes_.reset(new Passes{
         .target = OffscreenTarget(context, settings.width, settings.height, settings.samples, kFramesInFlight,
@@ -172,31 +174,35 @@ MorphRenderer::MorphRenderer(gpu::Context& context, std::vector<MorphSegment> se
         passes_->slots.push_back(std::make_unique<gpu::FrameCommands>(context));
     VkFormat color = OffscreenTarget::kColorFormat, depth = passes_->target.depthFormat();
     VkSampleCountFlagBits samples = passes_->target.samples();
+    clock.lap("render target and frame slots");
     for (MorphSegment& s : segments) {
         if (!s.volume) {
-            passes_->segments.push_back(buildSegment(context, s, computeRaster));
+            passes_->segments.push_back(buildSegment(context, s, computeRaster, clock));
             continue;
         }
         // The ends are the meshes themselves, each a segment that morphs into itself.
         MorphSegment start{.start = s.start, .end = s.start, .startKey = s.startKey, .endKey = s.startKey};
         MorphSegment end{.start = std::move(s.end), .end = {}, .startKey = s.endKey, .endKey = s.endKey};
         end.end = end.start;
-        std::unique_ptr<Segment> segment = buildSegment(context, start, computeRaster);
-        segment->volumeEnd = buildSegment(context, end, computeRaster);
+        std::unique_ptr<Segment> segment = buildSegment(context, start, computeRaster, clock);
+        segment->volumeEnd = buildSegment(context, end, computeRaster, clock);
         segment->volume = std::make_unique<VolumeDraw>(context, *s.volume, transformMatrix(settings.scene, bounds_.center()),
                                                        settings, color, depth, samples, nativeEdges(settings));
+        clock.lap("volume");
         passes_->segments.push_back(std::move(segment));
     }
 }
 
 std::unique_ptr<MorphRenderer::Segment> MorphRenderer::buildSegment(gpu::Context& context, MorphSegment& s,
-                                                                   const ComputeRasterChoice& computeRaster) const {
+                                                                   const ComputeRasterChoice& computeRaster,
+                                                                   StageClock& clock) const {
     const RenderSettings& settings = settings_;
     const RenderModes& modes = settings.modes;
     VkFormat color = OffscreenTarget::kColorFormat, depth = passes_->target.depthFormat();
     VkSampleCountFlagBits samples = passes_->target.samples();
     // Before the morph pass too: its normal pass gathers over each vertex's triangles in this order.
-    if ((modes.surface || modes.hiddenLine) && settings.raster.vertexCacheOrder) optimizeTriangleOrder(s.start);
+    if ((modes.surface || modes.hiddenLine) && settings.raster.vertexCacheOrder && optimizeTriangleOrder(s.start))
+        clock.lap("vertex-cache order");
     std::vector<std::uint32_t> points = modes.points ? pointElements(s.start) : std::vector<std::uint32_t>{};
     std::vector<const MeshData*> shapes = {&s.start, &s.end};
     for (const MeshData& extra : s.moreShapes) shapes.push_back(&extra);
@@ -205,11 +211,13 @@ std::unique_ptr<MorphRenderer::Segment> MorphRenderer::buildSegment(gpu::Context
                                                         .cull = std::nullopt,
                                                         .edges = std::nullopt,
                                                         .points = std::nullopt});
+    clock.lap("morph pass (adjacency, upload)");
     // The device holds its own copies from here on. Where device memory is host memory (lavapipe), keeping
     // the meshes' arrays as well would add their whole size to the peak (README: Performance, scale).
     for (MeshData* shape : {&s.start, &s.end}) releaseVertices(*shape);
     for (MeshData& extra : s.moreShapes) releaseVertices(extra);
     bool closed = (modes.surface || modes.hiddenLine) && cullBackFaces(settings, s.start);
+    if (modes.surface || modes.hiddenLine) clock.lap("closed-surface test");
     if (modes.surface || modes.hiddenLine)
         segment->surface.emplace(context, s.start,
                                  SurfacePassConfig{.shading = settings.shading,
@@ -220,11 +228,13 @@ std::unique_ptr<MorphRenderer::Segment> MorphRenderer::buildSegment(gpu::Context
                                                    .colorFormat = color,
                                                    .depthFormat = depth,
                                                    .samples = samples});
+    if (segment->surface) clock.lap("surface pass (index upload)");
     if (segment->surface &&
         CullPass::wanted(context, settings.raster.computeCull, segment->morph.vertexCount(),
                          segment->surface->triangleCount(), settings.width, settings.height))
         segment->cull.emplace(context, segment->surface->indices(), segment->surface->triangleCount(),
                               segment->morph.output(), closed, samples, settings.raster.cullCapacity);
+    if (segment->cull) clock.lap("cull data");
     std::vector<std::uint32_t>().swap(s.start.triangles);
     std::vector<std::uint32_t> edges;
     if (modes.wire || modes.hiddenLine) {
@@ -241,6 +251,7 @@ std::unique_ptr<MorphRenderer::Segment> MorphRenderer::buildSegment(gpu::Context
         segment->compute.emplace(context, segment->morph.output(), computeRaster.edges ? &edges : nullptr,
                                  computeRaster.points ? &points : nullptr, settings, passes_->target.depthView(),
                                  depth, modes.surface || modes.hiddenLine, color);
+    if (modes.wire || modes.hiddenLine || modes.points) clock.lap("edges and markers");
     return segment;
 }
 

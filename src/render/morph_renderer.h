@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "core/image.h"
+#include "core/stage_clock.h"
 #include "mesh/mesh.h"
 #include "morph/morph_segment.h"
 #include "morph/timeline.h"
@@ -91,6 +92,9 @@ public:
     std::uint32_t segmentCount() const;
     // The bounds the camera is fitted to: every segment's meshes after their own transforms, before the scene's.
     const Bounds& bounds() const { return bounds_; }
+    // How long each stage of setting it up took (vertex-cache order, the morph pass's adjacency and upload, ...),
+    // in the order they ran, each segment's in turn.
+    const std::vector<StageTime>& setupStages() const { return setupStages_; }
 
 private:
     void record(VkCommandBuffer cmd, std::uint32_t segment, const MorphWeights* weights, float t,
@@ -111,12 +115,13 @@ private:
     static bool volumeFrame(const Segment& segment, const MorphWeights* weights, float t);
     static Segment& shownSegment(Segment& segment, float t);
     std::unique_ptr<Segment> buildSegment(gpu::Context& context, MorphSegment& s,
-                                          const ComputeRasterChoice& computeRaster) const;
+                                          const ComputeRasterChoice& computeRaster, StageClock& clock) const;
 
     struct Passes;
     RenderSettings settings_;
     Bounds bounds_;
     std::unique_ptr<Passes> passes_;
+    std::vector<StageTime> setupStages_;
 };
 
 } // namespace vkmorph

@@ -108,6 +108,7 @@ MeshData fromGeometry(const Geometry& g) {
 Mesh::Mesh() : data_(std::make_shared<MeshData>()) {}
 Mesh::Mesh(std::shared_ptr<MeshData> data) : data_(std::move(data)) {}
 const MeshData& Mesh::data() const { return *data_; }
+const std::vector<StageTime>& Mesh::loadStages() const { return data_->loadStages; }
 
 Mesh Mesh::load(const std::filesystem::path& path) {
     std::vector<std::string> warnings;
@@ -591,6 +592,8 @@ void Renderer::renderFrames(std::span<const double> times,
         std::uint32_t(times.size()), [&](std::uint32_t n) { return impl_->at(times[n]); },
         [&](std::uint32_t n, const RgbaImage& frame) { take(n, frame); });
 }
+
+const std::vector<StageTime>& Renderer::setupStages() const { return impl_->renderer.setupStages(); }
 
 FrameTimings Renderer::renderMeasured(double t, RgbaImage& into) {
     FramePosition at = impl_->at(t);

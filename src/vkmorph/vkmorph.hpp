@@ -104,6 +104,9 @@ public:
 
     Mesh(); // empty
     const std::string& source() const;
+    // How long each stage of loading it took ("read", "parse (fast reader)", "triangles and unique edges", ...);
+    // empty for a mesh not loaded from a file.
+    const std::vector<StageTime>& loadStages() const;
     std::size_t vertexCount() const;
     std::size_t triangleCount() const;
     std::size_t edgeCount() const; // drawn in the wire modes
@@ -309,6 +312,9 @@ public:
     void renderFrames(std::span<const double> times, const std::function<void(std::size_t, const RgbaImage&)>& take);
     // The frame at t, measured per stage (for benchmarks).
     FrameTimings renderMeasured(double t, RgbaImage& into);
+    // How long each stage of setting the renderer up took (vertex-cache order, the morph pass's adjacency and
+    // upload, the cull data, ...), in the order they ran.
+    const std::vector<StageTime>& setupStages() const;
     // Records the morph and raster passes into the application's command buffer, drawing into its image (see
     // TargetImage). Submit it to the engine's queue; it must complete before the next frame is recorded.
     void record(VkCommandBuffer cmd, double t, const TargetImage& target);

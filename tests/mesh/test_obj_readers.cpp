@@ -139,7 +139,7 @@ TEST_CASE("OBJ readers: relative indices, forward references, colours, texture c
         const float x = float(i) * 0.25f;
         text += "v " + std::to_string(x) + " " + std::to_string(x * x) + " 1.5e-1 0.5 0.25 1\n";
         text += "vt " + std::to_string(x) + (i % 2 ? " 0.5\n" : "\n");
-        text += "vn 0 " + std::to_string(1 + i % 3) + " 1\n";
+        text += "vn 1e-120 " + std::to_string(1 + i % 3) + " 1\n"; // below a float: 0
         if (i >= 3) {
             text += "f -3/-3/-3 -2//-2 -1/-1\n";
             text += "\tf " + std::to_string(i - 2) + " " + std::to_string(i) + "/1 " + std::to_string(std::min(i + 2, 300)) + "/2/3\n";
@@ -170,7 +170,7 @@ TEST_CASE("OBJ readers: what the fast reader leaves to the careful one, it leave
     // Each valid in the careful reader's eyes, each a form the fast one does not read.
     for (const std::string& text : {triangle + "f 1 2 \\\n 3\n", triangle + "f 1 2 3 # a comment\n",
                                     triangle + "# a\rf 1 2 3\n", triangle + "f +1 2 3\n",
-                                    triangle + "v 1e-40 0 0\nf 1 2 4\n", triangle + "g a \\\nf 1 2 3\n"}) {
+                                    triangle + "v 1e-400 0 0\nf 1 2 4\n", triangle + "g a \\\nf 1 2 3\n"}) {
         INFO(text);
         std::string decoded;
         CHECK_FALSE(vkmorph::readObjFast(vkmorph::decodeObjText(text, "t.obj", decoded)));
@@ -183,7 +183,7 @@ TEST_CASE("OBJ readers: what the fast reader leaves to the careful one, it leave
     // Errors: the careful reader's message, with its line.
     for (const std::string& text : {triangle + "f 1 2 4\n", triangle + "f 1 2\n", triangle + "v 1 2 x\n",
                                     triangle + "f 1/0 2 3\n", triangle + "f -4 2 3\n", triangle + "vt\n",
-                                    triangle + "f 1/1/1/1 2 3\n", std::string("# nothing\n"),
+                                    triangle + "f 1/1/1/1 2 3\n", triangle + "vn 1e-120 0 1\nf 1//2 2 3\n", std::string("# nothing\n"),
                                     triangle + "v 1e39 0 0\n", triangle + "f 1 2 99999999999\n"}) {
         INFO(text);
         const Outcome careful = read(text, ObjReader::Careful);
