@@ -484,7 +484,7 @@ std::vector<Mesh> loadKeyframes(const RenderJob& job, std::vector<std::string>* 
     for (const std::string& path : job.meshes) {
         keyframes.push_back(Mesh::load(path));
         if (warnings)
-            for (const std::string& w : keyframes.back().info().warnings) warnings->push_back(w);
+            for (const std::string& w : keyframes.back().warnings()) warnings->push_back(w);
     }
     if (keyframes.size() == 1) keyframes.push_back(keyframes.front()); // one mesh: a still, or an orbit about it
     return keyframes;

@@ -109,6 +109,7 @@ Mesh::Mesh() : data_(std::make_shared<MeshData>()) {}
 Mesh::Mesh(std::shared_ptr<MeshData> data) : data_(std::move(data)) {}
 const MeshData& Mesh::data() const { return *data_; }
 const std::vector<StageTime>& Mesh::loadStages() const { return data_->loadStages; }
+const std::vector<std::string>& Mesh::warnings() const { return data_->warnings; }
 
 Mesh Mesh::load(const std::filesystem::path& path) {
     std::vector<std::string> warnings;

@@ -107,6 +107,9 @@ public:
     // How long each stage of loading it took ("read", "parse (fast reader)", "triangles and unique edges", ...);
     // empty for a mesh not loaded from a file.
     const std::vector<StageTime>& loadStages() const;
+    // What loading it found worth a warning (a missing material file, ...), as info().warnings, without info()'s
+    // analysis of the whole mesh.
+    const std::vector<std::string>& warnings() const;
     std::size_t vertexCount() const;
     std::size_t triangleCount() const;
     std::size_t edgeCount() const; // drawn in the wire modes
