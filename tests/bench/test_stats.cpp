@@ -42,10 +42,33 @@ TEST_CASE("a benchmark row's CSV line has every column of the header", "[bench]"
     CHECK(row.morphVerticesPerSecond() == Approx(1e8));
     CHECK(row.morphGigabytesPerSecond() == Approx(7.2));
     CHECK(line.find(",72.00,4.0000,") != std::string::npos); // % of STREAM, then the cull pass's columns
-    CHECK(line.size() > 8);
-    CHECK(line.substr(line.size() - 8) == ",250000\n");
+    CHECK(line.find(",250000,") != std::string::npos); // triangles kept, then load and set-up
+    CHECK(line.substr(line.size() - 8) == ",0.0000\n"); // no first frame measured: 0 ms, not an empty field
     CHECK(row.slowestStageMs(1) == 31);
     CHECK(row.slowestStageMs(0) == 31);
+}
+
+TEST_CASE("a benchmark row's load and set-up stages go into the CSV as totals and into the JSON stage by stage",
+          "[bench]") {
+    BenchReport report;
+    report.device = "llvmpipe";
+    BenchRow row;
+    row.model = "a.obj->b.obj";
+    row.load = {{"a.obj: read", 2}, {"a.obj: parse (fast reader)", 3}};
+    row.setup = {{"vertex-cache order", 1.5}};
+    row.firstFrameMs = 7;
+    const std::string line = csvLine(report, row);
+    CHECK(line.substr(line.size() - 22) == ",5.0000,1.5000,7.0000\n");
+    CHECK(csvHeader().find(",triangles_kept,load_ms,setup_ms,first_frame_ms") != std::string::npos);
+    report.rows.push_back(row);
+    const std::string json = toJson(report);
+    CHECK(json.find("\"a.obj: parse (fast reader)\"") != std::string::npos);
+    CHECK(json.find("\"setup_stages\"") != std::string::npos);
+    CHECK(json.find("\"first_frame_ms\": 7.0") != std::string::npos);
+    // Generated meshes load nothing: an empty field.
+    row.load.clear();
+    const std::string generated = csvLine(report, row);
+    CHECK(generated.find(",,1.5000,7.0000\n") != std::string::npos);
 }
 
 TEST_CASE("the STREAM probe measures a plausible bandwidth", "[bench]") {
