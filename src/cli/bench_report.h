@@ -35,5 +35,7 @@ void printRow(std::FILE* out, const BenchReport& report, const BenchRow& row, bo
 void printSummary(std::FILE* out, const BenchReport& report);
 // The morph pass against the reference morph (rows of mode "morph-ref") at each vertex count that has both.
 void printReferenceSummary(std::FILE* out, const BenchReport& report);
+// Under a row: its load stages (model files) and set-up stages, each with its time, host clock.
+void printStages(std::FILE* out, const BenchRow& row);
 
 } // namespace vkmorph::bench

@@ -45,6 +45,16 @@ struct BenchRow {
     double bytesPerVertex = 0;       // what the morph pass reads and writes per vertex
     double buildMs = 0;              // ms, host: building the morph's correspondence (its first segment's; 0 when
                                      // nothing is built, as for the generated morph)
+    // Loading and set-up, host clock: each stage of loading the model files (empty for the generated meshes; the
+    // file name before each stage), of setting up the renderer, and the first frame after it.
+    std::vector<StageTime> load, setup;
+    double firstFrameMs = 0;
+
+    static double totalMs(const std::vector<StageTime>& stages) {
+        double ms = 0;
+        for (const StageTime& s : stages) ms += s.ms;
+        return ms;
+    }
 
     double frameMs() const { return morph.median + cull.median + raster.median + readback.median; }
     // The stage that bounds the pipelined rate: the device's work (its stages run one after another on one
