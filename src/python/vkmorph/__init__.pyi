@@ -32,6 +32,7 @@ class Alignment(enum.Enum):
     None_: int
     Center: int
     Bounds: int
+    Principal: int
 
 class CorrespondenceMethod(enum.Enum):
     Auto: int
