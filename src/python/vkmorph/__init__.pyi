@@ -216,6 +216,7 @@ class CorrespondenceReport:
 class Fidelity:
     start: float
     end: float
+    middleVolume: float
 
 class GltfTargetReport:
     name: str
