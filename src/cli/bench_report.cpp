@@ -5,13 +5,14 @@
 #include <nlohmann/json.hpp>
 
 namespace vkmorph::bench {
-namespace {
 
-std::string number(double value, int decimals = 4) {
+std::string number(double value, int decimals) {
     char text[64];
     std::snprintf(text, sizeof text, "%.*f", decimals, value);
     return text;
 }
+
+namespace {
 
 double percentOfStream(const BenchReport& report, const BenchRow& row) {
     if (!report.stream || report.stream->gigabytesPerSecond <= 0) return 0;
@@ -88,6 +89,23 @@ static nlohmann::json stagesJson(const std::vector<StageTime>& stages) {
     nlohmann::json list = nlohmann::json::array();
     for (const StageTime& s : stages) list.push_back({{"stage", s.stage}, {"ms", s.ms}});
     return list;
+}
+
+static nlohmann::json volumeJson(const std::vector<VolumeRow>& rows) {
+    nlohmann::json out = nlohmann::json::array();
+    for (const VolumeRow& row : rows)
+        out.push_back({{"model", row.model},
+                       {"grid", row.grid},
+                       {"lattice", row.lattice},
+                       {"build_ms", row.buildMs},
+                       {"frames", row.frames},
+                       {"volume", spread(row.volume)},
+                       {"raster", spread(row.raster)},
+                       {"triangles", row.triangles},
+                       {"fidelity_start", row.fidelityStart},
+                       {"fidelity_end", row.fidelityEnd},
+                       {"middle_volume", row.middleVolume}});
+    return out;
 }
 
 std::string toJson(const BenchReport& report) {

@@ -25,6 +25,9 @@ struct BenchReport {
     std::vector<VolumeRow> volumeRows; // --grids: the model pair as a volume at each grid
 };
 
+// A number with `decimals` digits after the point, as the table and the CSV write them.
+std::string number(double value, int decimals = 4);
+
 // The CSV columns (see README: Performance): one header line, then one line per row.
 std::string csvHeader();
 std::string csvLine(const BenchReport& report, const BenchRow& row);

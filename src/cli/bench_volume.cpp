@@ -3,7 +3,7 @@
 #include <algorithm>
 #include <chrono>
 
-#include <nlohmann/json.hpp>
+#include "cli/bench_report.h"
 
 namespace vkmorph::bench {
 namespace {
@@ -22,16 +22,6 @@ std::string latticeOf(const std::string& description) {
     from += marker.size();
     std::size_t to = description.find(" grid", from);
     return to == std::string::npos ? "" : description.substr(from, to - from);
-}
-
-nlohmann::json spreadJson(const Spread& s) {
-    return {{"median_ms", s.median}, {"p10_ms", s.p10}, {"p90_ms", s.p90}, {"samples", s.samples}};
-}
-
-std::string fixed(double value, int decimals) {
-    char text[64];
-    std::snprintf(text, sizeof text, "%.*f", decimals, value);
-    return text;
 }
 
 } // namespace
@@ -82,29 +72,12 @@ std::string volumeCsvLine(const std::string& device, const VolumeRow& row) {
     std::string name = device;
     std::replace(name.begin(), name.end(), ',', ';');
     std::string line = name + "," + row.model + "," + std::to_string(row.grid) + "," + row.lattice + "," +
-                       fixed(row.buildMs, 1) + "," + std::to_string(row.frames);
+                       number(row.buildMs, 1) + "," + std::to_string(row.frames);
     for (const Spread* s : {&row.volume, &row.raster})
-        line += "," + fixed(s->median, 4) + "," + fixed(s->p10, 4) + "," + fixed(s->p90, 4);
-    line += "," + std::to_string(row.triangles) + "," + fixed(100.0 * row.fidelityStart, 3) + "," +
-            fixed(100.0 * row.fidelityEnd, 3) + "," + fixed(100.0 * row.middleVolume, 2);
+        line += "," + number(s->median, 4) + "," + number(s->p10, 4) + "," + number(s->p90, 4);
+    line += "," + std::to_string(row.triangles) + "," + number(100.0 * row.fidelityStart, 3) + "," +
+            number(100.0 * row.fidelityEnd, 3) + "," + number(100.0 * row.middleVolume, 2);
     return line + "\n";
-}
-
-nlohmann::json volumeJson(const std::vector<VolumeRow>& rows) {
-    nlohmann::json out = nlohmann::json::array();
-    for (const VolumeRow& row : rows)
-        out.push_back({{"model", row.model},
-                       {"grid", row.grid},
-                       {"lattice", row.lattice},
-                       {"build_ms", row.buildMs},
-                       {"frames", row.frames},
-                       {"volume", spreadJson(row.volume)},
-                       {"raster", spreadJson(row.raster)},
-                       {"triangles", row.triangles},
-                       {"fidelity_start", row.fidelityStart},
-                       {"fidelity_end", row.fidelityEnd},
-                       {"middle_volume", row.middleVolume}});
-    return out;
 }
 
 void printVolumeRow(std::FILE* out, const VolumeRow& row, bool header) {

@@ -8,8 +8,6 @@
 #include <string>
 #include <vector>
 
-#include <nlohmann/json_fwd.hpp>
-
 #include "cli/bench_run.h"
 #include "cli/stats.h"
 
@@ -33,7 +31,6 @@ VolumeRow measureVolumeRow(Engine& engine, const std::string& model, const Mesh&
 
 std::string volumeCsvHeader();
 std::string volumeCsvLine(const std::string& device, const VolumeRow& row);
-nlohmann::json volumeJson(const std::vector<VolumeRow>& rows);
 void printVolumeRow(std::FILE* out, const VolumeRow& row, bool header);
 
 } // namespace vkmorph::bench

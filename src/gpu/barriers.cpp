@@ -2,6 +2,9 @@
 
 #include <cstddef>
 #include <cstdint>
+#include <string>
+
+#include "core/error.h"
 
 namespace vkmorph::gpu {
 
@@ -13,10 +16,12 @@ void bufferBarrier(VkCommandBuffer cmd, VkBuffer buffer, VkPipelineStageFlags2 s
 void bufferBarrier(VkCommandBuffer cmd, std::initializer_list<VkBuffer> buffers, VkPipelineStageFlags2 srcStage,
                    VkAccessFlags2 srcAccess, VkPipelineStageFlags2 dstStage, VkAccessFlags2 dstAccess) {
     constexpr std::size_t kMost = 8;
+    if (buffers.size() > kMost)
+        throw Error(ErrorKind::Runtime, "a buffer barrier names " + std::to_string(buffers.size()) +
+                                            " buffers; one call takes at most " + std::to_string(kMost));
     VkBufferMemoryBarrier2 barriers[kMost];
     std::uint32_t count = 0;
     for (VkBuffer buffer : buffers) {
-        if (count == kMost) break;
         barriers[count++] = {
             .sType = VK_STRUCTURE_TYPE_BUFFER_MEMORY_BARRIER_2,
             .srcStageMask = srcStage,
