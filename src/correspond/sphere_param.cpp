@@ -9,6 +9,8 @@
 #include <queue>
 #include <unordered_map>
 
+#include <Eigen/SparseCholesky>
+#include <Eigen/SparseCore>
 #include <glm/geometric.hpp>
 #include <glm/mat3x3.hpp>
 #include "mesh/edge_key.h"
@@ -19,6 +21,12 @@ namespace {
 
 constexpr std::uint32_t none = 0xffffffffu;
 constexpr double maxFilledArea = 0.05; // of the surface's own area
+// SphereLocator's walk takes a direction as inside a triangle when none of its weights is below -walkTolerance.
+// The weights of a direction inside a chord triangle sum to about the triangle's det(a, b, c) (twice its area), so
+// a triangle whose det is not above the tolerance cannot be told from its neighbours: the cut treats such a
+// triangle as it does a flipped one (a thin part crushed to specks by the Tutte map, the screwdriver's shaft).
+constexpr double walkTolerance = 1e-15;
+constexpr double smallestDet = walkTolerance;
 
 
 struct DisjointSets {
@@ -126,83 +134,34 @@ void splitEdges(MeshData& m, const std::vector<std::uint64_t>& edges,
     for (std::size_t i = 0; i < perTriangle.size(); ++i) *perTriangle[i] = std::move(arrays[i]);
 }
 
-// Conjugate gradients on the Laplacian L x = b of the unknowns (x holds the start and the answer), in 2 columns.
-// Rows: deg[i] x_i - sum over unknown neighbours j of x_j. Converged when the residual is 1e-13 of b.
+// The Laplacian L x = b of the unknowns, in 2 columns (x holds the answer): rows deg[i] x_i - sum over unknown
+// neighbours j of x_j, with deg the full degree (rim neighbours included), so L is symmetric positive definite. A
+// sparse Cholesky factorisation (LDLᵀ, fill-reducing AMD order): exact to rounding, and faster than conjugate
+// gradients to a tolerance near it (450-520 iterations for 50k unknowns).
 void solveLaplacian(const std::vector<std::uint32_t>& offsets, const std::vector<std::uint32_t>& adjacency,
                     const std::vector<std::uint32_t>& unknownIndex, const std::vector<std::uint32_t>& unknowns,
                     const std::vector<glm::dvec2>& b, std::vector<glm::dvec2>& x) {
     const std::size_t n = unknowns.size();
-    // The rows over the unknowns alone, compact.
-    std::vector<std::uint32_t> rowStart(n + 1, 0), columns;
-    std::vector<double> diagonal(n);
-    columns.reserve(7 * n);
+    if (n == 0) return;
+    using SparseMatrix = Eigen::SparseMatrix<double>;
+    const auto index = [](std::size_t i) { return static_cast<Eigen::Index>(i); };
+    // The lower triangle.
+    std::vector<Eigen::Triplet<double>> entries;
+    entries.reserve(4 * n);
     for (std::size_t i = 0; i < n; ++i) {
         const std::uint32_t v = unknowns[i];
-        diagonal[i] = double(offsets[v + 1] - offsets[v]);
+        entries.emplace_back(index(i), index(i), double(offsets[v + 1] - offsets[v]));
         for (std::uint32_t k = offsets[v]; k < offsets[v + 1]; ++k)
-            if (unknownIndex[adjacency[k]] != none) columns.push_back(unknownIndex[adjacency[k]]);
-        rowStart[i + 1] = static_cast<std::uint32_t>(columns.size());
+            if (const std::uint32_t j = unknownIndex[adjacency[k]]; j < i) entries.emplace_back(index(i), index(j), -1.0);
     }
-    auto apply = [&](const std::vector<glm::dvec2>& in, std::vector<glm::dvec2>& out) {
-        for (std::size_t i = 0; i < n; ++i) {
-            glm::dvec2 sum(0.0);
-            for (std::uint32_t k = rowStart[i]; k < rowStart[i + 1]; ++k) sum += in[columns[k]];
-            out[i] = diagonal[i] * in[i] - sum;
-        }
-    };
-    // Symmetric Gauss-Seidel preconditioner: z = M^-1 r with M = (D + L) D^-1 (D + U); rows sorted, so each row's
-    // columns below i come first.
-    std::vector<std::uint32_t> split(n);
-    for (std::size_t i = 0; i < n; ++i) {
-        std::sort(columns.begin() + rowStart[i], columns.begin() + rowStart[i + 1]);
-        split[i] = static_cast<std::uint32_t>(
-            std::lower_bound(columns.begin() + rowStart[i], columns.begin() + rowStart[i + 1], std::uint32_t(i)) -
-            columns.begin());
-    }
-    auto precondition = [&](const std::vector<glm::dvec2>& in, std::vector<glm::dvec2>& out) {
-        for (std::size_t i = 0; i < n; ++i) {
-            glm::dvec2 sum = in[i];
-            for (std::uint32_t k = rowStart[i]; k < split[i]; ++k) sum += out[columns[k]];
-            out[i] = sum / diagonal[i];
-        }
-        for (std::size_t i = n; i-- > 0;) {
-            glm::dvec2 sum = diagonal[i] * out[i];
-            for (std::uint32_t k = split[i]; k < rowStart[i + 1]; ++k) sum += out[columns[k]];
-            out[i] = sum / diagonal[i];
-        }
-    };
-    std::vector<glm::dvec2> r(n), p(n), q(n), z(n);
-    apply(x, q);
-    glm::dvec2 rr(0.0), bb(0.0), rz(0.0);
-    for (std::size_t i = 0; i < n; ++i) {
-        r[i] = b[i] - q[i];
-        rr += r[i] * r[i];
-        bb += b[i] * b[i];
-    }
-    precondition(r, z);
-    for (std::size_t i = 0; i < n; ++i) {
-        p[i] = z[i];
-        rz += r[i] * z[i];
-    }
-    const glm::dvec2 goal = 1e-26 * glm::max(bb, glm::dvec2(1e-300));
-    for (int it = 0; it < 5000 && (rr.x > goal.x || rr.y > goal.y); ++it) {
-        apply(p, q);
-        glm::dvec2 pq(0.0);
-        for (std::size_t i = 0; i < n; ++i) pq += p[i] * q[i];
-        const glm::dvec2 alpha(pq.x > 0 ? rz.x / pq.x : 0.0, pq.y > 0 ? rz.y / pq.y : 0.0);
-        rr = glm::dvec2(0.0);
-        for (std::size_t i = 0; i < n; ++i) {
-            x[i] += alpha * p[i];
-            r[i] -= alpha * q[i];
-            rr += r[i] * r[i];
-        }
-        precondition(r, z);
-        glm::dvec2 next(0.0);
-        for (std::size_t i = 0; i < n; ++i) next += r[i] * z[i];
-        const glm::dvec2 beta(rz.x > 0 ? next.x / rz.x : 0.0, rz.y > 0 ? next.y / rz.y : 0.0);
-        rz = next;
-        for (std::size_t i = 0; i < n; ++i) p[i] = z[i] + beta * p[i];
-    }
+    SparseMatrix matrix(index(n), index(n));
+    matrix.setFromTriplets(entries.begin(), entries.end());
+    const Eigen::SimplicialLDLT<SparseMatrix, Eigen::Lower> solver(matrix);
+    if (solver.info() != Eigen::Success) return; // x stays 0: every triangle flat, and the cut refused
+    Eigen::MatrixXd rhs(index(n), 2);
+    for (std::size_t i = 0; i < n; ++i) rhs(index(i), 0) = b[i].x, rhs(index(i), 1) = b[i].y;
+    const Eigen::MatrixXd solution = solver.solve(rhs);
+    for (std::size_t i = 0; i < n; ++i) x[i] = {solution(index(i), 0), solution(index(i), 1)};
 }
 
 // Vertex adjacency (unique neighbours) in CSR form.
@@ -544,7 +503,7 @@ std::optional<SphereEmbedding> embedFrom(GenusZeroMesh& g, int axis, std::string
         }
     }
 
-    // 3. Tutte embedding of both discs at once: cycle on the unit circle by arc length, the rest by CG.
+    // 3. Tutte embedding of both discs at once: cycle on the unit circle by arc length, the rest by one sparse solve.
     const std::size_t n = m.positions.size();
     std::vector<glm::dvec2> plane(n, glm::dvec2(0.0));
     {
@@ -591,8 +550,8 @@ std::optional<SphereEmbedding> embedFrom(GenusZeroMesh& g, int axis, std::string
                                                   vertexSide[v] == 0 || onRim[v] ? z : -z));
     }
 
-    // 5. Repair: move the vertices of flipped triangles, and their neighbours, towards the normalised average of
-    // their own neighbours where that flips nothing more.
+    // 5. Repair: move the vertices of flipped triangles (and of those too small to locate, smallestDet), and their
+    // neighbours, towards the normalised average of their own neighbours where that flips nothing more.
     std::vector<std::uint32_t> triOffsets(n + 1, 0), vertexTris(m.triangles.size());
     for (const std::uint32_t v : m.triangles) ++triOffsets[v + 1];
     for (std::size_t v = 0; v < n; ++v) triOffsets[v + 1] += triOffsets[v];
@@ -605,7 +564,7 @@ std::optional<SphereEmbedding> embedFrom(GenusZeroMesh& g, int axis, std::string
         int bad = 0;
         for (std::uint32_t k = triOffsets[v]; k < triOffsets[v + 1]; ++k) {
             const std::uint32_t t = vertexTris[k];
-            bad += !(det(s[m.triangles[3 * t]], s[m.triangles[3 * t + 1]], s[m.triangles[3 * t + 2]]) > 0.0);
+            bad += !(det(s[m.triangles[3 * t]], s[m.triangles[3 * t + 1]], s[m.triangles[3 * t + 2]]) > smallestDet);
         }
         return bad;
     };
@@ -627,7 +586,7 @@ std::optional<SphereEmbedding> embedFrom(GenusZeroMesh& g, int axis, std::string
     // move, and a vertex that a move leaves beside a flipped triangle is queued if the sweep has not passed it.
     auto isFlipped = [&](std::uint32_t t) {
         return !(det(s[m.triangles[3 * std::size_t(t)]], s[m.triangles[3 * std::size_t(t) + 1]],
-                     s[m.triangles[3 * std::size_t(t) + 2]]) > 0.0);
+                     s[m.triangles[3 * std::size_t(t) + 2]]) > smallestDet);
     };
     const std::size_t repairTriangles = m.triangles.size() / 3; // after the cut's splits
     std::vector<std::uint8_t> flippedNow(repairTriangles, 0);
@@ -666,7 +625,7 @@ std::optional<SphereEmbedding> embedFrom(GenusZeroMesh& g, int axis, std::string
     }
     out.repairedFlips = flippedAtFirst > flipped ? flippedAtFirst - flipped : 0;
     if (flipped > 0) {
-        if (whyNot) *whyNot = std::to_string(flipped) + " triangles flipped on the sphere";
+        if (whyNot) *whyNot = std::to_string(flipped) + " triangles flipped (or too small to locate) on the sphere";
         return std::nullopt;
     }
     return out;
@@ -818,7 +777,7 @@ SphereLocator::Hit SphereLocator::locate(const glm::dvec3& direction) const {
         for (std::size_t step = 0; step < steps && t != none; ++step) {
             const glm::dvec3 w = weights(t);
             int worst = -1;
-            double most = -1e-15;
+            double most = -walkTolerance;
             if (w.x < most) worst = 1, most = w.x; // opposite corner 0: edge (1, 2)
             if (w.y < most) worst = 2, most = w.y; // edge (2, 0)
             if (w.z < most) worst = 0, most = w.z; // edge (0, 1)

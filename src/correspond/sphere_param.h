@@ -11,7 +11,9 @@
 //    gets a unit vector, and no triangle is flipped (every triangle's corners run counter-clockwise seen from
 //    outside, det(a, b, c) > 0), so the spherical triangles tile the sphere once. First the surface is cut along
 //    a simple cycle into two discs of about equal size, each a Tutte disc on its own hemisphere, the cut made again
-//    from up to six seeds (fast; the test pairs were measured with it). Where the cut needed flipped triangles
+//    from up to six seeds (fast; the test pairs were measured with it; one sparse Cholesky solve a cut). A
+//    triangle too small on the sphere for the locator to place a direction in it (det(a, b, c) at most its walk's
+//    tolerance, 1e-15) counts as flipped. Where the cut needed flipped triangles
 //    repaired or every cut leaves some flipped (thin parts), mapOntoSphere (conformal_sphere.h): the mesh less one vertex's star is a disc, given a Tutte
 //    embedding with positive weights (one-to-one by Floater's theorem) and put on the sphere by inverse
 //    stereographic projection after a Möbius balancing; the weights are then reweighted by the stretch on the
