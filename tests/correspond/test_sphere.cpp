@@ -169,10 +169,19 @@ TEST_CASE("the sphere embedding is valid: every vertex on the unit sphere, no tr
         INFO(why);
         REQUIRE(e);
         if (std::string(name) == "more/decimated-knight" || std::string(name) == "more/screwdriver")
-            CHECK_FALSE(e->cut); // the cut method refuses the one and needs repairs on the other
+            CHECK_FALSE(e->cut); // the cut method refuses both: flipped triangles, and triangles too small to locate
         REQUIRE(e->points.size() == g->mesh.vertexCount());
         CHECK(vkmorph::offSphere(e->points) == 0);
         CHECK(vkmorph::flippedTriangles(g->mesh.triangles, e->points) == 0);
+        // No triangle so small that the locator's walk (tolerance 1e-15 on weights summing to about its det)
+        // cannot tell it from its neighbours: the screwdriver's cuts have 111-141 (det down to 4e-19).
+        std::size_t specks = 0;
+        for (std::size_t t = 0; t < g->mesh.triangleCount(); ++t) {
+            const auto& tri = g->mesh.triangles;
+            const glm::dvec3 &p0 = e->points[tri[3 * t]], &p1 = e->points[tri[3 * t + 1]], &p2 = e->points[tri[3 * t + 2]];
+            specks += !(glm::dot(p0, glm::cross(p1, p2)) > 1e-15);
+        }
+        CHECK(specks == 0);
         // Still the same closed surface after the edge splits.
         const vkmorph::MeshStats s = vkmorph::analyse(g->mesh);
         CHECK(s.closed());
