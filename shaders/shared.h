@@ -51,6 +51,11 @@ struct NormalsParams {
 // SPEC_STORAGE_OUTPUT: 1 = write the morphed vertices through the storage buffer at set 0, binding 1, 0 = by
 // address (when they are more bytes than maxStorageBufferRange). lavapipe stores through an address lane by lane,
 // about 4x slower than through a descriptor (the pass then ran at a fifth of the reference: README: Performance).
+// The normal pass's SPEC_NORMALS_DESCRIPTORS: 1 = the morphed positions, triangles and adjacency read as uniform
+// texel buffers (set 0, bindings 0 to 3: lavapipe gathers texel fetches, and loads through an address or a storage
+// buffer lane by lane) and the normals written through the storage buffer at binding 4; 0 = all by address (the
+// morphed vertices past maxStorageBufferRange, or more texels than maxTexelBufferElements).
+#define SPEC_NORMALS_DESCRIPTORS 0
 #define SPEC_TEXEL_SHAPES 0
 #define SPEC_MORPH_SHAPES 1
 #define SPEC_MORPH_FLAGS 2

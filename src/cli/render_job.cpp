@@ -10,7 +10,10 @@
 #include <fstream>
 #include <functional>
 #include <limits>
+#include <mutex>
+#include <optional>
 #include <sstream>
+#include <thread>
 
 #include <unistd.h>
 
@@ -478,15 +481,55 @@ std::vector<float> weightMapFromText(const std::string& text, const std::string&
     return readWeightMap(in, name);
 }
 
+std::vector<Mesh> loadMeshFiles(const std::vector<std::string>& paths) {
+    // Two at a time: a load's serial stages (reading, the text check, triangles and edges, normals) leave a core
+    // idle that the other load uses; the fast OBJ reader's parse already runs on every core. Two, not more, so
+    // that at most two files' text is in memory at once.
+    constexpr std::size_t kAtOnce = 2;
+    std::vector<std::optional<Mesh>> meshes(paths.size());
+    std::vector<std::exception_ptr> errors(paths.size());
+    std::mutex lock;
+    std::size_t next = 0, firstFailed = paths.size();
+    auto work = [&] {
+        for (;;) {
+            std::size_t i;
+            {
+                std::lock_guard<std::mutex> hold(lock);
+                // Past a failed file nothing more is started, as if they were read one after another.
+                if (next >= firstFailed) return;
+                i = next++;
+            }
+            try {
+                meshes[i] = Mesh::load(paths[i]);
+            } catch (...) {
+                errors[i] = std::current_exception();
+                std::lock_guard<std::mutex> hold(lock);
+                firstFailed = std::min(firstFailed, i);
+            }
+        }
+    };
+    {
+        std::vector<std::jthread> helpers;
+        for (std::size_t k = 1; k < std::min(kAtOnce, paths.size()); ++k) helpers.emplace_back(work);
+        work();
+    }
+    // The first file in the list that failed, which is the error reading them one by one would give: every file
+    // before it was read.
+    for (std::exception_ptr& error : errors)
+        if (error) std::rethrow_exception(error);
+    std::vector<Mesh> out;
+    out.reserve(paths.size());
+    for (std::optional<Mesh>& mesh : meshes) out.push_back(std::move(*mesh));
+    return out;
+}
+
 std::vector<Mesh> loadKeyframes(const RenderJob& job, std::vector<std::string>* warnings) {
     if (job.meshes.size() > 64) throw Error(ErrorKind::Usage, "at most 64 keyframes");
     if (job.meshes.empty()) return {Mesh::demoSphere(), Mesh::demoCube()};
-    std::vector<Mesh> keyframes;
-    for (const std::string& path : job.meshes) {
-        keyframes.push_back(Mesh::load(path));
-        if (warnings)
-            for (const std::string& w : keyframes.back().warnings()) warnings->push_back(w);
-    }
+    std::vector<Mesh> keyframes = loadMeshFiles(job.meshes);
+    if (warnings)
+        for (const Mesh& mesh : keyframes)
+            for (const std::string& w : mesh.warnings()) warnings->push_back(w);
     if (keyframes.size() == 1) keyframes.push_back(keyframes.front()); // one mesh: a still, or an orbit about it
     return keyframes;
 }

@@ -119,6 +119,10 @@ void placeBeside(RenderJob& job, const std::string& jobFile);
 // else `frames`.
 std::uint32_t framesToRender(const RenderJob& job);
 
+// Mesh files loaded two at a time, in their order; where any fails, the Error of the first in the list that
+// fails, as loading them one after another would give (nothing after it is started once it is known).
+std::vector<Mesh> loadMeshFiles(const std::vector<std::string>& paths);
+
 // The job's meshes: its files, or the built-in demo's two shapes when it names none. Warnings (a missing material
 // file) go to `warnings`.
 std::vector<Mesh> loadKeyframes(const RenderJob& job, std::vector<std::string>* warnings = nullptr);

@@ -8,11 +8,18 @@
 
 namespace vkmorph {
 
+std::optional<std::vector<std::uint32_t>> vertexCacheOrder(const std::vector<std::uint32_t>& triangles,
+                                                          std::size_t vertexCount) {
+    if (triangles.size() < 3 || triangles.size() / 3 > kLargestReordered) return std::nullopt;
+    std::vector<std::uint32_t> ordered(triangles.size());
+    meshopt_optimizeVertexCache(ordered.data(), triangles.data(), triangles.size(), vertexCount);
+    return ordered;
+}
+
 bool optimizeTriangleOrder(MeshData& mesh) {
-    if (mesh.triangles.size() < 3 || mesh.triangleCount() > kLargestReordered) return false;
-    std::vector<std::uint32_t> ordered(mesh.triangles.size());
-    meshopt_optimizeVertexCache(ordered.data(), mesh.triangles.data(), mesh.triangles.size(), mesh.vertexCount());
-    mesh.triangles.swap(ordered);
+    std::optional<std::vector<std::uint32_t>> ordered = vertexCacheOrder(mesh.triangles, mesh.vertexCount());
+    if (!ordered) return false;
+    mesh.triangles.swap(*ordered);
     return true;
 }
 

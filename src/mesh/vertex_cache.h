@@ -5,6 +5,9 @@
 #pragma once
 
 #include <cstddef>
+#include <cstdint>
+#include <optional>
+#include <vector>
 
 #include "mesh/mesh.h"
 
@@ -17,5 +20,10 @@ constexpr std::size_t kLargestReordered = 4'000'000;
 // Reorders mesh.triangles (the same triangles, each with its corners in the same cyclic order) for vertex reuse,
 // unless the mesh has more than kLargestReordered triangles. Returns whether it did.
 bool optimizeTriangleOrder(MeshData& mesh);
+
+// The same order as a new array, the triangles left as they are (so that it can be made on a thread while others
+// read them); nothing where optimizeTriangleOrder would leave the order as it is.
+std::optional<std::vector<std::uint32_t>> vertexCacheOrder(const std::vector<std::uint32_t>& triangles,
+                                                          std::size_t vertexCount);
 
 } // namespace vkmorph

@@ -187,8 +187,21 @@ MorphPass::MorphPass(gpu::Context& context, const std::vector<const MeshData*>& 
         triangles_ = gpu::uploadBuffer(context, base.triangles.data(), base.triangles.size() * 4, kInputUsage);
         adjacencyStart_ = gpu::uploadBuffer(context, adjacency.start.data(), adjacency.start.size() * 4, kInputUsage);
         adjacency_ = gpu::uploadBuffer(context, adjacency.triangles.data(), adjacency.triangles.size() * 4, kInputUsage);
-        normalPipeline_ = gpu::createComputePipeline(context, gpu::shaders::normalsCompute(), VK_NULL_HANDLE,
-                                                     sizeof(shader::NormalsParams));
+        // Through descriptors where the morph pass writes through one and the texels fit (SPEC_NORMALS_DESCRIPTORS).
+        const std::uint64_t texelLimit = std::min<std::uint64_t>(context.limits().maxTexelBufferElements, 0x7fffffff);
+        normalDescriptors_ = storageOutput_ && 2 * std::uint64_t(vertexCount_) <= texelLimit &&
+                             base.triangles.size() <= texelLimit;
+        // The shader declares the bindings either way: by address, they hold the placeholder.
+        auto bound = [&](const gpu::Buffer& buffer) { return normalDescriptors_ ? &buffer : &placeholder_; };
+        normalSet_ = gpu::TexelBufferSet(context,
+                                         {{bound(morphed_), VK_FORMAT_R32G32B32A32_SFLOAT},
+                                          {bound(triangles_), VK_FORMAT_R32_UINT},
+                                          {bound(adjacencyStart_), VK_FORMAT_R32_UINT},
+                                          {bound(adjacency_), VK_FORMAT_R32_UINT}},
+                                         VK_SHADER_STAGE_COMPUTE_BIT, nullptr, {bound(morphed_)});
+        normalPipeline_ = gpu::createComputePipeline(context, gpu::shaders::normalsCompute(), normalSet_.layout(),
+                                                     sizeof(shader::NormalsParams),
+                                                     {{SPEC_NORMALS_DESCRIPTORS, normalDescriptors_ ? 1u : 0u}});
     }
 }
 
@@ -216,16 +229,22 @@ void MorphPass::record(VkCommandBuffer cmd, const MorphWeights& weights) const {
     gpu::dispatchLinear(cmd, context_->limits(), vertexCount_, MORPH_WORKGROUP_SIZE);
 
     if (triangleCount_ > 0) {
-        // The normal pass reads positions that other invocations of the morph pass wrote.
-        gpu::bufferBarrier(cmd, morphed_.handle(), VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT,
+        // The normal pass reads positions that other invocations of the morph pass wrote (as texels, or by
+        // address), and writes the normals beside them. By address, the placeholder is bound where the morph
+        // pass writes (as far as the descriptors say) and the normal pass reads and writes.
+        gpu::bufferBarrier(cmd, {morphed_.handle(), placeholder_.handle()}, VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT,
                            VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT, VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT,
-                           VK_ACCESS_2_SHADER_STORAGE_READ_BIT | VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT);
+                           VK_ACCESS_2_SHADER_SAMPLED_READ_BIT | VK_ACCESS_2_SHADER_STORAGE_READ_BIT |
+                               VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT);
         shader::NormalsParams normalParams{.morphed = morphed_.address(),
                                            .triangles = triangles_.address(),
                                            .adjacencyStart = adjacencyStart_.address(),
                                            .adjacency = adjacency_.address(),
                                            .vertexCount = vertexCount_};
         vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, normalPipeline_.handle());
+        VkDescriptorSet normalSet = normalSet_.set();
+        vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, normalPipeline_.layout(), 0, 1, &normalSet, 0,
+                                nullptr);
         vkCmdPushConstants(cmd, normalPipeline_.layout(), VK_SHADER_STAGE_COMPUTE_BIT, 0, sizeof(normalParams),
                            &normalParams);
         gpu::dispatchLinear(cmd, context_->limits(), vertexCount_, NORMALS_WORKGROUP_SIZE);

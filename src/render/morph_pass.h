@@ -53,6 +53,9 @@ public:
     // Whether the morphed vertices are written through a storage-buffer descriptor (see SPEC_STORAGE_OUTPUT), as
     // they are wherever they fit its range; else by address.
     bool outputByDescriptor() const { return storageOutput_; }
+    // Whether the normal pass reads and writes through descriptors (see SPEC_NORMALS_DESCRIPTORS), else by address;
+    // false without a normal pass.
+    bool normalsByDescriptor() const { return normalDescriptors_; }
     std::uint32_t vertexCount() const { return vertexCount_; }
     std::uint32_t shapeCount() const { return shapeCount_; }
 
@@ -73,6 +76,8 @@ private:
     // The normal pass, with MorphPassOptions::recomputeNormals.
     std::uint32_t triangleCount_ = 0;
     gpu::Buffer triangles_, adjacencyStart_, adjacency_;
+    bool normalDescriptors_ = false;  // SPEC_NORMALS_DESCRIPTORS
+    gpu::TexelBufferSet normalSet_;   // bindings 0-3 the morphed vertices, triangles, adjacency as texels, 4 the output
     gpu::Pipeline normalPipeline_;
 };
 

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cstdlib>
 #include <deque>
+#include <future>
 #include <numeric>
 #include <optional>
 
@@ -93,6 +94,29 @@ void checkVolume(const RenderSettings& s, const MorphSegment& segment) {
                                "or choose another correspondence");
     checkMesh(s, segment.end); // its end is drawn as a mesh of its own
 }
+
+// The vertex-cache order of a mesh's triangles (see optimizeTriangleOrder), made on a thread of its own from the
+// moment this is made; the triangles must not change until apply (or the destructor, which waits) has run.
+class VertexCacheOrder {
+public:
+    VertexCacheOrder(bool wanted, const MeshData& mesh) {
+        if (wanted)
+            order_ = std::async(std::launch::async, [&triangles = mesh.triangles, n = mesh.vertexCount()] {
+                return vertexCacheOrder(triangles, n);
+            });
+    }
+    // Puts the order in place, once; whether it changed anything.
+    bool apply(MeshData& mesh) {
+        if (!order_.valid()) return false;
+        std::optional<std::vector<std::uint32_t>> ordered = order_.get();
+        if (!ordered) return false;
+        mesh.triangles.swap(*ordered);
+        return true;
+    }
+
+private:
+    std::future<std::optional<std::vector<std::uint32_t>>> order_;
+};
 
 } // namespace
 
@@ -200,9 +224,12 @@ std::unique_ptr<MorphRenderer::Segment> MorphRenderer::buildSegment(gpu::Context
     const RenderModes& modes = settings.modes;
     VkFormat color = OffscreenTarget::kColorFormat, depth = passes_->target.depthFormat();
     VkSampleCountFlagBits samples = passes_->target.samples();
-    // Before the morph pass too: its normal pass gathers over each vertex's triangles in this order.
-    if ((modes.surface || modes.hiddenLine) && settings.raster.vertexCacheOrder && optimizeTriangleOrder(s.start))
-        clock.lap("vertex-cache order");
+    // The vertex-cache order is made on a thread while the morph pass uploads the shapes and the closed-surface
+    // test runs (both only read the triangles; neither depends on their order); it is in place before the
+    // surface pass uploads the triangles. The normal pass gathers over each vertex's triangles in this order, so
+    // where normals are recomputed it is in place before the morph pass too.
+    VertexCacheOrder order((modes.surface || modes.hiddenLine) && settings.raster.vertexCacheOrder, s.start);
+    if (s.options.recomputeNormals && order.apply(s.start)) clock.lap("vertex-cache order");
     std::vector<std::uint32_t> points = modes.points ? pointElements(s.start) : std::vector<std::uint32_t>{};
     std::vector<const MeshData*> shapes = {&s.start, &s.end};
     for (const MeshData& extra : s.moreShapes) shapes.push_back(&extra);
@@ -218,6 +245,7 @@ std::unique_ptr<MorphRenderer::Segment> MorphRenderer::buildSegment(gpu::Context
     for (MeshData& extra : s.moreShapes) releaseVertices(extra);
     bool closed = (modes.surface || modes.hiddenLine) && cullBackFaces(settings, s.start);
     if (modes.surface || modes.hiddenLine) clock.lap("closed-surface test");
+    if (order.apply(s.start)) clock.lap("vertex-cache order (the wait for its thread)");
     if (modes.surface || modes.hiddenLine)
         segment->surface.emplace(context, s.start,
                                  SurfacePassConfig{.shading = settings.shading,

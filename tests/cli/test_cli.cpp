@@ -82,6 +82,27 @@ TEST_CASE("vkmorph reports bad input with exit code 2 and writes nothing", "[cli
     }
 }
 
+// The keyframes load two at a time: the error is still the first failing file's in the list, alone.
+TEST_CASE("vkmorph reports the first of several bad keyframes, as reading them in turn would", "[cli]") {
+    fs::path dir = test::testOutputDir("cli-first-bad");
+    const std::string box = "'" + data("obj/box.obj") + "' ", malformed = "'" + data("obj/invalid-malformed.obj") + "' ",
+                      empty = "'" + data("obj/invalid-empty.obj") + "' ";
+    struct Case {
+        std::string meshes, reported, notReported;
+    };
+    for (const Case& c : {Case{malformed + empty, "invalid-malformed.obj:", "invalid-empty.obj"},
+                          Case{empty + malformed, "invalid-empty.obj", "invalid-malformed.obj"},
+                          Case{box + box + empty + malformed, "invalid-empty.obj", "invalid-malformed.obj"},
+                          Case{box + malformed + box + empty, "invalid-malformed.obj:", "invalid-empty.obj"}}) {
+        CliResult r = runCli("render " + c.meshes + "--out never-written", dir);
+        INFO(c.meshes << "\n" << r.output);
+        CHECK(r.exitCode == 2);
+        CHECK_THAT(r.output, Catch::Contains(c.reported));
+        CHECK_THAT(r.output, !Catch::Contains(c.notReported));
+        CHECK_FALSE(fs::exists(dir / "never-written"));
+    }
+}
+
 TEST_CASE("without a Vulkan driver vkmorph says what to install, exits 1 and writes nothing", "[cli]") {
     fs::path dir = test::testOutputDir("cli-no-device");
     for (std::string command : {"render --out never-written", "devices"}) {

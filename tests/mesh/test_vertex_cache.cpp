@@ -59,3 +59,18 @@ TEST_CASE("the triangle order is optimised for vertex reuse, keeping every trian
     CHECK(before > 2.0);
     CHECK(after < 0.8);
 }
+
+// The renderer makes the order on a thread while other set-up steps read the triangles: vertexCacheOrder leaves
+// them as they are and gives the order optimizeTriangleOrder puts in place.
+TEST_CASE("the vertex-cache order as a new array leaves the triangles alone", "[mesh]") {
+    MeshData mesh = makeSpherePair(530, false).sphere;
+    std::reverse(mesh.triangles.begin(), mesh.triangles.end()); // winding reversed: any order that is not optimal
+    const std::vector<std::uint32_t> before = mesh.triangles;
+    std::optional<std::vector<std::uint32_t>> ordered = vertexCacheOrder(mesh.triangles, mesh.vertexCount());
+    REQUIRE(ordered);
+    CHECK(mesh.triangles == before);
+    CHECK(*ordered != before);
+    REQUIRE(optimizeTriangleOrder(mesh));
+    CHECK(mesh.triangles == *ordered);
+    CHECK_FALSE(vertexCacheOrder({0, 1}, 2)); // less than one triangle
+}

@@ -147,6 +147,7 @@ TEST_CASE("recomputed normals match the CPU's area-weighted normals of the morph
     test::ValidationScope validation(context);
     MeshData a = demoSphere(6), b = demoCube(6);
     MorphPass pass(context, a, b, {.recomputeNormals = true});
+    CHECK(pass.normalsByDescriptor()); // the limits test covers the normal pass by address
     for (float t : {0.0f, 0.4f, 1.0f}) {
         INFO("t = " << t);
         std::vector<float> out = run(context, pass, MorphWeights::between(2, 0, 1, t));
