@@ -1,6 +1,7 @@
 #include "correspond/triangle_bvh.h"
 
 #include <algorithm>
+#include <cmath>
 #include <numeric>
 
 #include <glm/common.hpp>
@@ -18,6 +19,39 @@ constexpr std::uint32_t leafSize = 4;
 float boxDistance2(const glm::vec3& p, const glm::vec3& min, const glm::vec3& max) {
     const glm::vec3 d = glm::max(glm::max(min - p, p - max), glm::vec3(0.0f));
     return glm::dot(d, d);
+}
+
+// Where the ray enters the box, as a distance along it, or infinity where it misses the box within `limit`.
+float rayBoxEntry(const glm::vec3& origin, const glm::vec3& inverse, const glm::vec3& min, const glm::vec3& max,
+                  float limit) {
+    float near = 0.0f, far = limit;
+    for (int axis = 0; axis < 3; ++axis) {
+        if (std::isinf(inverse[axis])) { // parallel to the slab: inside it or never
+            if (origin[axis] < min[axis] || origin[axis] > max[axis]) return INFINITY;
+            continue;
+        }
+        float a = (min[axis] - origin[axis]) * inverse[axis], b = (max[axis] - origin[axis]) * inverse[axis];
+        near = std::max(near, std::min(a, b));
+        far = std::min(far, std::max(a, b));
+    }
+    return near <= far ? near : INFINITY;
+}
+
+// The distance along the ray to triangle (a, b, c) (Moller-Trumbore), or infinity where it misses.
+float rayTriangle(const glm::vec3& origin, const glm::vec3& direction, const glm::vec3& a, const glm::vec3& b,
+                  const glm::vec3& c, glm::vec3& barycentric) {
+    const glm::vec3 e1 = b - a, e2 = c - a, p = glm::cross(direction, e2);
+    const float det = glm::dot(e1, p);
+    if (det == 0.0f) return INFINITY;
+    const float inv = 1.0f / det;
+    const glm::vec3 s = origin - a;
+    const float u = glm::dot(s, p) * inv;
+    if (u < 0.0f || u > 1.0f) return INFINITY;
+    const glm::vec3 q = glm::cross(s, e1);
+    const float v = glm::dot(direction, q) * inv;
+    if (v < 0.0f || u + v > 1.0f) return INFINITY;
+    barycentric = glm::vec3(1.0f - u - v, u, v);
+    return glm::dot(e2, q) * inv;
 }
 
 } // namespace
@@ -153,6 +187,51 @@ bool TriangleBvh::anyWithin(const glm::vec3& p, float radius) const {
         }
     }
     return false;
+}
+
+SurfaceHit TriangleBvh::firstHit(const glm::vec3& origin, const glm::vec3& direction, float maxDistance,
+                                 std::uint32_t skip) const {
+    SurfaceHit hit;
+    if (nodes_.empty()) return hit;
+    const glm::vec3 inverse(1.0f / direction.x, 1.0f / direction.y, 1.0f / direction.z);
+    float best = maxDistance;
+    struct Entry {
+        std::uint32_t node;
+        float entry;
+    };
+    Entry stack[64];
+    int top = 0;
+    stack[top++] = {0, rayBoxEntry(origin, inverse, nodes_[0].min, nodes_[0].max, best)};
+    while (top > 0) {
+        const Entry e = stack[--top];
+        if (!(e.entry <= best)) continue;
+        const Node& n = nodes_[e.node];
+        if (n.count > 0) {
+            for (std::uint32_t i = n.first; i < n.first + n.count; ++i) {
+                if (ids_[i] == skip) continue;
+                glm::vec3 barycentric(0.0f);
+                const float s = rayTriangle(origin, direction, corners_[3 * std::size_t(i)],
+                                            corners_[3 * std::size_t(i) + 1], corners_[3 * std::size_t(i) + 2],
+                                            barycentric);
+                if (s > 0.0f && s < best) {
+                    best = s;
+                    hit = {ids_[i], barycentric, origin + s * direction, s * s};
+                }
+            }
+            continue;
+        }
+        // Nearer child on top of the stack.
+        const float el = rayBoxEntry(origin, inverse, nodes_[n.first].min, nodes_[n.first].max, best);
+        const float er = rayBoxEntry(origin, inverse, nodes_[n.first + 1].min, nodes_[n.first + 1].max, best);
+        if (el <= er) {
+            if (er <= best) stack[top++] = {n.first + 1, er};
+            if (el <= best) stack[top++] = {n.first, el};
+        } else {
+            if (el <= best) stack[top++] = {n.first, el};
+            if (er <= best) stack[top++] = {n.first + 1, er};
+        }
+    }
+    return hit;
 }
 
 } // namespace vkmorph

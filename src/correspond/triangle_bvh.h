@@ -35,6 +35,12 @@ public:
     // does, so it is much cheaper than closest() when the answer is yes.
     bool anyWithin(const glm::vec3& p, float radius) const;
 
+    // The first point of the surface on the ray origin + s * direction for 0 < s <= maxDistance (direction of unit
+    // length, so distanceSquared is s squared), leaving out triangle `skip` (the one the ray starts on); not
+    // found() when there is none. Ties go to whichever triangle is met first, deterministically.
+    SurfaceHit firstHit(const glm::vec3& origin, const glm::vec3& direction, float maxDistance,
+                        std::uint32_t skip = SurfaceHit::none) const;
+
     bool empty() const { return nodes_.empty(); }
 
 private:

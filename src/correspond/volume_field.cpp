@@ -23,6 +23,7 @@ constexpr float kExactBand = 2.5f;        // cells about a surface where every s
 // within its jump of 1 at the surface.
 constexpr double kWindingAccuracy = 1.5;
 constexpr float kThinReach = 0.87f; // cells: every point is this close to some sample (half a cell's diagonal)
+constexpr float kThinPart = 1.0f;   // cells: a part thinner than this along its normal can fall between the samples
 
 // Runs body(z) for z in [0, count) on a few threads; each z is independent, so the result does not depend on them.
 template <class Body>
@@ -123,16 +124,63 @@ std::vector<float> bandDistances(const VolumeField& f, const MeshData& mesh, flo
     return squared;
 }
 
+// Triangles on a part thinner than kThinPart cells along their normal: from the triangle's centroid, along the
+// normal one way or the other, the inside (|w| > 1/2 halfway) ends at another triangle facing about the opposite
+// way (normals within 60 degrees of opposed: a plate, a rod, a cone's tip, not the other face of a right-angled
+// edge) within that distance, and past it is outside. The samples can miss such a part whatever lies beside it.
+// Each triangle is decided alone, so the set does not depend on the threads.
+std::vector<std::uint32_t> thinTriangles(const VolumeField& f, const MeshData& mesh, const MeshQueries& queries) {
+    const std::size_t count = mesh.triangleCount();
+    const float reach = kThinPart * f.cell, past = 0.05f * f.cell;
+    auto normalOf = [&](std::size_t t) {
+        const glm::vec3& a = mesh.positions[mesh.triangles[3 * t]];
+        return glm::cross(mesh.positions[mesh.triangles[3 * t + 1]] - a, mesh.positions[mesh.triangles[3 * t + 2]] - a);
+    };
+    constexpr std::uint32_t kChunk = 256;
+    std::vector<std::uint8_t> thin(count, 0);
+    forEachSlice(std::uint32_t((count + kChunk - 1) / kChunk), [&](std::uint32_t chunk) {
+        for (std::size_t t = std::size_t(chunk) * kChunk; t < std::min(count, std::size_t(chunk + 1) * kChunk); ++t) {
+            const glm::vec3 cross = normalOf(t);
+            const float length = glm::length(cross);
+            if (!(length > 0.0f)) continue;
+            const glm::vec3 n = cross / length;
+            const glm::vec3 centroid = (mesh.positions[mesh.triangles[3 * t]] + mesh.positions[mesh.triangles[3 * t + 1]] +
+                                        mesh.positions[mesh.triangles[3 * t + 2]]) / 3.0f;
+            for (float side : {-1.0f, 1.0f}) {
+                const glm::vec3 direction = side * n;
+                const SurfaceHit hit = queries.bvh.firstHit(centroid, direction, reach, std::uint32_t(t));
+                if (!hit.found()) continue;
+                const glm::vec3 other = normalOf(hit.triangle);
+                const float otherLength = glm::length(other);
+                if (!(otherLength > 0.0f) || std::abs(glm::dot(other, n)) < 0.5f * otherLength) continue;
+                const float s = std::sqrt(hit.distanceSquared);
+                if (std::abs(queries.winding.at(centroid + 0.5f * s * direction, kWindingAccuracy)) > 0.5 &&
+                    std::abs(queries.winding.at(centroid + (s + past) * direction, kWindingAccuracy)) < 0.5) {
+                    thin[t] = 1;
+                    break;
+                }
+            }
+        }
+    });
+    std::vector<std::uint32_t> triangles;
+    for (std::size_t t = 0; t < count; ++t)
+        if (thin[t]) triangles.insert(triangles.end(), mesh.triangles.begin() + 3 * t, mesh.triangles.begin() + 3 * t + 3);
+    return triangles;
+}
+
 // A part thinner than a cell can pass between the samples, all of them outside it, and vanish from the surface
-// (a tail, a horn's tip, a thin panel). A sample outside, within kThinReach cells of the surface, none of whose 26
-// neighbours is inside, is next to such a part: where the surface were locally flat and the part a cell thick or
-// more, one of them would be inside, since the best of the 26 steps goes at least a cell along any normal. It
-// becomes inside by what it lacks of the reach (d - reach), so the part keeps a thin body about those samples.
-// Decided on the field as it was, so the result does not depend on the order of the samples.
-void resolveThinParts(const VolumeField& f, const std::vector<float>& squared, std::vector<float>& out) {
+// (a tail, a horn's tip, a thin panel). An outside sample within kThinReach cells of the surface is next to such a
+// part where none of its 26 neighbours is inside (had the surface been locally flat and the part a cell thick or
+// more, one of them would be, since the best of the 26 steps goes at least a cell along any normal), or where its
+// nearest triangle is on a thin part (`thin`, a hierarchy over thinTriangles; null where there are none): that one
+// sees a thin part beside a thick one too (a tail along a body). It becomes inside by what it lacks of the reach
+// (d - reach), so the part keeps a thin body about those samples. Decided on the field as it was, so the result
+// does not depend on the order of the samples or on the threads.
+void resolveThinParts(const VolumeField& f, const std::vector<float>& squared, const TriangleBvh* thin,
+                      std::vector<float>& out) {
     const float reach = kThinReach * f.cell;
-    std::vector<std::size_t> thin;
-    for (std::uint32_t k = 0; k < f.nz; ++k)
+    std::vector<std::vector<std::size_t>> found(f.nz);
+    forEachSlice(f.nz, [&](std::uint32_t k) {
         for (std::uint32_t j = 0; j < f.ny; ++j)
             for (std::uint32_t i = 0; i < f.nx; ++i) {
                 const std::size_t s = i + f.nx * (j + std::size_t(f.ny) * k);
@@ -146,9 +194,59 @@ void resolveThinParts(const VolumeField& f, const std::vector<float>& squared, s
                             if (x < 0 || y < 0 || z < 0 || x >= f.nx || y >= f.ny || z >= f.nz) continue;
                             inside = out[std::size_t(x) + f.nx * (std::size_t(y) + std::size_t(f.ny) * std::size_t(z))] < 0.0f;
                         }
-                if (!inside) thin.push_back(s);
+                // The nearest triangle is thin where a thin one lies as near (to rounding) as the nearest of all.
+                if (inside && thin)
+                    inside = !thin->anyWithin(f.origin + f.cell * glm::vec3(float(i), float(j), float(k)),
+                                              std::sqrt(squared[s]) * 1.00001f + 1e-6f * f.cell);
+                if (!inside) found[k].push_back(s);
             }
-    for (std::size_t s : thin) out[s] = std::sqrt(squared[s]) - reach;
+    });
+    for (const std::vector<std::size_t>& slice : found)
+        for (std::size_t s : slice) out[s] = std::sqrt(squared[s]) - reach;
+}
+
+// The coarse lattice's blend can be wrong in sign about the middle of a part a few cells thick (a leg): there the
+// true distance peaks along the medial axis, and a block whose corners all lie off it blends to a value near or
+// past zero, which made a small closed bubble inside the part. A sample outside the band is farther than the band
+// from the surface, so a blended value smaller than that is wrong: it is computed exactly; and as the surface
+// passes between two samples only where both are within a cell of it, a sample outside the band with a neighbour
+// of the other sign is too, repeated until no such pair is left (each pass over the field as it was, so the result
+// does not depend on the order).
+void correctInterpolated(const VolumeField& f, const MeshQueries& queries, const std::vector<float>& squared,
+                         std::vector<float>& out) {
+    const float band = kExactBand * f.cell;
+    std::vector<std::uint8_t> exact(f.sampleCount());
+    std::vector<std::size_t> todo;
+    for (std::size_t s = 0; s < exact.size(); ++s) {
+        exact[s] = squared[s] < INFINITY;
+        if (!exact[s] && std::abs(out[s]) < band) todo.push_back(s);
+    }
+    const std::size_t stride[3] = {1, f.nx, std::size_t(f.nx) * f.ny};
+    while (!todo.empty()) {
+        std::vector<float> value(todo.size());
+        forEachSlice(std::uint32_t((todo.size() + 255) / 256), [&](std::uint32_t chunk) {
+            for (std::size_t n = std::size_t(chunk) * 256; n < std::min(todo.size(), std::size_t(chunk + 1) * 256); ++n) {
+                const std::size_t s = todo[n];
+                const glm::vec3 p(float(s % f.nx), float(s / f.nx % f.ny), float(s / stride[2]));
+                value[n] = queries.signedDistance(f.origin + f.cell * p);
+            }
+        });
+        for (std::size_t n = 0; n < todo.size(); ++n) out[todo[n]] = value[n], exact[todo[n]] = 1;
+        std::vector<std::size_t> next;
+        for (std::size_t s : todo) {
+            const std::uint32_t at[3] = {std::uint32_t(s % f.nx), std::uint32_t(s / f.nx % f.ny), std::uint32_t(s / stride[2])};
+            const std::uint32_t n[3] = {f.nx, f.ny, f.nz};
+            for (int axis = 0; axis < 3; ++axis)
+                for (int side : {-1, 1}) {
+                    if ((side < 0 && at[axis] == 0) || (side > 0 && at[axis] + 1 >= n[axis])) continue;
+                    const std::size_t q = side < 0 ? s - stride[axis] : s + stride[axis];
+                    if (!exact[q] && (out[q] < 0.0f) != (out[s] < 0.0f)) next.push_back(q);
+                }
+        }
+        std::sort(next.begin(), next.end());
+        next.erase(std::unique(next.begin(), next.end()), next.end());
+        todo = std::move(next);
+    }
 }
 
 // One mesh's field: within the band, the exact distance signed by the winding number; elsewhere the trilinear
@@ -180,7 +278,10 @@ void fillField(const VolumeField& f, const MeshData& mesh, const MeshQueries& qu
                 out[s] = sum;
             }
     });
-    resolveThinParts(f, squared, out);
+    correctInterpolated(f, queries, squared, out);
+    const std::vector<std::uint32_t> thin = thinTriangles(f, mesh, queries);
+    const TriangleBvh thinBvh(mesh.positions, thin);
+    resolveThinParts(f, squared, thin.empty() ? nullptr : &thinBvh, out);
 }
 
 // See VolumeField::liveWords. A blend keeps the sign where a and b agree, so a word is dead when every corner of

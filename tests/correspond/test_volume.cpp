@@ -156,3 +156,25 @@ TEST_CASE("the fields keep a part thinner than a cell", "[correspond][volume]") 
     CHECK(nearest < field.cell);
     CHECK(openEdges(surface) == 0);
 }
+
+TEST_CASE("the fields keep the screwdriver's blade, thin where the samples beside it are inside", "[volume][shared]") {
+    // The blade's end is thinner than a cell at grid 64, and the samples next to it have the shaft's inside among
+    // their neighbours: only the blade's own thickness tells that the samples miss it (1.695 % of the diagonal
+    // without that; a cell is 1.2 %).
+    MeshData a = vkmorph::loadObj(std::string(VKMORPH_SHARED_MODELS_DIR) + "/../more/screwdriver.obj");
+    vkmorph::VolumeField field = vkmorph::buildVolumeField(a, a, 64);
+    const double diagonal = glm::length(vkmorph::computeBounds(a).extent());
+    const double off = vkmorph::hausdorff(a, vkmorph::polygonise(field, 0.0f), vkmorph::fidelitySpacing * diagonal);
+    CHECK(off / diagonal < 0.0145);
+}
+
+TEST_CASE("the fields have no bubble inside a part a few cells thick", "[correspond][volume]") {
+    // A rod 5.2 cells across whose axis lies in the middle of a block of the coarse lattice, just beyond the exact
+    // band: the blend of the block's corners, all outside the rod, would put a thin closed bubble along its axis.
+    MeshData rod = volumetest::cylinder(24, 2.7f, 0.26f);
+    vkmorph::VolumeField field = vkmorph::buildVolumeField(rod, rod, 32);
+    REQUIRE(field.cell == Approx(0.1f));
+    MeshData surface = vkmorph::polygonise(field, 0.0f);
+    CHECK(vkmorph::directedHausdorff(surface, rod, 0.1 * field.cell) < field.cell);
+    CHECK(openEdges(surface) == 0);
+}

@@ -38,4 +38,26 @@ inline vkmorph::MeshData torus(std::uint32_t major, std::uint32_t minor, float R
     return m;
 }
 
+// A closed cylinder along x from 0 to `length`, radius r, `segments` around (corners at angle 0, 90, ...
+// degrees when segments is a multiple of 4), outward and counter-clockwise from outside.
+inline vkmorph::MeshData cylinder(std::uint32_t segments, float length, float r) {
+    vkmorph::MeshData m;
+    m.source = "cylinder";
+    const float tau = 6.28318530718f;
+    for (float x : {0.0f, length})
+        for (std::uint32_t i = 0; i < segments; ++i) {
+            float u = tau * float(i) / float(segments);
+            m.positions.emplace_back(x, r * std::cos(u), r * std::sin(u));
+        }
+    m.positions.emplace_back(0.0f, 0.0f, 0.0f);
+    m.positions.emplace_back(length, 0.0f, 0.0f);
+    const std::uint32_t lowCentre = 2 * segments, highCentre = lowCentre + 1;
+    for (std::uint32_t i = 0; i < segments; ++i) {
+        std::uint32_t a = i, b = (i + 1) % segments, c = b + segments, d = a + segments;
+        m.triangles.insert(m.triangles.end(), {a, b, c, a, c, d, lowCentre, b, a, highCentre, d, c});
+    }
+    m.normals = vkmorph::computeNormals(m.positions, m.triangles);
+    return m;
+}
+
 } // namespace volumetest
