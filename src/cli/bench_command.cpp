@@ -30,6 +30,7 @@ struct BenchCommand {
     bool countsGiven = false;
     std::string model, modelEnd;
     std::string grids; // comma-separated volume grid sizes for the model pair
+    std::string align; // the volume rows' alignment (empty: bounds, the default)
     std::string modes = "surface,wire,wire+points";
     std::string raster;            // comma-separated raster paths, each row in each; empty: auto, unlabelled
     std::string size = "512x512";
@@ -158,6 +159,9 @@ int runBench(const BenchCommand& c) {
         if (c.modelEnd.empty()) throw Error(ErrorKind::Usage, "--grids needs --model and --model-end");
         grids = parseGrids(c.grids);
     }
+    if (!c.align.empty() && grids.empty()) throw Error(ErrorKind::Usage, "--align needs --grids");
+    const std::string alignName = c.align.empty() ? "bounds" : c.align;
+    const auto align = Alignment(parseChoice("align", alignName, kAlignmentNames));
 
     std::error_code error;
     fs::path scratch = fs::temp_directory_path(error) / ("vkmorph-bench-" + std::to_string(::getpid()));
@@ -230,7 +234,7 @@ int runBench(const BenchCommand& c) {
         else { // the pair as a volume at each grid, in place of its frame rows
             Mesh start = Mesh::load(c.model), end = Mesh::load(c.modelEnd);
             for (std::uint32_t grid : grids) {
-                report.volumeRows.push_back(bench::measureVolumeRow(engine, name, start, end, grid, options));
+                report.volumeRows.push_back(bench::measureVolumeRow(engine, name, start, end, grid, align, alignName, options));
                 bench::printVolumeRow(stdout, report.volumeRows.back(), report.volumeRows.size() == 1);
             }
         }
@@ -271,6 +275,9 @@ void addBenchCommand(CLI::App& app, Action& run) {
                     "Comma-separated volume grid sizes, e.g. 64,128,192: measure --model -> --model-end as a "
                     "volumetric morph on each (field build, blend and surface nets per frame, triangles made, the "
                     "fields' fidelity), in place of the pair's frame rows");
+    cmd->add_option("--align", c->align,
+                    "How the volume rows align --model-end onto --model: none, center, bounds or principal "
+                    "(default bounds; needs --grids)");
     cmd->add_option("--modes", c->modes, "Comma-separated render modes (default surface,wire,wire+points)");
     cmd->add_option("--raster", c->raster,
                     "Comma-separated raster paths, each row measured on each in turn and labelled MODE/PATH: auto, "

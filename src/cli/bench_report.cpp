@@ -96,6 +96,7 @@ static nlohmann::json volumeJson(const std::vector<VolumeRow>& rows) {
     for (const VolumeRow& row : rows)
         out.push_back({{"model", row.model},
                        {"grid", row.grid},
+                       {"align", row.align},
                        {"lattice", row.lattice},
                        {"build_ms", row.buildMs},
                        {"frames", row.frames},

@@ -14,27 +14,25 @@ double msSince(Clock::time_point start) {
     return std::chrono::duration<double, std::milli>(Clock::now() - start).count();
 }
 
-// "n x n x n" from the report's "volume: signed distance fields on a n x n x n grid ...".
-std::string latticeOf(const std::string& description) {
-    const std::string marker = " on a ";
-    std::size_t from = description.find(marker);
-    if (from == std::string::npos) return "";
-    from += marker.size();
-    std::size_t to = description.find(" grid", from);
-    return to == std::string::npos ? "" : description.substr(from, to - from);
+// "nx x ny x nz": the volume's grid, as the report gives it.
+std::string latticeOf(const CorrespondenceReport& report) {
+    return std::to_string(report.volumeGridX) + " x " + std::to_string(report.volumeGridY) + " x " +
+           std::to_string(report.volumeGridZ);
 }
 
 } // namespace
 
 VolumeRow measureVolumeRow(Engine& engine, const std::string& model, const Mesh& start, const Mesh& end,
-                           std::uint32_t grid, const BenchOptions& options) {
+                           std::uint32_t grid, Alignment align, const std::string& alignName,
+                           const BenchOptions& options) {
     VolumeRow row;
     row.model = model;
     row.grid = grid;
+    row.align = alignName;
     Clock::time_point begin = Clock::now();
-    Morph morph({start, end}, {.correspondence = CorrespondenceMethod::Volume, .grid = grid});
+    Morph morph({start, end}, {.align = align, .correspondence = CorrespondenceMethod::Volume, .grid = grid});
     row.buildMs = msSince(begin);
-    row.lattice = latticeOf(morph.report(0).description);
+    row.lattice = latticeOf(morph.report(0));
     Fidelity fidelity = morph.fidelity(0);
     row.fidelityStart = fidelity.start;
     row.fidelityEnd = fidelity.end;
@@ -65,7 +63,7 @@ VolumeRow measureVolumeRow(Engine& engine, const std::string& model, const Mesh&
 
 std::string volumeCsvHeader() {
     return "device,model,grid,lattice,build_ms,frames,volume_ms,volume_p10,volume_p90,raster_ms,raster_p10,"
-           "raster_p90,triangles,fidelity_start_pct,fidelity_end_pct,middle_volume_pct\n";
+           "raster_p90,triangles,fidelity_start_pct,fidelity_end_pct,middle_volume_pct,align\n";
 }
 
 std::string volumeCsvLine(const std::string& device, const VolumeRow& row) {
@@ -76,7 +74,7 @@ std::string volumeCsvLine(const std::string& device, const VolumeRow& row) {
     for (const Spread* s : {&row.volume, &row.raster})
         line += "," + number(s->median, 4) + "," + number(s->p10, 4) + "," + number(s->p90, 4);
     line += "," + std::to_string(row.triangles) + "," + number(100.0 * row.fidelityStart, 3) + "," +
-            number(100.0 * row.fidelityEnd, 3) + "," + number(100.0 * row.middleVolume, 2);
+            number(100.0 * row.fidelityEnd, 3) + "," + number(100.0 * row.middleVolume, 2) + "," + row.align;
     return line + "\n";
 }
 
@@ -85,7 +83,8 @@ void printVolumeRow(std::FILE* out, const VolumeRow& row, bool header) {
         std::fprintf(out, "volume rows: build = the morph's fields on the host; volume = blend + surface nets per "
                           "frame on the device (GPU timestamps, medians); tri 1/2 = triangles made at t = 0.5; "
                           "t=0, t=1 = the fields' surface against the inputs (%% of the diagonal); vol 1/2 = volume "
-                          "enclosed at t = 0.5 over the ends' mean\n");
+                          "enclosed at t = 0.5 over the ends' mean; the end aligned by %s\n",
+                     row.align.c_str());
         std::fprintf(out, "%-24s %5s %-15s %10s %10s %9s %9s %8s %8s %7s\n", "volume pair", "grid", "lattice",
                      "build ms", "volume ms", "raster ms", "tri 1/2", "t=0 %", "t=1 %", "vol 1/2");
     }

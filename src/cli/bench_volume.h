@@ -16,7 +16,8 @@ namespace vkmorph::bench {
 struct VolumeRow {
     std::string model;        // "start.obj->end.obj"
     std::uint32_t grid = 0;   // samples along the longest axis (MorphSettings::grid)
-    std::string lattice;      // "nx x ny x nz", from the correspondence report
+    std::string align;        // how the end was aligned onto the start: bounds, principal, ...
+    std::string lattice;      // "nx x ny x nz", the correspondence report's volume grid
     double buildMs = 0;       // host: the whole morph build (alignment, winding numbers, both fields)
     std::uint32_t frames = 0; // measured frames
     Spread volume, raster;    // ms, GPU timestamps: blend + surface nets, and the raster pass of what they made
@@ -25,9 +26,11 @@ struct VolumeRow {
     double middleVolume = 0;  // volume enclosed at t = 1/2 over the ends' mean
 };
 
-// Builds start -> end as a volume on `grid` and renders its surface in between the ends, measured.
+// Builds start -> end as a volume on `grid`, the end aligned by `align` (its name in `alignName`), and renders its
+// surface in between the ends, measured.
 VolumeRow measureVolumeRow(Engine& engine, const std::string& model, const Mesh& start, const Mesh& end,
-                           std::uint32_t grid, const BenchOptions& options);
+                           std::uint32_t grid, Alignment align, const std::string& alignName,
+                           const BenchOptions& options);
 
 std::string volumeCsvHeader();
 std::string volumeCsvLine(const std::string& device, const VolumeRow& row);

@@ -4,6 +4,7 @@
 #define VKMORPH_CORE_REPORT_H
 
 #include <cstddef>
+#include <cstdint>
 #include <functional>
 #include <string>
 
@@ -20,6 +21,8 @@ struct CorrespondenceReport {
     std::size_t tornEdges = 0;    // edges cut open at one end where the map or projection jumps
     std::size_t edgesLeftOff = 0; // edges left off the surface at the refinement limit
     double seconds = 0;           // how long building it took
+    // A volume's grid: samples along x, y and z (the lattice MorphSettings::grid made); 0 for the other methods.
+    std::uint32_t volumeGridX = 0, volumeGridY = 0, volumeGridZ = 0;
 };
 
 // Where building a morph has got to, for a status line: segment `segment` (from 0) of `segments`, at `stage` (e.g.

@@ -74,7 +74,10 @@ CorrespondenceReport MorphTopology::report() const {
             .triangles = start.triangleCount(),
             .tornEdges = tornEdges,
             .edgesLeftOff = edgesLeftOff,
-            .seconds = seconds};
+            .seconds = seconds,
+            .volumeGridX = volume ? volume->nx : 0,
+            .volumeGridY = volume ? volume->ny : 0,
+            .volumeGridZ = volume ? volume->nz : 0};
 }
 
 MorphTopology buildCorrespondence(const MeshData& a, const MeshData& b, CorrespondenceMethod method,

@@ -5,6 +5,7 @@
 #include <chrono>
 #include <cmath>
 #include <thread>
+#include <utility>
 
 #include <glm/geometric.hpp>
 
@@ -24,6 +25,11 @@ constexpr float kExactBand = 2.5f;        // cells about a surface where every s
 constexpr double kWindingAccuracy = 1.5;
 constexpr float kThinReach = 0.87f; // cells: every point is this close to some sample (half a cell's diagonal)
 constexpr float kThinPart = 1.0f;   // cells: a part thinner than this along its normal can fall between the samples
+// Cells: how near a sample must be to a thin part beside a thick one to be taken into it. Less than kThinReach: there
+// the thick part's samples already hold the thin part's base, and growing a thin part the samples half have (the
+// rim of a bust's base) by the whole reach bulged it by most of a cell.
+constexpr float kThinBesideReach = 0.6f;
+constexpr float kThinClearance = 0.5f; // cells of outside a thin part has past it (a sliver against a body does not)
 
 // Runs body(z) for z in [0, count) on a few threads; each z is independent, so the result does not depend on them.
 template <class Body>
@@ -127,7 +133,9 @@ std::vector<float> bandDistances(const VolumeField& f, const MeshData& mesh, flo
 // Triangles on a part thinner than kThinPart cells along their normal: from the triangle's centroid, along the
 // normal one way or the other, the inside (|w| > 1/2 halfway) ends at another triangle facing about the opposite
 // way (normals within 60 degrees of opposed: a plate, a rod, a cone's tip, not the other face of a right-angled
-// edge) within that distance, and past it is outside. The samples can miss such a part whatever lies beside it.
+// edge) within that distance, and past it and before the triangle is outside for kThinClearance cells at least (a sliver a hundredth of a
+// cell thick lying against the body, as decimation leaves folds, is no part of its own: growing it by most of a
+// cell about its samples is a bulge). The samples can miss such a part whatever lies beside it.
 // Each triangle is decided alone, so the set does not depend on the threads.
 std::vector<std::uint32_t> thinTriangles(const VolumeField& f, const MeshData& mesh, const MeshQueries& queries) {
     const std::size_t count = mesh.triangleCount();
@@ -154,8 +162,11 @@ std::vector<std::uint32_t> thinTriangles(const VolumeField& f, const MeshData& m
                 const float otherLength = glm::length(other);
                 if (!(otherLength > 0.0f) || std::abs(glm::dot(other, n)) < 0.5f * otherLength) continue;
                 const float s = std::sqrt(hit.distanceSquared);
+                const glm::vec3 beyond = centroid + (s + past) * direction;
                 if (std::abs(queries.winding.at(centroid + 0.5f * s * direction, kWindingAccuracy)) > 0.5 &&
-                    std::abs(queries.winding.at(centroid + (s + past) * direction, kWindingAccuracy)) < 0.5) {
+                    std::abs(queries.winding.at(beyond, kWindingAccuracy)) < 0.5 &&
+                    !queries.bvh.firstHit(beyond, direction, kThinClearance * f.cell, hit.triangle).found() &&
+                    !queries.bvh.firstHit(centroid, -direction, kThinClearance * f.cell, std::uint32_t(t)).found()) {
                     thin[t] = 1;
                     break;
                 }
@@ -171,15 +182,17 @@ std::vector<std::uint32_t> thinTriangles(const VolumeField& f, const MeshData& m
 // A part thinner than a cell can pass between the samples, all of them outside it, and vanish from the surface
 // (a tail, a horn's tip, a thin panel). An outside sample within kThinReach cells of the surface is next to such a
 // part where none of its 26 neighbours is inside (had the surface been locally flat and the part a cell thick or
-// more, one of them would be, since the best of the 26 steps goes at least a cell along any normal), or where its
-// nearest triangle is on a thin part (`thin`, a hierarchy over thinTriangles; null where there are none): that one
-// sees a thin part beside a thick one too (a tail along a body). It becomes inside by what it lacks of the reach
-// (d - reach), so the part keeps a thin body about those samples. Decided on the field as it was, so the result
-// does not depend on the order of the samples or on the threads.
+// more, one of them would be, since the best of the 26 steps goes at least a cell along any normal); one within
+// kThinBesideReach cells whose nearest triangle is on a thin part (`thin`, a hierarchy over thinTriangles; null
+// where there are none) is too, which sees a thin part beside a thick one (the horse's ears, the screwdriver's
+// blade). It becomes inside by what it lacks of that reach (d - reach), so the part keeps a thin body about those
+// samples. Decided on the field as it was, so the result does not depend on the order of the samples or on the
+// threads.
 void resolveThinParts(const VolumeField& f, const std::vector<float>& squared, const TriangleBvh* thin,
                       std::vector<float>& out) {
     const float reach = kThinReach * f.cell;
-    std::vector<std::vector<std::size_t>> found(f.nz);
+    const float besideReach = kThinBesideReach * f.cell;
+    std::vector<std::vector<std::pair<std::size_t, float>>> found(f.nz);
     forEachSlice(f.nz, [&](std::uint32_t k) {
         for (std::uint32_t j = 0; j < f.ny; ++j)
             for (std::uint32_t i = 0; i < f.nx; ++i) {
@@ -194,15 +207,19 @@ void resolveThinParts(const VolumeField& f, const std::vector<float>& squared, c
                             if (x < 0 || y < 0 || z < 0 || x >= f.nx || y >= f.ny || z >= f.nz) continue;
                             inside = out[std::size_t(x) + f.nx * (std::size_t(y) + std::size_t(f.ny) * std::size_t(z))] < 0.0f;
                         }
+                if (!inside) {
+                    found[k].push_back({s, reach});
+                    continue;
+                }
                 // The nearest triangle is thin where a thin one lies as near (to rounding) as the nearest of all.
-                if (inside && thin)
-                    inside = !thin->anyWithin(f.origin + f.cell * glm::vec3(float(i), float(j), float(k)),
-                                              std::sqrt(squared[s]) * 1.00001f + 1e-6f * f.cell);
-                if (!inside) found[k].push_back(s);
+                if (thin && squared[s] < besideReach * besideReach &&
+                    thin->anyWithin(f.origin + f.cell * glm::vec3(float(i), float(j), float(k)),
+                                    std::sqrt(squared[s]) * 1.00001f + 1e-6f * f.cell))
+                    found[k].push_back({s, besideReach});
             }
     });
-    for (const std::vector<std::size_t>& slice : found)
-        for (std::size_t s : slice) out[s] = std::sqrt(squared[s]) - reach;
+    for (const auto& slice : found)
+        for (const auto& [s, r] : slice) out[s] = std::sqrt(squared[s]) - r;
 }
 
 // The coarse lattice's blend can be wrong in sign about the middle of a part a few cells thick (a leg): there the

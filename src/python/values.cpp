@@ -365,7 +365,11 @@ void bindResults(py::module_& m) {
         .result("triangles", &CorrespondenceReport::triangles, "")
         .result("tornEdges", &CorrespondenceReport::tornEdges, "Edges cut open where the map jumps.")
         .result("edgesLeftOff", &CorrespondenceReport::edgesLeftOff, "Edges left off at the refinement limit.")
-        .result("seconds", &CorrespondenceReport::seconds, "How long building it took.");
+        .result("seconds", &CorrespondenceReport::seconds, "How long building it took.")
+        .result("volumeGridX", &CorrespondenceReport::volumeGridX,
+                "A volume's grid: samples along x (0 for the other methods).")
+        .result("volumeGridY", &CorrespondenceReport::volumeGridY, "Along y.")
+        .result("volumeGridZ", &CorrespondenceReport::volumeGridZ, "Along z.");
     report.finish();
 
     Struct<Fidelity> fidelity(m, "Fidelity",

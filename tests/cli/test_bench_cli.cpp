@@ -85,6 +85,7 @@ TEST_CASE("vkmorph bench measures a model pair as a volume at each grid", "[cli]
     for (int n = 0; n < 2; ++n) {
         const auto& row = json["volume"][n];
         CHECK(row["grid"].get<int>() == (n == 0 ? 16 : 24));
+        CHECK(row["align"] == "bounds");
         CHECK(row["build_ms"].get<double>() > 0);
         CHECK(row["volume"]["median_ms"].get<double>() > 0);
         CHECK(row["raster"]["median_ms"].get<double>() > 0);
@@ -103,6 +104,30 @@ TEST_CASE("vkmorph bench measures a model pair as a volume at each grid", "[cli]
     while (std::getline(csv, line)) rows.push_back(line);
     REQUIRE(rows.size() == 2);
     CHECK(rows[1].find(",suzanne.obj->spot.obj,24,") != std::string::npos);
+    // The lattice the library reports, in the row: 16 along the longest axis, in whole blocks of 4, plus one.
+    CHECK_THAT(json["volume"][0]["lattice"].get<std::string>(), Catch::StartsWith("17 x "));
+}
+
+TEST_CASE("vkmorph bench aligns the volume rows as asked", "[cli][gpu][bench][volume]") {
+    // The principal alignment turns spot onto suzanne another way than the bounds: the blend halfway encloses
+    // another volume, and the row says which alignment it measured.
+    fs::path dir = test::testOutputDir("cli-bench-align");
+    double middle[2] = {0, 0};
+    int n = 0;
+    for (const char* align : {"bounds", "principal"}) {
+        CliResult r = runCli(std::string("bench --model " VKMORPH_MODELS_DIR "/suzanne.obj --model-end "
+                                         VKMORPH_MODELS_DIR "/spot.obj --grids 16 -s 16x16 --frames 1 --seconds 0 "
+                                         "--no-startup --no-stream --json a.json --align ") + align,
+                             dir);
+        INFO(r.output);
+        REQUIRE(r.exitCode == 0);
+        CHECK_THAT(r.output, Catch::Contains(std::string("aligned by ") + align));
+        nlohmann::json json = nlohmann::json::parse(readText(dir / "a.json"));
+        REQUIRE(json["volume"].size() == 1);
+        CHECK(json["volume"][0]["align"] == align);
+        middle[n++] = json["volume"][0]["middle_volume"].get<double>();
+    }
+    CHECK(middle[0] != middle[1]);
 }
 
 TEST_CASE("vkmorph bench refuses bad options", "[cli][bench]") {
@@ -111,7 +136,11 @@ TEST_CASE("vkmorph bench refuses bad options", "[cli][bench]") {
                              "--frames 0", "--model-end x.obj", "--model missing.obj",
                              "--model " VKMORPH_MODELS_DIR "/spot.obj --grids 64",
                              "--model " VKMORPH_MODELS_DIR "/spot.obj --model-end " VKMORPH_MODELS_DIR
-                             "/spot.obj --grids 8"}) {
+                             "/spot.obj --grids 8",
+                             "--model " VKMORPH_MODELS_DIR "/spot.obj --model-end " VKMORPH_MODELS_DIR
+                             "/spot.obj --align principal",
+                             "--model " VKMORPH_MODELS_DIR "/spot.obj --model-end " VKMORPH_MODELS_DIR
+                             "/spot.obj --grids 16 --align sideways"}) {
         CliResult r = runCli(std::string("bench --no-startup --no-stream ") + args, dir);
         INFO(args << "\n" << r.output);
         CHECK(r.exitCode == 2);

@@ -109,6 +109,14 @@ TEST_CASE("Auto takes the volume for an open mesh and says why not the sphere ma
     CHECK(m.method == CorrespondenceMethod::Volume);
     CHECK_FALSE(m.sphereRefusal.empty());
     CHECK_THAT(m.description, Catch::StartsWith("volume"));
+    // The grid as data: the lattice the fields were sampled on; none for another method.
+    REQUIRE(m.volume);
+    const vkmorph::CorrespondenceReport report = m.report();
+    CHECK(report.volumeGridX == m.volume->nx);
+    CHECK(report.volumeGridY == m.volume->ny);
+    CHECK(report.volumeGridZ == m.volume->nz);
+    CHECK(report.volumeGridX == 33); // 32 along the longest axis, rounded up to whole blocks of 4, plus one
+    CHECK(vkmorph::buildCorrespondence(sphere, sphere, CorrespondenceMethod::VertexByVertex).report().volumeGridX == 0);
     // Two-way stays available by name.
     CHECK(vkmorph::buildCorrespondence(sphere, open, CorrespondenceMethod::TwoWay).method == CorrespondenceMethod::TwoWay);
 }

@@ -212,6 +212,9 @@ class CorrespondenceReport:
     tornEdges: int
     edgesLeftOff: int
     seconds: float
+    volumeGridX: int
+    volumeGridY: int
+    volumeGridZ: int
 
 class Fidelity:
     start: float
