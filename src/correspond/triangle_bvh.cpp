@@ -193,7 +193,8 @@ SurfaceHit TriangleBvh::firstHit(const glm::vec3& origin, const glm::vec3& direc
                                  std::uint32_t skip) const {
     SurfaceHit hit;
     if (nodes_.empty()) return hit;
-    const glm::vec3 inverse(1.0f / direction.x, 1.0f / direction.y, 1.0f / direction.z);
+    glm::vec3 inverse;
+    for (int axis = 0; axis < 3; ++axis) inverse[axis] = direction[axis] != 0.0f ? 1.0f / direction[axis] : INFINITY;
     float best = maxDistance;
     struct Entry {
         std::uint32_t node;

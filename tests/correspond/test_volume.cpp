@@ -9,6 +9,7 @@
 
 #include "correspond/fidelity.h"
 #include "correspond/mesh_stats.h"
+#include "correspond/triangle_bvh.h"
 #include "correspond/volume_field.h"
 #include "correspond/winding_number.h"
 #include "mesh/demo_shapes.h"
@@ -185,4 +186,25 @@ TEST_CASE("the fields have no bubble inside a part a few cells thick", "[corresp
     MeshData surface = vkmorph::polygonise(field, 0.0f);
     CHECK(vkmorph::directedHausdorff(surface, rod, 0.1 * field.cell) < field.cell);
     CHECK(openEdges(surface) == 0);
+}
+
+TEST_CASE("A ray through the triangle hierarchy meets the first triangle on it", "[correspond][volume]") {
+    const MeshData box = correspondtest::cube();
+    const vkmorph::TriangleBvh bvh(box.positions, box.triangles);
+    // From inside along +x (two axes parallel to the slabs): the face x = 1 at 0.75.
+    vkmorph::SurfaceHit hit = bvh.firstHit(glm::vec3(0.25f, 0.4f, 0.6f), glm::vec3(1.0f, 0.0f, 0.0f), 10.0f);
+    REQUIRE(hit.found());
+    CHECK(hit.point.x == Approx(1.0f));
+    CHECK(std::sqrt(hit.distanceSquared) == Approx(0.75f));
+    // Not beyond the limit, not behind the origin, and the triangle left out is passed over.
+    CHECK_FALSE(bvh.firstHit(glm::vec3(0.25f, 0.4f, 0.6f), glm::vec3(1.0f, 0.0f, 0.0f), 0.5f).found());
+    CHECK_FALSE(bvh.firstHit(glm::vec3(2.0f, 0.4f, 0.6f), glm::vec3(1.0f, 0.0f, 0.0f), 10.0f).found());
+    const glm::vec3 down = glm::normalize(glm::vec3(0.1f, -1.0f, 0.2f));
+    hit = bvh.firstHit(glm::vec3(0.5f, 2.0f, 0.5f), down, 10.0f);
+    REQUIRE(hit.found());
+    CHECK(hit.point.y == Approx(1.0f));
+    const vkmorph::SurfaceHit past = bvh.firstHit(glm::vec3(0.5f, 2.0f, 0.5f), down, 10.0f, hit.triangle);
+    // The top face is two triangles: leaving out the one hit, the ray goes on to the bottom face.
+    REQUIRE(past.found());
+    CHECK(past.point.y == Approx(0.0f).margin(1e-6));
 }
