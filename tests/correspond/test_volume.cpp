@@ -9,6 +9,7 @@
 
 #include "correspond/fidelity.h"
 #include "correspond/mesh_stats.h"
+#include "correspond/triangle_bvh.h"
 #include "correspond/volume_field.h"
 #include "correspond/winding_number.h"
 #include "mesh/demo_shapes.h"
@@ -109,6 +110,14 @@ TEST_CASE("Auto takes the volume for an open mesh and says why not the sphere ma
     CHECK(m.method == CorrespondenceMethod::Volume);
     CHECK_FALSE(m.sphereRefusal.empty());
     CHECK_THAT(m.description, Catch::StartsWith("volume"));
+    // The grid as data: the lattice the fields were sampled on; none for another method.
+    REQUIRE(m.volume);
+    const vkmorph::CorrespondenceReport report = m.report();
+    CHECK(report.volumeGridX == m.volume->nx);
+    CHECK(report.volumeGridY == m.volume->ny);
+    CHECK(report.volumeGridZ == m.volume->nz);
+    CHECK(report.volumeGridX == 33); // 32 along the longest axis, rounded up to whole blocks of 4, plus one
+    CHECK(vkmorph::buildCorrespondence(sphere, sphere, CorrespondenceMethod::VertexByVertex).report().volumeGridX == 0);
     // Two-way stays available by name.
     CHECK(vkmorph::buildCorrespondence(sphere, open, CorrespondenceMethod::TwoWay).method == CorrespondenceMethod::TwoWay);
 }
@@ -155,4 +164,47 @@ TEST_CASE("the fields keep a part thinner than a cell", "[correspond][volume]") 
     for (const glm::vec3& p : surface.positions) nearest = std::min(nearest, glm::length(p - glm::vec3(1.6f, 0.51f, 0.51f)));
     CHECK(nearest < field.cell);
     CHECK(openEdges(surface) == 0);
+}
+
+TEST_CASE("the fields keep the screwdriver's blade, thin where the samples beside it are inside", "[volume][shared]") {
+    // The blade's end is thinner than a cell at grid 64, and the samples next to it have the shaft's inside among
+    // their neighbours: only the blade's own thickness tells that the samples miss it (1.695 % of the diagonal
+    // without that; a cell is 1.2 %).
+    MeshData a = vkmorph::loadObj(std::string(VKMORPH_SHARED_MODELS_DIR) + "/../more/screwdriver.obj");
+    vkmorph::VolumeField field = vkmorph::buildVolumeField(a, a, 64);
+    const double diagonal = glm::length(vkmorph::computeBounds(a).extent());
+    const double off = vkmorph::hausdorff(a, vkmorph::polygonise(field, 0.0f), vkmorph::fidelitySpacing * diagonal);
+    CHECK(off / diagonal < 0.0145);
+}
+
+TEST_CASE("the fields have no bubble inside a part a few cells thick", "[correspond][volume]") {
+    // A rod 5.2 cells across whose axis lies in the middle of a block of the coarse lattice, just beyond the exact
+    // band: the blend of the block's corners, all outside the rod, would put a thin closed bubble along its axis.
+    MeshData rod = volumetest::cylinder(24, 2.7f, 0.26f);
+    vkmorph::VolumeField field = vkmorph::buildVolumeField(rod, rod, 32);
+    REQUIRE(field.cell == Approx(0.1f));
+    MeshData surface = vkmorph::polygonise(field, 0.0f);
+    CHECK(vkmorph::directedHausdorff(surface, rod, 0.1 * field.cell) < field.cell);
+    CHECK(openEdges(surface) == 0);
+}
+
+TEST_CASE("A ray through the triangle hierarchy meets the first triangle on it", "[correspond][volume]") {
+    const MeshData box = correspondtest::cube();
+    const vkmorph::TriangleBvh bvh(box.positions, box.triangles);
+    // From inside along +x (two axes parallel to the slabs): the face x = 1 at 0.75.
+    vkmorph::SurfaceHit hit = bvh.firstHit(glm::vec3(0.25f, 0.4f, 0.6f), glm::vec3(1.0f, 0.0f, 0.0f), 10.0f);
+    REQUIRE(hit.found());
+    CHECK(hit.point.x == Approx(1.0f));
+    CHECK(std::sqrt(hit.distanceSquared) == Approx(0.75f));
+    // Not beyond the limit, not behind the origin, and the triangle left out is passed over.
+    CHECK_FALSE(bvh.firstHit(glm::vec3(0.25f, 0.4f, 0.6f), glm::vec3(1.0f, 0.0f, 0.0f), 0.5f).found());
+    CHECK_FALSE(bvh.firstHit(glm::vec3(2.0f, 0.4f, 0.6f), glm::vec3(1.0f, 0.0f, 0.0f), 10.0f).found());
+    const glm::vec3 down = glm::normalize(glm::vec3(0.1f, -1.0f, 0.2f));
+    hit = bvh.firstHit(glm::vec3(0.5f, 2.0f, 0.5f), down, 10.0f);
+    REQUIRE(hit.found());
+    CHECK(hit.point.y == Approx(1.0f));
+    const vkmorph::SurfaceHit past = bvh.firstHit(glm::vec3(0.5f, 2.0f, 0.5f), down, 10.0f, hit.triangle);
+    // The top face is two triangles: leaving out the one hit, the ray goes on to the bottom face.
+    REQUIRE(past.found());
+    CHECK(past.point.y == Approx(0.0f).margin(1e-6));
 }
