@@ -58,6 +58,7 @@ set(SHADER_SOURCES
   shaders/morph_reference.comp
   shaders/normals.comp
   shaders/cull.comp
+  shaders/cull_split.comp
   shaders/volume.comp
   shaders/surface.vert
   shaders/surface.frag
@@ -69,7 +70,8 @@ set(SHADER_SOURCES
   shaders/line.frag
   shaders/crast_raster.comp
   shaders/crast_resolve.vert
-  shaders/crast_resolve.frag)
+  shaders/crast_resolve.frag
+  shaders/vis_resolve.frag)
 set(SHADER_HEADERS)
 file(MAKE_DIRECTORY ${CMAKE_BINARY_DIR}/generated/shaders)
 foreach(src IN LISTS SHADER_SOURCES)
@@ -80,7 +82,7 @@ foreach(src IN LISTS SHADER_SOURCES)
     OUTPUT ${out}
     COMMAND ${GLSLANG_VALIDATOR} --quiet -V --target-env vulkan1.3 -I${CMAKE_SOURCE_DIR}/shaders
             --vn spv_${var} -o ${out} ${CMAKE_SOURCE_DIR}/${src}
-    DEPENDS ${CMAKE_SOURCE_DIR}/${src} ${CMAKE_SOURCE_DIR}/shaders/shared.h
+    DEPENDS ${CMAKE_SOURCE_DIR}/${src} ${CMAKE_SOURCE_DIR}/shaders/shared.h ${CMAKE_SOURCE_DIR}/shaders/cull.glsl
     COMMENT "Compiling ${src} to SPIR-V"
     VERBATIM)
   list(APPEND SHADER_HEADERS ${out})

@@ -87,10 +87,11 @@ struct MorphParams {
 #define CULL_WORKGROUP_SIZE 256 // the scan stage is one such workgroup
 #define SPEC_CULL_BACK_FACES 1 // 1: also drop triangles that face away (closed surfaces)
 
-// Cull pass push constants. `buffers` is the address of the table declared in cull.comp (CullBuffers).
+// Cull pass push constants. `buffers` is the address of the table declared in cull.glsl (CullBuffers).
 struct CullParams {
     mat4 viewProjection;
-    vec4 viewport;      // width, height in pixels; z = how far outside its box a triangle may still reach a sample
+    vec4 viewport;      // width, height in pixels; z = how far outside its box a triangle may still reach a sample;
+                        // w = cull_split.comp: the largest screen box (pixels) of a triangle rasterised in compute
     address buffers;
     uint triangleCount;
     uint capacity;      // triangles the compacted index buffer holds; past it the full draw is used
@@ -190,6 +191,23 @@ struct CoverageResolveParams {
     vec4 pointColor;
     address coverage;
     uint width;
+};
+
+// The surface in compute (src/render/visibility_pass.h): the cull pass's split variant (shaders/cull_split.comp)
+// rasterises small triangles into a visibility buffer of one 64-bit key a pixel, (depth bits << 32 | triangle id),
+// VIS_EMPTY where none; a full-screen draw in the surface's rendering scope (shaders/vis_resolve.frag) shades each
+// covered pixel from its triangle as the Gouraud pass would and writes its depth, depth-tested against what the
+// graphics pipeline drew.
+#define VIS_EMPTY_WORD 0xffffffffu // both halves of an empty key
+#define SPEC_VIS_COLOR 0           // 1: shade and write colour; 0: depth only (hidden-line)
+
+// Vis resolve push constants (112 bytes).
+struct VisibilityResolveParams {
+    mat4 viewProjection;
+    vec4 lightPosition;  // world space; w = ambient
+    vec4 lightColor;     // rgb; a = diffuse intensity
+    vec4 viewport;       // width, height in pixels; z = output alpha; w = 1 when the colours are per vertex
+    address buffers;     // the table declared in vis_resolve.frag (VisibilityBuffers)
 };
 
 #ifdef __cplusplus

@@ -290,9 +290,17 @@ Context::Context(const ContextOptions& options) : printMessages_(options.printVa
             .pNext = &features13,
             .bufferDeviceAddress = VK_TRUE,
         };
+        // 64-bit atomics where the device has them: the surface's visibility buffer (visibility_pass.h).
+        VkPhysicalDeviceVulkan12Features has12{.sType = VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_VULKAN_1_2_FEATURES};
+        VkPhysicalDeviceFeatures2 has{.sType = VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_FEATURES_2, .pNext = &has12};
+        vkGetPhysicalDeviceFeatures2(physical_, &has);
+        bufferInt64Atomics_ = has.features.shaderInt64 && has12.shaderBufferInt64Atomics;
+        features12.shaderBufferInt64Atomics = bufferInt64Atomics_ ? VK_TRUE : VK_FALSE;
+        VkPhysicalDeviceFeatures2 enabled{.sType = VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_FEATURES_2, .pNext = &features12};
+        enabled.features.shaderInt64 = bufferInt64Atomics_ ? VK_TRUE : VK_FALSE;
         VkDeviceCreateInfo deviceInfo{
             .sType = VK_STRUCTURE_TYPE_DEVICE_CREATE_INFO,
-            .pNext = &features12,
+            .pNext = &enabled,
             .queueCreateInfoCount = 1,
             .pQueueCreateInfos = &queueInfo,
         };

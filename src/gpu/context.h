@@ -72,6 +72,9 @@ public:
     VkDeviceSize maxBufferSize() const { return maxBufferSize_; }
     VkDeviceSize maxAllocationSize() const { return maxAllocationSize_; }
     bool validationEnabled() const { return messenger_ != VK_NULL_HANDLE; }
+    // Whether shaders may use 64-bit integers and 64-bit atomics on storage buffers (shaderInt64 and
+    // shaderBufferInt64Atomics, enabled where the device has them; an adopted device: not assumed).
+    bool bufferInt64Atomics() const { return bufferInt64Atomics_; }
     // Shared by every pipeline made on this context, so that renderers made one after another (a batch of jobs)
     // find their pipelines compiled already where the driver caches them; loaded from and saved to disk between
     // runs (see pipeline_cache_file.h).
@@ -112,6 +115,7 @@ private:
     VkPhysicalDeviceMemoryProperties memory_{};
     bool printMessages_ = true;
     bool adopted_ = false; // the instance and device belong to the application
+    bool bufferInt64Atomics_ = false;
     std::atomic<std::uint32_t> validationMessages_{0};
 };
 

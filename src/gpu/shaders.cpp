@@ -4,6 +4,7 @@
 #include "shaders/crast_resolve.frag.spv.h"
 #include "shaders/crast_resolve.vert.spv.h"
 #include "shaders/cull.comp.spv.h"
+#include "shaders/cull_split.comp.spv.h"
 #include "shaders/gouraud.frag.spv.h"
 #include "shaders/gouraud.vert.spv.h"
 #include "shaders/line.frag.spv.h"
@@ -15,6 +16,7 @@
 #include "shaders/overlay.vert.spv.h"
 #include "shaders/surface.frag.spv.h"
 #include "shaders/surface.vert.spv.h"
+#include "shaders/vis_resolve.frag.spv.h"
 #include "shaders/volume.comp.spv.h"
 
 namespace vkmorph::gpu::shaders {
@@ -23,6 +25,8 @@ std::span<const std::uint32_t> morphCompute() { return spv_morph_comp; }
 std::span<const std::uint32_t> morphReferenceCompute() { return spv_morph_reference_comp; }
 std::span<const std::uint32_t> normalsCompute() { return spv_normals_comp; }
 std::span<const std::uint32_t> cullCompute() { return spv_cull_comp; }
+std::span<const std::uint32_t> cullSplitCompute() { return spv_cull_split_comp; }
+std::span<const std::uint32_t> visibilityResolveFragment() { return spv_vis_resolve_frag; }
 std::span<const std::uint32_t> volumeCompute() { return spv_volume_comp; }
 std::span<const std::uint32_t> surfaceVertex() { return spv_surface_vert; }
 std::span<const std::uint32_t> surfaceFragment() { return spv_surface_frag; }

@@ -10,6 +10,8 @@ std::span<const std::uint32_t> morphCompute();
 std::span<const std::uint32_t> morphReferenceCompute(); // the reference the morph pass is measured against
 std::span<const std::uint32_t> normalsCompute();
 std::span<const std::uint32_t> cullCompute();
+std::span<const std::uint32_t> cullSplitCompute(); // the cull pass that rasterises small triangles too
+std::span<const std::uint32_t> visibilityResolveFragment();
 std::span<const std::uint32_t> volumeCompute();
 std::span<const std::uint32_t> surfaceVertex();
 std::span<const std::uint32_t> surfaceFragment();

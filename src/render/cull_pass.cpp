@@ -14,9 +14,9 @@
 namespace vkmorph {
 namespace {
 
-// The table of addresses cull.comp reads (its CullBuffers block: four uvec2).
+// The table of addresses cull.glsl reads (its CullBuffers block: five uvec2).
 struct CullBuffers {
-    shader::address masks, wordStarts, compacted, commands;
+    shader::address masks, wordStarts, compacted, commands, visibility;
 };
 static_assert(sizeof(shader::CullParams) <= 128, "push constants: 128 bytes on every device");
 
@@ -35,8 +35,11 @@ constexpr double kTrianglesPerPixel = 2.0;
 float marginFor(VkSampleCountFlagBits samples) { return samples == VK_SAMPLE_COUNT_1_BIT ? 1.0f / 64.0f : 0.5f + 1.0f / 64.0f; }
 
 gpu::Pipeline stagePipeline(gpu::Context& context, VkDescriptorSetLayout layout, std::uint32_t stage,
-                            bool backFaces) {
-    return gpu::createComputePipeline(context, gpu::shaders::cullCompute(), layout, sizeof(shader::CullParams),
+                            bool backFaces, bool split) {
+    // Only the classify stage rasterises; the others are the same in both shaders.
+    bool splitting = split && stage == CULL_STAGE_CLASSIFY;
+    return gpu::createComputePipeline(context, splitting ? gpu::shaders::cullSplitCompute() : gpu::shaders::cullCompute(),
+                                      layout, sizeof(shader::CullParams),
                                       {{SPEC_CULL_STAGE, stage}, {SPEC_CULL_BACK_FACES, backFaces ? 1u : 0u}});
 }
 
@@ -63,9 +66,9 @@ bool CullPass::wanted(const gpu::Context& context, Switch choice, std::uint64_t 
 
 CullPass::CullPass(gpu::Context& context, const gpu::Buffer& indices, std::uint32_t triangleCount,
                    const gpu::Buffer& morphed, bool backFaces, VkSampleCountFlagBits samples,
-                   std::uint32_t capacity)
+                   std::uint32_t capacity, const gpu::Buffer* visibility, float smallBox)
     : context_(&context), indices_(indices.handle()), triangleCount_(triangleCount),
-      margin_(marginFor(samples)) {
+      margin_(marginFor(samples)), smallBox_(visibility ? smallBox : 0.0f) {
     // Room for every triangle up to a million; past that an eighth of them (at 512 x 512 a dense mesh keeps a few
     // percent), so that the copy does not add the whole index buffer again to the memory peak. More than that
     // kept in a frame, and the frame draws the full index buffer instead.
@@ -80,14 +83,16 @@ CullPass::CullPass(gpu::Context& context, const gpu::Buffer& indices, std::uint3
     commands_ = gpu::Buffer(context, 2 * sizeof(VkDrawIndexedIndirectCommand),
                             kStorage | VK_BUFFER_USAGE_INDIRECT_BUFFER_BIT | VK_BUFFER_USAGE_TRANSFER_SRC_BIT,
                             gpu::MemoryUse::DeviceLocal);
-    CullBuffers table{masks_.address(), wordStarts_.address(), compacted_.address(), commands_.address()};
+    CullBuffers table{masks_.address(), wordStarts_.address(), compacted_.address(), commands_.address(),
+                      visibility ? visibility->address() : 0};
     table_ = gpu::uploadBuffer(context, &table, sizeof table, kStorage);
     texels_ = gpu::TexelBufferSet(context,
                                   {{&morphed, VK_FORMAT_R32G32B32A32_SFLOAT}, {&indices, kTriangleFormat}},
                                   VK_SHADER_STAGE_COMPUTE_BIT);
-    classify_ = stagePipeline(context, texels_.layout(), CULL_STAGE_CLASSIFY, backFaces);
-    scan_ = stagePipeline(context, texels_.layout(), CULL_STAGE_SCAN, backFaces);
-    compact_ = stagePipeline(context, texels_.layout(), CULL_STAGE_COMPACT, backFaces);
+    bool split = visibility != nullptr;
+    classify_ = stagePipeline(context, texels_.layout(), CULL_STAGE_CLASSIFY, backFaces, split);
+    scan_ = stagePipeline(context, texels_.layout(), CULL_STAGE_SCAN, backFaces, split);
+    compact_ = stagePipeline(context, texels_.layout(), CULL_STAGE_COMPACT, backFaces, split);
 }
 
 void CullPass::record(VkCommandBuffer cmd, const glm::mat4& viewProjection, std::uint32_t width,
@@ -101,7 +106,7 @@ void CullPass::record(VkCommandBuffer cmd, const glm::mat4& viewProjection, std:
                    VK_ACCESS_2_SHADER_READ_BIT | VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT);
     shader::CullParams params{
         .viewProjection = viewProjection,
-        .viewport = glm::vec4(float(width), float(height), margin_, 0.0f),
+        .viewport = glm::vec4(float(width), float(height), margin_, smallBox_),
         .buffers = table_.address(),
         .triangleCount = triangleCount_,
         .capacity = capacity_,

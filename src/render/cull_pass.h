@@ -30,9 +30,12 @@ public:
 
     // `indices`: the surface's triangles (3 uint each, made with VK_BUFFER_USAGE_UNIFORM_TEXEL_BUFFER_BIT);
     // `morphed`: the morph pass's output. Both must outlive the pass. `capacity` > 0 caps the compacted list at
-    // that many triangles (see RasterSettings::cullCapacity).
+    // that many triangles (see RasterSettings::cullCapacity). With `visibility` (a VisibilityPass's buffer, which
+    // must outlive the pass; needs Context::bufferInt64Atomics and one sample a pixel), the triangles whose screen
+    // box is at most `smallBox` pixels across are rasterised into it and left out of the draw (shaders/cull.glsl).
     CullPass(gpu::Context& context, const gpu::Buffer& indices, std::uint32_t triangleCount,
-             const gpu::Buffer& morphed, bool backFaces, VkSampleCountFlagBits samples, std::uint32_t capacity = 0);
+             const gpu::Buffer& morphed, bool backFaces, VkSampleCountFlagBits samples, std::uint32_t capacity = 0,
+             const gpu::Buffer* visibility = nullptr, float smallBox = 0.0f);
 
     // Outside a rendering scope, after the morph pass: the three dispatches and the barriers around them.
     void record(VkCommandBuffer cmd, const glm::mat4& viewProjection, std::uint32_t width,
@@ -52,6 +55,7 @@ private:
     std::uint32_t triangleCount_ = 0;
     std::uint32_t capacity_ = 0;
     float margin_ = 0.0f;
+    float smallBox_ = 0.0f;
     gpu::Buffer masks_, wordStarts_, compacted_, commands_, table_;
     gpu::TexelBufferSet texels_;
     gpu::Pipeline classify_, scan_, compact_;

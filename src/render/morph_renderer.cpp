@@ -17,6 +17,7 @@
 #include "render/offscreen_target.h"
 #include "render/overlay_pass.h"
 #include "render/surface_pass.h"
+#include "render/visibility_pass.h"
 #include "render/volume_draw.h"
 
 namespace vkmorph {
@@ -99,7 +100,8 @@ void checkVolume(const RenderSettings& s, const MorphSegment& segment) {
 struct MorphRenderer::Segment {
     MorphPass morph;
     std::optional<SurfacePass> surface;
-    std::optional<CullPass> cull; // for dense surfaces (see CullPass::wanted)
+    std::optional<VisibilityPass> visibility; // the surface's small triangles in compute (chooseComputeSurface)
+    std::optional<CullPass> cull; // for dense surfaces (see CullPass::wanted), and with `visibility`
     std::optional<OverlayPass> edges;
     std::optional<OverlayPass> points;
     std::optional<ComputeRasterPass> compute; // edges, markers or both, where they are drawn in compute
@@ -229,11 +231,19 @@ std::unique_ptr<MorphRenderer::Segment> MorphRenderer::buildSegment(gpu::Context
                                                    .depthFormat = depth,
                                                    .samples = samples});
     if (segment->surface) clock.lap("surface pass (index upload)");
+    if (segment->surface && chooseComputeSurface(context, settings, segment->morph.vertexCount(),
+                                                 segment->surface->triangleCount()))
+        segment->visibility.emplace(context, settings.width, settings.height, segment->morph.output(),
+                                    *segment->surface, settings.vertexColors ? segment->morph.colors() : nullptr,
+                                    modes.surface, color, depth);
     if (segment->surface &&
-        CullPass::wanted(context, settings.raster.computeCull, segment->morph.vertexCount(),
-                         segment->surface->triangleCount(), settings.width, settings.height))
+        (segment->visibility ||
+         CullPass::wanted(context, settings.raster.computeCull, segment->morph.vertexCount(),
+                          segment->surface->triangleCount(), settings.width, settings.height)))
         segment->cull.emplace(context, segment->surface->indices(), segment->surface->triangleCount(),
-                              segment->morph.output(), closed, samples, settings.raster.cullCapacity);
+                              segment->morph.output(), closed, samples, settings.raster.cullCapacity,
+                              segment->visibility ? &segment->visibility->buffer() : nullptr,
+                              kComputeTriangleMaxBox);
     if (segment->cull) clock.lap("cull data");
     std::vector<std::uint32_t>().swap(s.start.triangles);
     std::vector<std::uint32_t> edges;
@@ -446,7 +456,9 @@ CameraSetup MorphRenderer::camera(float sequenceFraction) const {
 }
 
 void MorphRenderer::recordCull(VkCommandBuffer cmd, Segment& segment, const glm::mat4& viewProjection) const {
+    if (segment.visibility) segment.visibility->recordClear(cmd);
     if (segment.cull) segment.cull->record(cmd, viewProjection, passes_->target.width(), passes_->target.height());
+    if (segment.visibility) segment.visibility->recordRasterised(cmd);
 }
 
 void MorphRenderer::recordRaster(VkCommandBuffer cmd, Segment& segment, float sequenceFraction,
@@ -466,11 +478,13 @@ void MorphRenderer::recordRaster(VkCommandBuffer cmd, Segment& segment, float se
             .baseColor = glm::vec4(glm::vec3(toGlm(s.baseColor)), 1.0f),
             .lighting = glm::vec4(s.light.ambient, s.light.intensity, 0.0f, 0.0f),
         };
-        if (volume)
+        if (volume) {
             volume->drawSurface(cmd, params, width, height);
-        else
+        } else {
             segment.surface->record(cmd, segment.morph.output(), s.vertexColors ? segment.morph.colors() : nullptr,
                                     params, width, height, segment.cull ? &*segment.cull : nullptr);
+            if (segment.visibility) segment.visibility->recordResolve(cmd, params);
+        }
     }
     // Enough depth bias for an edge to win over the surface it lies on across its own width.
     float bias = (0.5f * s.edgeWidth + 1.5f) * camera.depthPerPixel;

@@ -10,6 +10,10 @@
 namespace vkmorph {
 namespace {
 
+// The visibility pass's resolve reads the triangles and colours by address (visibility_pass.h).
+constexpr VkBufferUsageFlags kReadByAddress =
+    VK_BUFFER_USAGE_STORAGE_BUFFER_BIT | VK_BUFFER_USAGE_SHADER_DEVICE_ADDRESS_BIT;
+
 std::uint32_t shadingConstant(Shading shading) {
     switch (shading) {
     case Shading::Flat: return SHADING_FLAT;
@@ -28,14 +32,15 @@ SurfacePass::SurfacePass(gpu::Context& context, const MeshData& topology, const 
                                           "points or its wire");
     indexCount_ = std::uint32_t(topology.triangles.size());
     indices_ = gpu::uploadBuffer(context, topology.triangles.data(), topology.triangles.size() * sizeof(std::uint32_t),
-                                 VK_BUFFER_USAGE_INDEX_BUFFER_BIT | VK_BUFFER_USAGE_UNIFORM_TEXEL_BUFFER_BIT);
+                                 VK_BUFFER_USAGE_INDEX_BUFFER_BIT | VK_BUFFER_USAGE_UNIFORM_TEXEL_BUFFER_BIT |
+                                     kReadByAddress);
 
     // One colour per vertex, or a single colour that every vertex reads (binding stride 0).
     bool perVertex = config.vertexColors && !topology.colors.empty();
     perVertexColors_ = perVertex;
     std::vector<glm::vec3> colors = perVertex ? topology.colors : std::vector<glm::vec3>{config.baseColor};
     colors_ = gpu::uploadBuffer(context, colors.data(), colors.size() * sizeof(glm::vec3),
-                                VK_BUFFER_USAGE_VERTEX_BUFFER_BIT);
+                                VK_BUFFER_USAGE_VERTEX_BUFFER_BIT | kReadByAddress);
 
     // Gouraud (the default) has shaders of its own with a single varying: cheaper per triangle on lavapipe.
     bool gouraud = config.shading == Shading::Gouraud;

@@ -51,6 +51,9 @@ public:
     // The triangles (3 uint each), for a CullPass.
     const gpu::Buffer& indices() const { return indices_; }
     std::uint32_t triangleCount() const { return indexCount_ / 3; }
+    // The colours: 3 floats a vertex where perVertexColors(), else one for every vertex.
+    const gpu::Buffer& colors() const { return colors_; }
+    bool perVertexColors() const { return perVertexColors_; }
 
 private:
     void bind(VkCommandBuffer cmd, const gpu::Buffer& vertices, const gpu::Buffer* morphedColors,

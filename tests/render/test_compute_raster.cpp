@@ -8,6 +8,7 @@
 #include "mesh/demo_shapes.h"
 #include "render/compute_raster_pass.h"
 #include "render/morph_renderer.h"
+#include "render/visibility_pass.h"
 #include "support/image_compare.h"
 #include "support/validated_context.h"
 
@@ -15,10 +16,13 @@ using namespace vkmorph;
 
 namespace {
 
-RgbaImage renderWith(gpu::Context& context, RenderSettings settings, RasterPath path, std::uint32_t divisions) {
+RgbaImage renderWith(gpu::Context& context, RenderSettings settings, RasterPath path, std::uint32_t divisions,
+                    MorphRenderer::TriangleCounts* counts = nullptr) {
     settings.raster.path = path;
     MorphRenderer renderer(context, demoSphere(divisions), demoCube(divisions), settings);
-    return renderer.renderFrame(0.5f);
+    RgbaImage frame = renderer.renderFrame(0.5f);
+    if (counts) *counts = renderer.surfaceTriangles(0);
+    return frame;
 }
 
 } // namespace
@@ -130,4 +134,86 @@ TEST_CASE("auto leaves sparse overlays to the graphics pipeline and draws dense 
     RenderSettings msaa = s;
     msaa.samples = 4;
     CHECK_FALSE(chooseComputeRaster(context, msaa, 700, 300).any());
+}
+
+// The surface's small triangles in compute (a visibility buffer) give the pixels the graphics pipeline gives, in
+// colour (within two levels: the resolve interpolates the same per-vertex lighting its own way) and depth: a lost
+// triangle shows the background or what is behind it, a lost depth test the back faces (drawn here, so that
+// triangles of both paths have to hide each other), a resolve that writes no depth the edges behind the surface.
+TEST_CASE("the surface's small triangles in compute match the graphics pipeline's", "[gpu][render][crast]") {
+    gpu::Context& context = test::validatedContext();
+    if (!context.bufferInt64Atomics()) {
+        WARN("the device has no 64-bit buffer atomics: the graphics pipeline draws every surface");
+        return;
+    }
+    test::ValidationScope validation(context);
+    struct Case {
+        const char* mode;
+        bool backFaces; // culled
+        bool lineEdges; // false: edges as quads, drawn by the graphics pipeline after the resolve
+    };
+    const Case cases[] = {{"surface", true, true},
+                          {"surface", false, true},
+                          {"surface+wire", false, true},
+                          {"surface+wire", true, false},
+                          {"hidden-line", true, true}};
+    for (Projection projection : {Projection::Orthographic, Projection::Perspective}) {
+        // Sparse (218 vertices, triangles of about 10 pixels: both paths draw some), and dense (9,602 vertices,
+        // 2.5 triangles a pixel: nearly all in compute).
+        for (std::uint32_t divisions : {6u, 40u}) {
+            for (const Case& c : cases) {
+                RenderSettings settings;
+                settings.width = 96;
+                settings.height = 80;
+                settings.modes = parseModes(c.mode);
+                settings.raster.backFaceCulling = c.backFaces;
+                settings.raster.lineEdges = c.lineEdges;
+                settings.camera.projection = projection;
+                MorphRenderer::TriangleCounts drawnBy;
+                RgbaImage graphics = renderWith(context, settings, RasterPath::Graphics, divisions);
+                RgbaImage compute = renderWith(context, settings, RasterPath::Compute, divisions, &drawnBy);
+                test::ImageDifference d = test::compareImages(compute, graphics, 2);
+                const std::uint8_t background[3] = {31, 33, 41};
+                std::size_t drawn = test::pixelsDifferentFrom(graphics, background, 0);
+                INFO(c.mode << (c.backFaces ? "" : ", back faces drawn") << (c.lineEdges ? "" : ", quad edges")
+                            << ", " << divisions << " divisions, "
+                            << (projection == Projection::Perspective ? "perspective" : "orthographic") << ": "
+                            << d.failingPixels << " of " << drawn << " drawn pixels differ; the graphics pipeline drew "
+                            << drawnBy.kept << " of " << drawnBy.triangles << " triangles");
+                CHECK(drawn > 500);
+                CHECK(d.failingPixels <= 2 + drawn / 1000);
+                // The compute path was taken: the graphics pipeline drew only some of the triangles (the dense
+                // mesh: hardly any).
+                CHECK(drawnBy.culled);
+                CHECK(drawnBy.kept < (divisions > 6 ? drawnBy.triangles / 20 : drawnBy.triangles));
+            }
+        }
+    }
+    REQUIRE(validation.messages() == 0);
+}
+
+TEST_CASE("auto draws the surface's small triangles in compute only where they are dense, on a CPU device",
+          "[gpu][render][crast]") {
+    gpu::Context& context = test::validatedContext();
+    RenderSettings s; // 512 x 512
+    bool cpu = context.info().type == "cpu" && context.bufferInt64Atomics();
+    // 0.004 and 2 triangles per pixel.
+    CHECK_FALSE(chooseComputeSurface(context, s, 600, 1'000));
+    CHECK(chooseComputeSurface(context, s, 260'000, 520'000) == cpu);
+    s.raster.path = RasterPath::Compute;
+    CHECK(chooseComputeSurface(context, s, 600, 1'000) == context.bufferInt64Atomics());
+    // What the resolve does not reproduce stays on the graphics pipeline.
+    RenderSettings phong = s;
+    phong.shading = Shading::Phong;
+    CHECK_FALSE(chooseComputeSurface(context, phong, 600, 1'000));
+    phong.modes = parseModes("hidden-line"); // its surface has no colour
+    CHECK(chooseComputeSurface(context, phong, 600, 1'000) == context.bufferInt64Atomics());
+    RenderSettings msaa = s;
+    msaa.samples = 4;
+    CHECK_FALSE(chooseComputeSurface(context, msaa, 600, 1'000));
+    RenderSettings noCull = s;
+    noCull.raster.computeCull = Switch::Off;
+    CHECK_FALSE(chooseComputeSurface(context, noCull, 600, 1'000));
+    s.raster.path = RasterPath::Graphics;
+    CHECK_FALSE(chooseComputeSurface(context, s, 260'000, 520'000));
 }

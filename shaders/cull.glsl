@@ -1,0 +1,213 @@
+// The body of the cull pass's shaders, included by cull.comp and (with CULL_SPLIT) cull_split.comp, after their
+// #version, extensions and shared.h.
+
+// Drops the triangles that cannot produce a fragment, keeping the others in their order, so that the image is the
+// same while the rasterizer's front end (vertex shading, setup, binning) sees a fraction of a dense mesh.
+// A triangle is dropped only when that is certain: all its vertices in front of the eye (w > 0), and either no
+// pixel centre inside its screen box widened by a margin (for the rasterizer's snapping to sub-pixel positions and
+// for float rounding), or (closed surfaces) clearly facing away. NaN compares false and keeps the triangle.
+
+layout(local_size_x = CULL_WORKGROUP_SIZE) in;
+layout(constant_id = SPEC_CULL_STAGE) const uint stage = CULL_STAGE_CLASSIFY;
+layout(constant_id = SPEC_CULL_BACK_FACES) const uint backFaces = 0;
+
+layout(buffer_reference, std430, buffer_reference_align = 4) buffer Uints { uint v[]; };
+layout(buffer_reference, std430, buffer_reference_align = 8) readonly buffer CullBuffers {
+    address masks;       // (triangleCount + 31) / 32 words, bit t % 32 of word t / 32 for triangle t
+    address wordStarts;  // per mask word, the output slot of its first kept triangle
+    address compacted;   // 3 uint per kept triangle, `capacity` triangles
+    address commands;    // two VkDrawIndexedIndirectCommand (5 uint each): the compacted draw, the full draw
+    address visibility;  // CULL_SPLIT: the visibility buffer, width * height keys (VIS_EMPTY where nothing is)
+};
+
+layout(push_constant) uniform Push { CullParams params; };
+
+layout(set = 0, binding = 0) uniform samplerBuffer vertices; // the morphed vertices, two texels each
+layout(set = 0, binding = 1) uniform usamplerBuffer triangles; // RGB32UI: a triangle's three indices a texel
+
+shared uint partial[CULL_WORKGROUP_SIZE];
+
+// Whether no sample of [lo, hi] (pixels, centres at k + 0.5) lies inside the target's `size` pixels.
+bool noCentre(float lo, float hi, float size, float margin) {
+    float first = max(ceil(lo - margin - 0.5), 0.0);
+    float last = min(floor(hi + margin - 0.5), size - 1.0);
+    return first > last;
+}
+
+#ifdef CULL_SPLIT
+layout(buffer_reference, std430, buffer_reference_align = 8) buffer Visibility { uint64_t v[]; };
+
+// The signed area of the parallelogram a, b, c (fixed point): > 0 where c is on the inner side of a -> b.
+int edgeFunction(ivec2 a, ivec2 b, ivec2 c) { return (b.x - a.x) * (c.y - a.y) - (b.y - a.y) * (c.x - a.x); }
+
+// Vulkan's tie rule for a sample exactly on an edge, as lavapipe applies it (top-left, y down): an edge a -> b
+// with the inside on its positive side owns its samples when it is a left edge (going up) or a top edge
+// (horizontal, the inside below it).
+bool ownsSamples(ivec2 a, ivec2 b) { return b.y < a.y || (b.y == a.y && b.x > a.x); }
+
+// A small triangle (screen box at most params.viewport.w pixels across, every vertex between the near and the
+// far plane) is rasterised here, into the visibility buffer, instead of by the graphics pipeline: its pixels are
+// those the rasteriser gives it (vertices snapped to 1/256 pixel, samples at pixel centres, the tie rule above,
+// back faces of closed surfaces culled by the snapped area's sign), each taking the least of (depth bits << 32 |
+// triangle id). Returns whether it took the triangle (drawn, or certainly invisible); false leaves it to the
+// graphics pipeline. Depth against what the graphics pipeline draws is tested by the resolve (vis_resolve.frag).
+bool rasterisedHere(uint t, vec4 c[3], vec2 s[3], vec2 lo, vec2 hi) {
+    if (any(greaterThan(hi - lo, vec2(params.viewport.w)))) return false;
+    for (int k = 0; k < 3; ++k)
+        if (!(c[k].z >= 0.0 && c[k].z <= c[k].w)) return false; // clipped by the near or far plane
+    // Fixed point, 8 sub-pixel bits, with the sample of pixel (x, y) at (256 x, 256 y).
+    ivec2 p0 = ivec2(roundEven(s[0] * 256.0)) - 128;
+    ivec2 p1 = ivec2(roundEven(s[1] * 256.0)) - 128;
+    ivec2 p2 = ivec2(roundEven(s[2] * 256.0)) - 128;
+    float z0 = c[0].z / c[0].w, z1 = c[1].z / c[1].w, z2 = c[2].z / c[2].w;
+    int area = edgeFunction(p0, p1, p2);
+    if (area == 0) return true; // no area: no sample
+    // Front faces (counter-clockwise in Vulkan's framebuffer, y down) have a negative area here.
+    if (backFaces != 0u && area > 0) return true;
+    if (area < 0) { // the same triangle, wound so that the inside is on the positive side of every edge
+        ivec2 q = p1;
+        p1 = p2;
+        p2 = q;
+        float w = z1;
+        z1 = z2;
+        z2 = w;
+        area = -area;
+    }
+    ivec2 boxLo = max((min(min(p0, p1), p2) + 255) >> 8, ivec2(0));
+    ivec2 boxHi = min(max(max(p0, p1), p2) >> 8, ivec2(params.viewport.xy) - 1);
+    ivec2 start = boxLo * 256;
+    // Edge k is the one opposite vertex k; a bias of -1 leaves out the samples on an edge that does not own them.
+    int b0 = ownsSamples(p1, p2) ? 0 : -1, b1 = ownsSamples(p2, p0) ? 0 : -1, b2 = ownsSamples(p0, p1) ? 0 : -1;
+    int row0 = edgeFunction(p1, p2, start), row1 = edgeFunction(p2, p0, start), row2 = edgeFunction(p0, p1, start);
+    ivec3 dx = 256 * ivec3(p1.y - p2.y, p2.y - p0.y, p0.y - p1.y);
+    ivec3 dy = 256 * ivec3(p2.x - p1.x, p0.x - p2.x, p1.x - p0.x);
+    // Depth is affine in screen space: the barycentric weights are the edge functions over the area.
+    vec3 z = vec3(z0, z1, z2) / float(area);
+    Visibility visibility = Visibility(CullBuffers(params.buffers).visibility);
+    uint width = uint(params.viewport.x);
+    uint64_t id = uint64_t(t);
+    for (int y = boxLo.y; y <= boxHi.y; ++y) {
+        ivec3 e = ivec3(row0, row1, row2);
+        for (int x = boxLo.x; x <= boxHi.x; ++x) {
+            if (e.x + b0 >= 0 && e.y + b1 >= 0 && e.z + b2 >= 0) {
+                float depth = clamp(dot(vec3(e), z), 0.0, 1.0);
+                uint64_t key = (uint64_t(floatBitsToUint(depth)) << 32) | id;
+                atomicMin(visibility.v[uint(y) * width + uint(x)], key);
+            }
+            e += dx;
+        }
+        row0 += dy.x;
+        row1 += dy.y;
+        row2 += dy.z;
+    }
+    return true;
+}
+#endif
+
+bool mayCover(uint t) {
+    uvec3 v = texelFetch(triangles, int(t)).xyz;
+    vec4 c[3];
+    for (int k = 0; k < 3; ++k) c[k] = params.viewProjection * vec4(texelFetch(vertices, int(2 * v[k])).xyz, 1.0);
+    // Near the eye plane or behind it the rasterizer clips: leave those to it.
+    if (!(c[0].w > 1e-6 && c[1].w > 1e-6 && c[2].w > 1e-6)) return true;
+    vec2 s[3];
+    for (int k = 0; k < 3; ++k) s[k] = (c[k].xy / c[k].w * 0.5 + 0.5) * params.viewport.xy;
+    vec2 lo = min(min(s[0], s[1]), s[2]), hi = max(max(s[0], s[1]), s[2]);
+    float margin = params.viewport.z;
+    if (noCentre(lo.x, hi.x, params.viewport.x, margin) || noCentre(lo.y, hi.y, params.viewport.y, margin))
+        return false;
+#ifdef CULL_SPLIT
+    if (rasterisedHere(t, c, s, lo, hi)) return false;
+#endif
+    if (backFaces != 0u) {
+        // Vulkan's signed area with y down: front faces (counter-clockwise) have a negative cross product here.
+        // Snapping moves each vertex by under 1/256 pixel, which changes the cross product by less than the
+        // perimeter / 128: only a triangle beyond that is certainly back-facing.
+        vec2 e0 = s[1] - s[0], e1 = s[2] - s[0], e2 = s[2] - s[1];
+        float cross = e0.x * e1.y - e0.y * e1.x;
+        float perimeter = length(e0) + length(e1) + length(e2);
+        if (cross > perimeter * (1.0 / 64.0) + 1e-3) return false;
+    }
+    return true;
+}
+
+uint wordCount() { return (params.triangleCount + 31u) / 32u; }
+
+// One invocation per mask word (32 triangles): on lavapipe a loop costs less than as many invocations, and the
+// word needs no shared memory or barrier.
+void classify() {
+    uint w = LINEAR_INVOCATION_INDEX;
+    if (w < wordCount()) {
+        uint mask = 0u;
+        for (uint j = 0; j < 32u; ++j) {
+            uint t = 32u * w + j;
+            if (t < params.triangleCount && mayCover(t)) mask |= 1u << j;
+        }
+        Uints(CullBuffers(params.buffers).masks).v[w] = mask;
+    }
+}
+
+void scan() {
+    CullBuffers buffers = CullBuffers(params.buffers);
+    Uints masks = Uints(buffers.masks), starts = Uints(buffers.wordStarts);
+    uint local = gl_LocalInvocationID.x, n = wordCount();
+    uint chunk = (n + CULL_WORKGROUP_SIZE - 1) / CULL_WORKGROUP_SIZE;
+    uint first = min(local * chunk, n), end = min(first + chunk, n);
+    uint sum = 0u;
+    for (uint w = first; w < end; ++w) sum += bitCount(masks.v[w]);
+    partial[local] = sum;
+    barrier();
+    if (local == 0u) {
+        uint running = 0u;
+        for (uint i = 0; i < CULL_WORKGROUP_SIZE; ++i) {
+            uint count = partial[i];
+            partial[i] = running;
+            running += count;
+        }
+        // The compacted draw when it fits, else the full one: one of the two has an instance count of 0.
+        bool fits = running <= params.capacity;
+        Uints commands = Uints(buffers.commands);
+        commands.v[0] = 3u * running;
+        commands.v[1] = fits ? 1u : 0u;
+        commands.v[2] = 0u;
+        commands.v[3] = 0u;
+        commands.v[4] = 0u;
+        commands.v[5] = 3u * params.triangleCount;
+        commands.v[6] = fits ? 0u : 1u;
+        commands.v[7] = 0u;
+        commands.v[8] = 0u;
+        commands.v[9] = 0u;
+    }
+    barrier();
+    uint running = partial[local];
+    for (uint w = first; w < end; ++w) {
+        starts.v[w] = running;
+        running += bitCount(masks.v[w]);
+    }
+}
+
+// One invocation per mask word, a loop over its kept triangles only: most words of a dense mesh have few.
+void compact() {
+    uint w = LINEAR_INVOCATION_INDEX;
+    if (w < wordCount()) {
+        CullBuffers buffers = CullBuffers(params.buffers);
+        uint mask = Uints(buffers.masks).v[w];
+        uint slot = Uints(buffers.wordStarts).v[w];
+        Uints kept = Uints(buffers.compacted);
+        while (mask != 0u && slot < params.capacity) {
+            uint t = 32u * w + uint(findLSB(mask));
+            mask &= mask - 1u;
+            uvec3 v = texelFetch(triangles, int(t)).xyz;
+            kept.v[3 * slot] = v.x;
+            kept.v[3 * slot + 1] = v.y;
+            kept.v[3 * slot + 2] = v.z;
+            ++slot;
+        }
+    }
+}
+
+void main() {
+    if (stage == CULL_STAGE_CLASSIFY) classify();
+    else if (stage == CULL_STAGE_SCAN) scan();
+    else compact();
+}

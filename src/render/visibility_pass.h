@@ -1,0 +1,63 @@
+// The surface's small triangles rasterised in compute (RasterPath): lavapipe sets up every triangle on one thread
+// (vertex shading, primitive setup, binning), the same work for a triangle of one pixel as for a large one, while
+// a compute shader runs on every core (docs/performance.md, "The surface in compute").
+//
+// A frame: before the surface's rendering scope, recordClear() empties the visibility buffer (one 64-bit key a
+// pixel), the cull pass's split variant (CullPass with a visibility buffer, shaders/cull.glsl) rasterises the
+// triangles whose screen box is small into it, keeping for each pixel the least (depth << 32 | triangle id), and
+// leaves them out of the graphics draw, and recordRasterised() makes the keys visible to the resolve. Inside the
+// scope, after the graphics pipeline's triangles, recordResolve() draws over the whole frame: each covered pixel
+// gets its triangle's Gouraud colour and its depth, through the depth test, so that the two halves hide each other
+// as one draw would and the edges and markers drawn after them are tested against both.
+#pragma once
+
+#include <cstdint>
+
+#include <vulkan/vulkan.h>
+
+#include "core/settings.h"
+#include "gpu/buffer.h"
+#include "gpu/pipeline.h"
+#include "shared.h"
+
+namespace vkmorph {
+
+namespace gpu { class Context; }
+class SurfacePass;
+
+// Triangles whose screen box is at most this many pixels across (both ways) are rasterised in compute.
+constexpr float kComputeTriangleMaxBox = 8.0f;
+
+// Whether a segment's surface of `vertices` and `triangles` is drawn with its small triangles in compute
+// (RasterSettings::path; Auto: by the triangles per pixel on a CPU device, never on a GPU; docs/performance.md).
+// Only what the resolve reproduces: Gouraud shading (or the depth-only surface of hidden-line), one sample a pixel,
+// a device with 64-bit buffer atomics, and the cull pass possible and not turned off.
+bool chooseComputeSurface(gpu::Context& context, const RenderSettings& settings, std::uint64_t vertices,
+                          std::uint64_t triangles);
+
+class VisibilityPass {
+public:
+    // `morphed`, `surface` and `morphedColors` (when given and the surface has per-vertex colours, they replace
+    // its own) must outlive the pass. `color` false: depth only (hidden-line).
+    VisibilityPass(gpu::Context& context, std::uint32_t width, std::uint32_t height, const gpu::Buffer& morphed,
+                   const SurfacePass& surface, const gpu::Buffer* morphedColors, bool color, VkFormat colorFormat,
+                   VkFormat depthFormat);
+
+    // The keys, for the cull pass to rasterise into.
+    const gpu::Buffer& buffer() const { return keys_; }
+
+    // Outside a rendering scope: before the cull pass, and after it.
+    void recordClear(VkCommandBuffer cmd) const;
+    void recordRasterised(VkCommandBuffer cmd) const;
+    // Inside the surface's rendering scope, after the graphics pipeline's triangles; `params` as the surface's.
+    void recordResolve(VkCommandBuffer cmd, const shader::RasterParams& params) const;
+
+private:
+    std::uint32_t width_ = 0, height_ = 0;
+    bool perVertexColors_ = false;
+    gpu::Buffer keys_;
+    gpu::Buffer table_;
+    gpu::Pipeline resolve_;
+};
+
+} // namespace vkmorph
