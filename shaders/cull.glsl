@@ -17,7 +17,8 @@ layout(buffer_reference, std430, buffer_reference_align = 8) readonly buffer Cul
     address wordStarts;  // per mask word, the output slot of its first kept triangle
     address compacted;   // 3 uint per kept triangle, `capacity` triangles
     address commands;    // two VkDrawIndexedIndirectCommand (5 uint each): the compacted draw, the full draw
-    address visibility;  // CULL_SPLIT: the visibility buffer, width * height keys (VIS_EMPTY where nothing is)
+    address visibility;  // unused (the visibility buffer is binding 2)
+    address colors;      // CULL_SPLIT: the surface's colours, 3 floats a vertex or one for all
 };
 
 layout(push_constant) uniform Push { CullParams params; };
@@ -35,7 +36,24 @@ bool noCentre(float lo, float hi, float size, float margin) {
 }
 
 #ifdef CULL_SPLIT
-layout(buffer_reference, std430, buffer_reference_align = 8) buffer Visibility { uint64_t v[]; };
+layout(constant_id = SPEC_CULL_COLOR) const uint shade = 1;
+layout(constant_id = SPEC_CULL_VERTEX_COLORS) const uint perVertexColors = 0; // else one colour for all
+// Through a descriptor: lavapipe's atomics by address go one SIMD lane at a time.
+layout(set = 0, binding = 2, std430) buffer Visibility { uint64_t keys[]; };
+layout(buffer_reference, std430, buffer_reference_align = 4) readonly buffer Floats { float v[]; };
+
+// gouraud.vert's lighting of vertex v.
+vec3 vertexColor(uint v) {
+    uint at = perVertexColors != 0u ? 3u * v : 0u;
+    Floats colors = Floats(CullBuffers(params.buffers).colors);
+    vec3 albedo = vec3(colors.v[at], colors.v[at + 1u], colors.v[at + 2u]);
+    // A morphed vertex: position xyz, normal xyz, two unused floats.
+    vec4 first = texelFetch(vertices, int(2u * v)), second = texelFetch(vertices, int(2u * v + 1u));
+    vec3 normal = vec3(first.w, second.xy);
+    vec3 toLight = normalize(params.lightPosition.xyz - first.xyz);
+    float diffuse = max(dot(normal, toLight), 0.0);
+    return min(albedo * (params.lightPosition.w + params.lightColor.a * diffuse * params.lightColor.rgb), vec3(1.0));
+}
 
 // The signed area of the parallelogram a, b, c (fixed point): > 0 where c is on the inner side of a -> b.
 int edgeFunction(ivec2 a, ivec2 b, ivec2 c) { return (b.x - a.x) * (c.y - a.y) - (b.y - a.y) * (c.x - a.x); }
@@ -49,9 +67,11 @@ bool ownsSamples(ivec2 a, ivec2 b) { return b.y < a.y || (b.y == a.y && b.x > a.
 // far plane) is rasterised here, into the visibility buffer, instead of by the graphics pipeline: its pixels are
 // those the rasteriser gives it (vertices snapped to 1/256 pixel, samples at pixel centres, the tie rule above,
 // back faces of closed surfaces culled by the snapped area's sign), each taking the least of (depth bits << 32 |
-// triangle id). Returns whether it took the triangle (drawn, or certainly invisible); false leaves it to the
-// graphics pipeline. Depth against what the graphics pipeline draws is tested by the resolve (vis_resolve.frag).
-bool rasterisedHere(uint t, vec4 c[3], vec2 s[3], vec2 lo, vec2 hi) {
+// colour), the colour gouraud.frag would give it: the vertices' lighting interpolated perspective-correctly at the
+// pixel centre. On equal depths the lesser colour wins, where the graphics pipeline keeps the first triangle drawn.
+// Returns whether it took the triangle (drawn, or certainly invisible); false leaves it to the graphics pipeline.
+// Depth against what the graphics pipeline draws is tested by the resolve (vis_resolve.frag).
+bool rasterisedHere(uvec3 v, vec4 c[3], vec2 s[3], vec2 lo, vec2 hi) {
     if (any(greaterThan(hi - lo, vec2(params.viewport.w)))) return false;
     for (int k = 0; k < 3; ++k)
         if (!(c[k].z >= 0.0 && c[k].z <= c[k].w)) return false; // clipped by the near or far plane
@@ -59,7 +79,8 @@ bool rasterisedHere(uint t, vec4 c[3], vec2 s[3], vec2 lo, vec2 hi) {
     ivec2 p0 = ivec2(roundEven(s[0] * 256.0)) - 128;
     ivec2 p1 = ivec2(roundEven(s[1] * 256.0)) - 128;
     ivec2 p2 = ivec2(roundEven(s[2] * 256.0)) - 128;
-    float z0 = c[0].z / c[0].w, z1 = c[1].z / c[1].w, z2 = c[2].z / c[2].w;
+    vec3 z = vec3(c[0].z / c[0].w, c[1].z / c[1].w, c[2].z / c[2].w);
+    vec3 invW = 1.0 / vec3(c[0].w, c[1].w, c[2].w);
     int area = edgeFunction(p0, p1, p2);
     if (area == 0) return true; // no area: no sample
     // Front faces (counter-clockwise in Vulkan's framebuffer, y down) have a negative area here.
@@ -68,11 +89,13 @@ bool rasterisedHere(uint t, vec4 c[3], vec2 s[3], vec2 lo, vec2 hi) {
         ivec2 q = p1;
         p1 = p2;
         p2 = q;
-        float w = z1;
-        z1 = z2;
-        z2 = w;
+        z = z.xzy;
+        invW = invW.xzy;
+        v = v.xzy;
         area = -area;
     }
+    mat3 colors = mat3(0.0);
+    bool shaded = false; // the vertices are lit at the first pixel covered: many a small triangle covers none
     ivec2 boxLo = max((min(min(p0, p1), p2) + 255) >> 8, ivec2(0));
     ivec2 boxHi = min(max(max(p0, p1), p2) >> 8, ivec2(params.viewport.xy) - 1);
     ivec2 start = boxLo * 256;
@@ -82,17 +105,24 @@ bool rasterisedHere(uint t, vec4 c[3], vec2 s[3], vec2 lo, vec2 hi) {
     ivec3 dx = 256 * ivec3(p1.y - p2.y, p2.y - p0.y, p0.y - p1.y);
     ivec3 dy = 256 * ivec3(p2.x - p1.x, p0.x - p2.x, p1.x - p0.x);
     // Depth is affine in screen space: the barycentric weights are the edge functions over the area.
-    vec3 z = vec3(z0, z1, z2) / float(area);
-    Visibility visibility = Visibility(CullBuffers(params.buffers).visibility);
+    z /= float(area);
     uint width = uint(params.viewport.x);
-    uint64_t id = uint64_t(t);
     for (int y = boxLo.y; y <= boxHi.y; ++y) {
         ivec3 e = ivec3(row0, row1, row2);
         for (int x = boxLo.x; x <= boxHi.x; ++x) {
             if (e.x + b0 >= 0 && e.y + b1 >= 0 && e.z + b2 >= 0) {
                 float depth = clamp(dot(vec3(e), z), 0.0, 1.0);
-                uint64_t key = (uint64_t(floatBitsToUint(depth)) << 32) | id;
-                atomicMin(visibility.v[uint(y) * width + uint(x)], key);
+                uint rgba = 0u;
+                if (shade != 0u) {
+                    if (!shaded) {
+                        colors = mat3(vertexColor(v.x), vertexColor(v.y), vertexColor(v.z));
+                        shaded = true;
+                    }
+                    vec3 l = vec3(e) * invW;
+                    rgba = packUnorm4x8(vec4(colors * (l / (l.x + l.y + l.z)), 1.0));
+                }
+                uint64_t key = (uint64_t(floatBitsToUint(depth)) << 32) | uint64_t(rgba);
+                atomicMin(keys[uint(y) * width + uint(x)], key);
             }
             e += dx;
         }
@@ -117,7 +147,7 @@ bool mayCover(uint t) {
     if (noCentre(lo.x, hi.x, params.viewport.x, margin) || noCentre(lo.y, hi.y, params.viewport.y, margin))
         return false;
 #ifdef CULL_SPLIT
-    if (rasterisedHere(t, c, s, lo, hi)) return false;
+    if (rasterisedHere(v, c, s, lo, hi)) return false;
 #endif
     if (backFaces != 0u) {
         // Vulkan's signed area with y down: front faces (counter-clockwise) have a negative cross product here.

@@ -86,6 +86,8 @@ struct MorphParams {
 #define CULL_STAGE_COMPACT 2u  // an invocation per mask word: its kept triangles' indices into their slots
 #define CULL_WORKGROUP_SIZE 256 // the scan stage is one such workgroup
 #define SPEC_CULL_BACK_FACES 1 // 1: also drop triangles that face away (closed surfaces)
+#define SPEC_CULL_COLOR 2      // cull_split.comp: 1 = shade the small triangles' pixels, 0 = depth only
+#define SPEC_CULL_VERTEX_COLORS 3 // cull_split.comp: 1 = a colour per vertex, 0 = one for all
 
 // Cull pass push constants. `buffers` is the address of the table declared in cull.glsl (CullBuffers).
 struct CullParams {
@@ -95,6 +97,9 @@ struct CullParams {
     address buffers;
     uint triangleCount;
     uint capacity;      // triangles the compacted index buffer holds; past it the full draw is used
+    // cull_split.comp: the surface's lighting (RasterParams), for the small triangles' colours.
+    vec4 lightPosition; // world space; w = ambient
+    vec4 lightColor;    // rgb; a = diffuse intensity
 };
 
 // The volume pass (shaders/volume.comp, src/render/volume_pass.h): four dispatches of one shader, picked by
@@ -194,20 +199,17 @@ struct CoverageResolveParams {
 };
 
 // The surface in compute (src/render/visibility_pass.h): the cull pass's split variant (shaders/cull_split.comp)
-// rasterises small triangles into a visibility buffer of one 64-bit key a pixel, (depth bits << 32 | triangle id),
-// VIS_EMPTY where none; a full-screen draw in the surface's rendering scope (shaders/vis_resolve.frag) shades each
-// covered pixel from its triangle as the Gouraud pass would and writes its depth, depth-tested against what the
+// rasterises small triangles into a visibility buffer of one 64-bit key a pixel, (depth bits << 32 | the pixel's
+// Gouraud colour as RGBA8), both halves VIS_EMPTY_WORD where none; a full-screen draw in the surface's rendering
+// scope (shaders/vis_resolve.frag) writes each covered pixel's colour and depth, depth-tested against what the
 // graphics pipeline drew.
-#define VIS_EMPTY_WORD 0xffffffffu // both halves of an empty key
-#define SPEC_VIS_COLOR 0           // 1: shade and write colour; 0: depth only (hidden-line)
+#define VIS_EMPTY_WORD 0xffffffffu
+#define SPEC_VIS_COLOR 0           // 1: write colour and depth; 0: depth only (hidden-line)
 
-// Vis resolve push constants (112 bytes).
+// Vis resolve push constants.
 struct VisibilityResolveParams {
-    mat4 viewProjection;
-    vec4 lightPosition;  // world space; w = ambient
-    vec4 lightColor;     // rgb; a = diffuse intensity
-    vec4 viewport;       // width, height in pixels; z = output alpha; w = 1 when the colours are per vertex
-    address buffers;     // the table declared in vis_resolve.frag (VisibilityBuffers)
+    uint width;          // of the keys, row by row (set 0, binding 0: an RG32UI texel buffer)
+    float alpha;         // the output alpha
 };
 
 #ifdef __cplusplus

@@ -14,9 +14,9 @@
 namespace vkmorph {
 namespace {
 
-// The table of addresses cull.glsl reads (its CullBuffers block: five uvec2).
+// The table cull.glsl reads (its CullBuffers block).
 struct CullBuffers {
-    shader::address masks, wordStarts, compacted, commands, visibility;
+    shader::address masks, wordStarts, compacted, commands, visibility, colors;
 };
 static_assert(sizeof(shader::CullParams) <= 128, "push constants: 128 bytes on every device");
 
@@ -35,12 +35,17 @@ constexpr double kTrianglesPerPixel = 2.0;
 float marginFor(VkSampleCountFlagBits samples) { return samples == VK_SAMPLE_COUNT_1_BIT ? 1.0f / 64.0f : 0.5f + 1.0f / 64.0f; }
 
 gpu::Pipeline stagePipeline(gpu::Context& context, VkDescriptorSetLayout layout, std::uint32_t stage,
-                            bool backFaces, bool split) {
+                            bool backFaces, const CullSplit* split) {
+    std::vector<gpu::SpecializationConstant> constants = {{SPEC_CULL_STAGE, stage},
+                                                          {SPEC_CULL_BACK_FACES, backFaces ? 1u : 0u}};
     // Only the classify stage rasterises; the others are the same in both shaders.
     bool splitting = split && stage == CULL_STAGE_CLASSIFY;
+    if (splitting) {
+        constants.push_back({SPEC_CULL_COLOR, split->shade ? 1u : 0u});
+        constants.push_back({SPEC_CULL_VERTEX_COLORS, split->perVertexColors ? 1u : 0u});
+    }
     return gpu::createComputePipeline(context, splitting ? gpu::shaders::cullSplitCompute() : gpu::shaders::cullCompute(),
-                                      layout, sizeof(shader::CullParams),
-                                      {{SPEC_CULL_STAGE, stage}, {SPEC_CULL_BACK_FACES, backFaces ? 1u : 0u}});
+                                      layout, sizeof(shader::CullParams), constants);
 }
 
 void computeBarrier(VkCommandBuffer cmd, VkPipelineStageFlags2 srcStage, VkPipelineStageFlags2 dstStage,
@@ -66,9 +71,9 @@ bool CullPass::wanted(const gpu::Context& context, Switch choice, std::uint64_t 
 
 CullPass::CullPass(gpu::Context& context, const gpu::Buffer& indices, std::uint32_t triangleCount,
                    const gpu::Buffer& morphed, bool backFaces, VkSampleCountFlagBits samples,
-                   std::uint32_t capacity, const gpu::Buffer* visibility, float smallBox)
+                   std::uint32_t capacity, const CullSplit* split)
     : context_(&context), indices_(indices.handle()), triangleCount_(triangleCount),
-      margin_(marginFor(samples)), smallBox_(visibility ? smallBox : 0.0f) {
+      margin_(marginFor(samples)), smallBox_(split ? split->smallBox : 0.0f) {
     // Room for every triangle up to a million; past that an eighth of them (at 512 x 512 a dense mesh keeps a few
     // percent), so that the copy does not add the whole index buffer again to the memory peak. More than that
     // kept in a frame, and the frame draws the full index buffer instead.
@@ -83,20 +88,26 @@ CullPass::CullPass(gpu::Context& context, const gpu::Buffer& indices, std::uint3
     commands_ = gpu::Buffer(context, 2 * sizeof(VkDrawIndexedIndirectCommand),
                             kStorage | VK_BUFFER_USAGE_INDIRECT_BUFFER_BIT | VK_BUFFER_USAGE_TRANSFER_SRC_BIT,
                             gpu::MemoryUse::DeviceLocal);
-    CullBuffers table{masks_.address(), wordStarts_.address(), compacted_.address(), commands_.address(),
-                      visibility ? visibility->address() : 0};
+    CullBuffers table{masks_.address(),
+                      wordStarts_.address(),
+                      compacted_.address(),
+                      commands_.address(),
+                      0,
+                      split && split->colors ? split->colors->address() : 0};
     table_ = gpu::uploadBuffer(context, &table, sizeof table, kStorage);
+    // The split variant's visibility buffer is binding 2, a storage buffer.
+    std::vector<const gpu::Buffer*> storage;
+    if (split) storage.push_back(split->visibility);
     texels_ = gpu::TexelBufferSet(context,
                                   {{&morphed, VK_FORMAT_R32G32B32A32_SFLOAT}, {&indices, kTriangleFormat}},
-                                  VK_SHADER_STAGE_COMPUTE_BIT);
-    bool split = visibility != nullptr;
+                                  VK_SHADER_STAGE_COMPUTE_BIT, nullptr, storage);
     classify_ = stagePipeline(context, texels_.layout(), CULL_STAGE_CLASSIFY, backFaces, split);
     scan_ = stagePipeline(context, texels_.layout(), CULL_STAGE_SCAN, backFaces, split);
     compact_ = stagePipeline(context, texels_.layout(), CULL_STAGE_COMPACT, backFaces, split);
 }
 
 void CullPass::record(VkCommandBuffer cmd, const glm::mat4& viewProjection, std::uint32_t width,
-                      std::uint32_t height) const {
+                      std::uint32_t height, const CullLighting& lighting) const {
     // The morphed vertices (written by the morph pass) are read here; this frame's writes must also wait for the
     // previous frame's draw to have read the compacted indices and the commands, and its passes to be done.
     computeBarrier(cmd,
@@ -110,6 +121,8 @@ void CullPass::record(VkCommandBuffer cmd, const glm::mat4& viewProjection, std:
         .buffers = table_.address(),
         .triangleCount = triangleCount_,
         .capacity = capacity_,
+        .lightPosition = lighting.position,
+        .lightColor = lighting.color,
     };
     VkDescriptorSet set = texels_.set();
     const VkPhysicalDeviceLimits& limits = context_->limits();

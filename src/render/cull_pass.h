@@ -20,6 +20,21 @@ namespace vkmorph {
 
 namespace gpu { class Context; }
 
+// What the cull pass's split variant needs (see VisibilityPass::split): the small triangles go to `visibility`.
+struct CullSplit {
+    const gpu::Buffer* visibility = nullptr;
+    const gpu::Buffer* colors = nullptr; // the surface's: 3 floats a vertex where perVertexColors, else one
+    bool perVertexColors = false;
+    bool shade = true;                   // false: depth only (hidden-line)
+    float smallBox = 0.0f;               // the largest screen box, in pixels, of a triangle rasterised in compute
+};
+
+// The surface's lighting, for the split variant's colours (the surface pass's RasterParams).
+struct CullLighting {
+    glm::vec4 position{0.0f}; // world space; w = ambient
+    glm::vec4 color{0.0f};    // rgb; a = diffuse intensity
+};
+
 class CullPass {
 public:
     // Whether to cull a mesh of this size into a width x height target on this device: a dense mesh (more than two
@@ -30,16 +45,17 @@ public:
 
     // `indices`: the surface's triangles (3 uint each, made with VK_BUFFER_USAGE_UNIFORM_TEXEL_BUFFER_BIT);
     // `morphed`: the morph pass's output. Both must outlive the pass. `capacity` > 0 caps the compacted list at
-    // that many triangles (see RasterSettings::cullCapacity). With `visibility` (a VisibilityPass's buffer, which
-    // must outlive the pass; needs Context::bufferInt64Atomics and one sample a pixel), the triangles whose screen
-    // box is at most `smallBox` pixels across are rasterised into it and left out of the draw (shaders/cull.glsl).
+    // that many triangles (see RasterSettings::cullCapacity). With `split` (its buffers must outlive the pass;
+    // needs Context::bufferInt64Atomics and one sample a pixel), the triangles whose screen box is at most
+    // split->smallBox pixels across are rasterised into split->visibility and left out of the draw
+    // (shaders/cull.glsl).
     CullPass(gpu::Context& context, const gpu::Buffer& indices, std::uint32_t triangleCount,
              const gpu::Buffer& morphed, bool backFaces, VkSampleCountFlagBits samples, std::uint32_t capacity = 0,
-             const gpu::Buffer* visibility = nullptr, float smallBox = 0.0f);
+             const CullSplit* split = nullptr);
 
     // Outside a rendering scope, after the morph pass: the three dispatches and the barriers around them.
-    void record(VkCommandBuffer cmd, const glm::mat4& viewProjection, std::uint32_t width,
-                std::uint32_t height) const;
+    void record(VkCommandBuffer cmd, const glm::mat4& viewProjection, std::uint32_t width, std::uint32_t height,
+                const CullLighting& lighting = {}) const;
     // Inside the rendering scope, with the surface's pipeline and vertex buffers bound: the kept triangles, or
     // all of `indices` when more were kept than the compacted buffer holds.
     void draw(VkCommandBuffer cmd) const;

@@ -233,17 +233,17 @@ std::unique_ptr<MorphRenderer::Segment> MorphRenderer::buildSegment(gpu::Context
     if (segment->surface) clock.lap("surface pass (index upload)");
     if (segment->surface && chooseComputeSurface(context, settings, segment->morph.vertexCount(),
                                                  segment->surface->triangleCount()))
-        segment->visibility.emplace(context, settings.width, settings.height, segment->morph.output(),
-                                    *segment->surface, settings.vertexColors ? segment->morph.colors() : nullptr,
+        segment->visibility.emplace(context, settings.width, settings.height, *segment->surface, settings.vertexColors ? segment->morph.colors() : nullptr,
                                     modes.surface, color, depth);
+    std::optional<CullSplit> split;
+    if (segment->visibility) split = segment->visibility->split();
     if (segment->surface &&
         (segment->visibility ||
          CullPass::wanted(context, settings.raster.computeCull, segment->morph.vertexCount(),
                           segment->surface->triangleCount(), settings.width, settings.height)))
         segment->cull.emplace(context, segment->surface->indices(), segment->surface->triangleCount(),
                               segment->morph.output(), closed, samples, settings.raster.cullCapacity,
-                              segment->visibility ? &segment->visibility->buffer() : nullptr,
-                              kComputeTriangleMaxBox);
+                              split ? &*split : nullptr);
     if (segment->cull) clock.lap("cull data");
     std::vector<std::uint32_t>().swap(s.start.triangles);
     std::vector<std::uint32_t> edges;
@@ -355,7 +355,7 @@ MorphRenderer::StageTimes MorphRenderer::renderFrameMeasured(std::uint32_t segme
     commands.submitAndWait();
     cmd = commands.begin();
     clock.begin(cmd, 1);
-    if (!volume) recordCull(cmd, segment, camera(sequenceFraction).viewProjection);
+    if (!volume) recordCull(cmd, segment, camera(sequenceFraction));
     clock.end(cmd, 1);
     commands.submitAndWait();
     cmd = commands.begin();
@@ -455,9 +455,14 @@ CameraSetup MorphRenderer::camera(float sequenceFraction) const {
                        settings_.camera, settings_.light, sequenceFraction);
 }
 
-void MorphRenderer::recordCull(VkCommandBuffer cmd, Segment& segment, const glm::mat4& viewProjection) const {
+void MorphRenderer::recordCull(VkCommandBuffer cmd, Segment& segment, const CameraSetup& camera) const {
+    const RenderSettings& s = settings_;
+    // The surface's lighting, as recordRaster gives it to the surface pass.
+    CullLighting lighting{.position = glm::vec4(camera.lightPosition, s.light.ambient),
+                          .color = glm::vec4(glm::vec3(toGlm(s.light.color)), s.light.intensity)};
     if (segment.visibility) segment.visibility->recordClear(cmd);
-    if (segment.cull) segment.cull->record(cmd, viewProjection, passes_->target.width(), passes_->target.height());
+    if (segment.cull)
+        segment.cull->record(cmd, camera.viewProjection, passes_->target.width(), passes_->target.height(), lighting);
     if (segment.visibility) segment.visibility->recordRasterised(cmd);
 }
 
@@ -468,7 +473,7 @@ void MorphRenderer::recordRaster(VkCommandBuffer cmd, Segment& segment, float se
     std::uint32_t width = p.target.width(), height = p.target.height();
     CameraSetup camera = this->camera(sequenceFraction);
 
-    if (withCull) recordCull(cmd, segment, camera.viewProjection);
+    if (withCull) recordCull(cmd, segment, camera);
     p.target.beginRendering(cmd, toGlm(s.background), external);
     if (segment.surface || volume) {
         shader::RasterParams params{
@@ -483,7 +488,7 @@ void MorphRenderer::recordRaster(VkCommandBuffer cmd, Segment& segment, float se
         } else {
             segment.surface->record(cmd, segment.morph.output(), s.vertexColors ? segment.morph.colors() : nullptr,
                                     params, width, height, segment.cull ? &*segment.cull : nullptr);
-            if (segment.visibility) segment.visibility->recordResolve(cmd, params);
+            if (segment.visibility) segment.visibility->recordResolve(cmd, params.baseColor.a);
         }
     }
     // Enough depth bias for an edge to win over the surface it lies on across its own width.

@@ -104,7 +104,7 @@ private:
     void recordMorph(VkCommandBuffer cmd, Segment& segment, const MorphWeights* weights, float t) const;
     CameraSetup camera(float sequenceFraction) const;
     // The cull pass, where the segment has one (before the rendering scope).
-    void recordCull(VkCommandBuffer cmd, Segment& segment, const glm::mat4& viewProjection) const;
+    void recordCull(VkCommandBuffer cmd, Segment& segment, const CameraSetup& camera) const;
     // The rendering scope and its draws; first the cull pass unless `withCull` is false (recorded separately).
     // With `volume`, its surface, edges and markers in place of the segment's.
     void recordRaster(VkCommandBuffer cmd, Segment& segment, float sequenceFraction,

@@ -3,12 +3,12 @@
 // a compute shader runs on every core (docs/performance.md, "The surface in compute").
 //
 // A frame: before the surface's rendering scope, recordClear() empties the visibility buffer (one 64-bit key a
-// pixel), the cull pass's split variant (CullPass with a visibility buffer, shaders/cull.glsl) rasterises the
-// triangles whose screen box is small into it, keeping for each pixel the least (depth << 32 | triangle id), and
-// leaves them out of the graphics draw, and recordRasterised() makes the keys visible to the resolve. Inside the
-// scope, after the graphics pipeline's triangles, recordResolve() draws over the whole frame: each covered pixel
-// gets its triangle's Gouraud colour and its depth, through the depth test, so that the two halves hide each other
-// as one draw would and the edges and markers drawn after them are tested against both.
+// pixel), the cull pass's split variant (CullPass with split(), shaders/cull.glsl) rasterises the triangles whose
+// screen box is small into it, keeping for each pixel the least (depth << 32 | Gouraud colour), and leaves them out
+// of the graphics draw, and recordRasterised() makes the keys visible to the resolve. Inside the scope, after the
+// graphics pipeline's triangles, recordResolve() draws over the whole frame: each covered pixel gets its colour
+// and its depth, through the depth test, so that the two halves hide each other as one draw would and the edges
+// and markers drawn after them are tested against both.
 #pragma once
 
 #include <cstdint>
@@ -18,7 +18,8 @@
 #include "core/settings.h"
 #include "gpu/buffer.h"
 #include "gpu/pipeline.h"
-#include "shared.h"
+#include "gpu/texel_buffers.h"
+#include "render/cull_pass.h"
 
 namespace vkmorph {
 
@@ -37,26 +38,27 @@ bool chooseComputeSurface(gpu::Context& context, const RenderSettings& settings,
 
 class VisibilityPass {
 public:
-    // `morphed`, `surface` and `morphedColors` (when given and the surface has per-vertex colours, they replace
-    // its own) must outlive the pass. `color` false: depth only (hidden-line).
-    VisibilityPass(gpu::Context& context, std::uint32_t width, std::uint32_t height, const gpu::Buffer& morphed,
-                   const SurfacePass& surface, const gpu::Buffer* morphedColors, bool color, VkFormat colorFormat,
+    // `surface` and `morphedColors` (when given and the surface has per-vertex colours, they replace its own) must
+    // outlive the pass. `color` false: depth only (hidden-line).
+    VisibilityPass(gpu::Context& context, std::uint32_t width, std::uint32_t height, const SurfacePass& surface, const gpu::Buffer* morphedColors, bool color, VkFormat colorFormat,
                    VkFormat depthFormat);
 
-    // The keys, for the cull pass to rasterise into.
-    const gpu::Buffer& buffer() const { return keys_; }
+    // What the cull pass rasterises into, with what.
+    CullSplit split() const;
 
     // Outside a rendering scope: before the cull pass, and after it.
     void recordClear(VkCommandBuffer cmd) const;
     void recordRasterised(VkCommandBuffer cmd) const;
-    // Inside the surface's rendering scope, after the graphics pipeline's triangles; `params` as the surface's.
-    void recordResolve(VkCommandBuffer cmd, const shader::RasterParams& params) const;
+    // Inside the surface's rendering scope, after the graphics pipeline's triangles.
+    void recordResolve(VkCommandBuffer cmd, float alpha) const;
 
 private:
     std::uint32_t width_ = 0, height_ = 0;
+    const gpu::Buffer* colors_ = nullptr;
     bool perVertexColors_ = false;
+    bool color_ = true;
     gpu::Buffer keys_;
-    gpu::Buffer table_;
+    gpu::TexelBufferSet keyTexels_;
     gpu::Pipeline resolve_;
 };
 
