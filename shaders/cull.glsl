@@ -17,8 +17,12 @@ layout(buffer_reference, std430, buffer_reference_align = 8) readonly buffer Cul
     address wordStarts;  // per mask word, the output slot of its first kept triangle
     address compacted;   // 3 uint per kept triangle, `capacity` triangles
     address commands;    // two VkDrawIndexedIndirectCommand (5 uint each): the compacted draw, the full draw
-    address visibility;  // unused (the visibility buffer is binding 2)
-    address colors;      // CULL_SPLIT: the surface's colours, 3 floats a vertex or one for all
+    // CULL_SPLIT: the surface's colours (3 floats a vertex or one for all); the small triangles' masks, each
+    // word's first slot in their list, and the list (their ids, in order). The visibility buffer is binding 2.
+    address colors;
+    address smallMasks;
+    address smallStarts;
+    address smallList;
 };
 
 layout(push_constant) uniform Push { CullParams params; };
@@ -64,17 +68,21 @@ int edgeFunction(ivec2 a, ivec2 b, ivec2 c) { return (b.x - a.x) * (c.y - a.y) -
 bool ownsSamples(ivec2 a, ivec2 b) { return b.y < a.y || (b.y == a.y && b.x > a.x); }
 
 // A small triangle (screen box at most params.viewport.w pixels across, every vertex between the near and the
-// far plane) is rasterised here, into the visibility buffer, instead of by the graphics pipeline: its pixels are
-// those the rasteriser gives it (vertices snapped to 1/256 pixel, samples at pixel centres, the tie rule above,
-// back faces of closed surfaces culled by the snapped area's sign), each taking the least of (depth bits << 32 |
-// colour), the colour gouraud.frag would give it: the vertices' lighting interpolated perspective-correctly at the
-// pixel centre. On equal depths the lesser colour wins, where the graphics pipeline keeps the first triangle drawn.
-// Returns whether it took the triangle (drawn, or certainly invisible); false leaves it to the graphics pipeline.
-// Depth against what the graphics pipeline draws is tested by the resolve (vis_resolve.frag).
-bool rasterisedHere(uvec3 v, vec4 c[3], vec2 s[3], vec2 lo, vec2 hi) {
+// far plane) is rasterised in compute (the classify stage lists it, the raster stage draws it) instead of by the
+// graphics pipeline.
+bool smallForCompute(vec4 c[3], vec2 lo, vec2 hi) {
     if (any(greaterThan(hi - lo, vec2(params.viewport.w)))) return false;
     for (int k = 0; k < 3; ++k)
         if (!(c[k].z >= 0.0 && c[k].z <= c[k].w)) return false; // clipped by the near or far plane
+    return true;
+}
+
+// A small triangle, rasterised into the visibility buffer: its pixels are those the rasteriser gives it (vertices snapped to 1/256 pixel, samples at pixel centres, the tie rule above,
+// back faces of closed surfaces culled by the snapped area's sign), each taking the least of (depth bits << 32 |
+// colour), the colour gouraud.frag would give it: the vertices' lighting interpolated perspective-correctly at the
+// pixel centre. On equal depths the lesser colour wins, where the graphics pipeline keeps the first triangle drawn.
+// Depth against what the graphics pipeline draws is tested by the resolve (vis_resolve.frag).
+void rasterise(uvec3 v, vec4 c[3], vec2 s[3]) {
     // Fixed point, 8 sub-pixel bits, with the sample of pixel (x, y) at (256 x, 256 y).
     ivec2 p0 = ivec2(roundEven(s[0] * 256.0)) - 128;
     ivec2 p1 = ivec2(roundEven(s[1] * 256.0)) - 128;
@@ -82,9 +90,9 @@ bool rasterisedHere(uvec3 v, vec4 c[3], vec2 s[3], vec2 lo, vec2 hi) {
     vec3 z = vec3(c[0].z / c[0].w, c[1].z / c[1].w, c[2].z / c[2].w);
     vec3 invW = 1.0 / vec3(c[0].w, c[1].w, c[2].w);
     int area = edgeFunction(p0, p1, p2);
-    if (area == 0) return true; // no area: no sample
+    if (area == 0) return; // no area: no sample
     // Front faces (counter-clockwise in Vulkan's framebuffer, y down) have a negative area here.
-    if (backFaces != 0u && area > 0) return true;
+    if (backFaces != 0u && area > 0) return;
     if (area < 0) { // the same triangle, wound so that the inside is on the positive side of every edge
         ivec2 q = p1;
         p1 = p2;
@@ -94,8 +102,7 @@ bool rasterisedHere(uvec3 v, vec4 c[3], vec2 s[3], vec2 lo, vec2 hi) {
         v = v.xzy;
         area = -area;
     }
-    mat3 colors = mat3(0.0);
-    bool shaded = false; // the vertices are lit at the first pixel covered: many a small triangle covers none
+    mat3 colors = shade != 0u ? mat3(vertexColor(v.x), vertexColor(v.y), vertexColor(v.z)) : mat3(0.0);
     ivec2 boxLo = max((min(min(p0, p1), p2) + 255) >> 8, ivec2(0));
     ivec2 boxHi = min(max(max(p0, p1), p2) >> 8, ivec2(params.viewport.xy) - 1);
     ivec2 start = boxLo * 256;
@@ -114,10 +121,6 @@ bool rasterisedHere(uvec3 v, vec4 c[3], vec2 s[3], vec2 lo, vec2 hi) {
                 float depth = clamp(dot(vec3(e), z), 0.0, 1.0);
                 uint rgba = 0u;
                 if (shade != 0u) {
-                    if (!shaded) {
-                        colors = mat3(vertexColor(v.x), vertexColor(v.y), vertexColor(v.z));
-                        shaded = true;
-                    }
                     vec3 l = vec3(e) * invW;
                     rgba = packUnorm4x8(vec4(colors * (l / (l.x + l.y + l.z)), 1.0));
                 }
@@ -130,24 +133,32 @@ bool rasterisedHere(uvec3 v, vec4 c[3], vec2 s[3], vec2 lo, vec2 hi) {
         row1 += dy.y;
         row2 += dy.z;
     }
-    return true;
 }
+
+bool smallHere = false; // set by mayCover: the triangle goes to the raster stage
 #endif
 
-bool mayCover(uint t) {
-    uvec3 v = texelFetch(triangles, int(t)).xyz;
-    vec4 c[3];
+// Triangle t's vertices, in clip space and (where w > 0) in pixels.
+void project(uint t, out uvec3 v, out vec4 c[3], out vec2 s[3]) {
+    v = texelFetch(triangles, int(t)).xyz;
     for (int k = 0; k < 3; ++k) c[k] = params.viewProjection * vec4(texelFetch(vertices, int(2 * v[k])).xyz, 1.0);
+    for (int k = 0; k < 3; ++k) s[k] = (c[k].xy / c[k].w * 0.5 + 0.5) * params.viewport.xy;
+}
+
+bool mayCover(uint t) {
+    uvec3 v;
+    vec4 c[3];
+    vec2 s[3];
+    project(t, v, c, s);
     // Near the eye plane or behind it the rasterizer clips: leave those to it.
     if (!(c[0].w > 1e-6 && c[1].w > 1e-6 && c[2].w > 1e-6)) return true;
-    vec2 s[3];
-    for (int k = 0; k < 3; ++k) s[k] = (c[k].xy / c[k].w * 0.5 + 0.5) * params.viewport.xy;
     vec2 lo = min(min(s[0], s[1]), s[2]), hi = max(max(s[0], s[1]), s[2]);
     float margin = params.viewport.z;
     if (noCentre(lo.x, hi.x, params.viewport.x, margin) || noCentre(lo.y, hi.y, params.viewport.y, margin))
         return false;
 #ifdef CULL_SPLIT
-    if (rasterisedHere(v, c, s, lo, hi)) return false;
+    smallHere = smallForCompute(c, lo, hi);
+    if (smallHere) return false;
 #endif
     if (backFaces != 0u) {
         // Vulkan's signed area with y down: front faces (counter-clockwise) have a negative cross product here.
@@ -168,18 +179,27 @@ uint wordCount() { return (params.triangleCount + 31u) / 32u; }
 void classify() {
     uint w = LINEAR_INVOCATION_INDEX;
     if (w < wordCount()) {
-        uint mask = 0u;
+        uint mask = 0u, small = 0u;
         for (uint j = 0; j < 32u; ++j) {
             uint t = 32u * w + j;
             if (t < params.triangleCount && mayCover(t)) mask |= 1u << j;
+#ifdef CULL_SPLIT
+            if (smallHere) small |= 1u << j;
+            smallHere = false;
+#endif
         }
         Uints(CullBuffers(params.buffers).masks).v[w] = mask;
+#ifdef CULL_SPLIT
+        Uints(CullBuffers(params.buffers).smallMasks).v[w] = small;
+#endif
     }
 }
 
-void scan() {
-    CullBuffers buffers = CullBuffers(params.buffers);
-    Uints masks = Uints(buffers.masks), starts = Uints(buffers.wordStarts);
+shared uint total;
+
+// Each mask word's first slot among the set bits of all the words (starts), and the set bits in all (returned to
+// every invocation of the workgroup).
+uint scanWords(Uints masks, Uints starts) {
     uint local = gl_LocalInvocationID.x, n = wordCount();
     uint chunk = (n + CULL_WORKGROUP_SIZE - 1) / CULL_WORKGROUP_SIZE;
     uint first = min(local * chunk, n), end = min(first + chunk, n);
@@ -194,9 +214,26 @@ void scan() {
             partial[i] = running;
             running += count;
         }
+        total = running;
+    }
+    barrier();
+    uint running = partial[local];
+    for (uint w = first; w < end; ++w) {
+        starts.v[w] = running;
+        running += bitCount(masks.v[w]);
+    }
+    uint all = total;
+    barrier(); // before partial and total are used again
+    return all;
+}
+
+void scan() {
+    CullBuffers buffers = CullBuffers(params.buffers);
+    uint running = scanWords(Uints(buffers.masks), Uints(buffers.wordStarts));
+    Uints commands = Uints(buffers.commands);
+    if (gl_LocalInvocationID.x == 0u) {
         // The compacted draw when it fits, else the full one: one of the two has an instance count of 0.
         bool fits = running <= params.capacity;
-        Uints commands = Uints(buffers.commands);
         commands.v[0] = 3u * running;
         commands.v[1] = fits ? 1u : 0u;
         commands.v[2] = 0u;
@@ -208,12 +245,18 @@ void scan() {
         commands.v[8] = 0u;
         commands.v[9] = 0u;
     }
-    barrier();
-    uint running = partial[local];
-    for (uint w = first; w < end; ++w) {
-        starts.v[w] = running;
-        running += bitCount(masks.v[w]);
+#ifdef CULL_SPLIT
+    uint small = scanWords(Uints(buffers.smallMasks), Uints(buffers.smallStarts));
+    if (gl_LocalInvocationID.x == 0u) {
+        // The raster stage's VkDispatchIndirectCommand (a 2D grid past 65,535 workgroups, as dispatchLinear
+        // makes), then the small triangles' count.
+        uint groups = (small + CULL_WORKGROUP_SIZE - 1u) / CULL_WORKGROUP_SIZE;
+        commands.v[CULL_COMMAND_RASTER] = min(groups, 65535u);
+        commands.v[CULL_COMMAND_RASTER + 1] = max((groups + 65534u) / 65535u, 1u);
+        commands.v[CULL_COMMAND_RASTER + 2] = 1u;
+        commands.v[CULL_COMMAND_RASTER + 3] = small;
     }
+#endif
 }
 
 // One invocation per mask word, a loop over its kept triangles only: most words of a dense mesh have few.
@@ -233,11 +276,34 @@ void compact() {
             kept.v[3 * slot + 2] = v.z;
             ++slot;
         }
+#ifdef CULL_SPLIT
+        uint small = Uints(buffers.smallMasks).v[w];
+        uint at = Uints(buffers.smallStarts).v[w];
+        Uints list = Uints(buffers.smallList);
+        for (; small != 0u; small &= small - 1u) list.v[at++] = 32u * w + uint(findLSB(small));
+#endif
     }
 }
+
+#ifdef CULL_SPLIT
+// One invocation per small triangle listed.
+void rasterSmall() {
+    CullBuffers buffers = CullBuffers(params.buffers);
+    uint i = LINEAR_INVOCATION_INDEX;
+    if (i >= Uints(buffers.commands).v[CULL_COMMAND_RASTER + 3]) return;
+    uvec3 v;
+    vec4 c[3];
+    vec2 s[3];
+    project(Uints(buffers.smallList).v[i], v, c, s);
+    rasterise(v, c, s);
+}
+#endif
 
 void main() {
     if (stage == CULL_STAGE_CLASSIFY) classify();
     else if (stage == CULL_STAGE_SCAN) scan();
+#ifdef CULL_SPLIT
+    else if (stage == CULL_STAGE_RASTER) rasterSmall();
+#endif
     else compact();
 }

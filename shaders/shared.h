@@ -84,6 +84,8 @@ struct MorphParams {
 #define CULL_STAGE_CLASSIFY 0u // a bit per triangle, can it produce a fragment? An invocation per 32-bit word
 #define CULL_STAGE_SCAN 1u     // one workgroup: each mask word's first output slot, and the draw commands
 #define CULL_STAGE_COMPACT 2u  // an invocation per mask word: its kept triangles' indices into their slots
+#define CULL_STAGE_RASTER 3u   // cull_split.comp: an invocation per small triangle, into the visibility buffer
+#define CULL_COMMAND_RASTER 10 // cull_split.comp: the raster stage's dispatch (3 uint) and count (1), in commands
 #define CULL_WORKGROUP_SIZE 256 // the scan stage is one such workgroup
 #define SPEC_CULL_BACK_FACES 1 // 1: also drop triangles that face away (closed surfaces)
 #define SPEC_CULL_COLOR 2      // cull_split.comp: 1 = shade the small triangles' pixels, 0 = depth only

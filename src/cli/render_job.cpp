@@ -260,8 +260,9 @@ std::vector<Field> makeFields() {
     f.push_back(option("vertex-size", "--vertex-size", &RenderJob::vertexSize, "Vertex marker size in pixels"));
     f.push_back(option("vertex-color", "--vertex-color", &RenderJob::vertexColor, "Vertex marker colour"));
     f.push_back(option("raster", "--raster", &RenderJob::raster,
-                       "auto, graphics or compute: what rasterises edges and vertex markers (compute: 1-pixel solid "
-                       "edges and markers up to 16 px in compute shaders; auto: by device and density)"));
+                       "auto, graphics or compute: what rasterises edges, vertex markers and the surface's small "
+                       "triangles (compute: 1-pixel solid edges, markers up to 16 px and triangles of a few pixels "
+                       "in compute shaders; auto: by device and density)"));
     f.push_back(option("msaa", "--msaa", &RenderJob::msaa, "Samples per pixel, a count the device has (lavapipe: 1 or 4; another names those it has)"));
     f.push_back(option("background", "--background", &RenderJob::background,
                        "Background colour: #rrggbb, #rrggbbaa, r,g,b[,a], or transparent"));

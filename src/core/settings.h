@@ -131,12 +131,13 @@ struct LightSettings {
 // A choice the renderer makes by itself unless told.
 enum class Switch { Auto, Off, On };
 
-// What rasterises the edges and vertex markers (the surface is always drawn by the graphics pipeline).
+// What rasterises the edges, the vertex markers and the surface's small triangles.
 enum class RasterPath {
     Auto,     // by the device and the primitives per pixel (docs/performance.md)
     Graphics, // the graphics pipeline
     // Compute shaders, for what they draw pixel for pixel as the graphics pipeline does: 1-pixel solid edges and
-    // markers up to 16 pixels, single-sampled, on a device that can sample its depth format; the graphics
+    // markers up to 16 pixels, single-sampled, on a device that can sample its depth format; the surface's
+    // triangles of a few pixels (Gouraud or hidden-line, single-sampled, 64-bit buffer atomics); the graphics
     // pipeline for the rest.
     Compute,
 };

@@ -16,7 +16,7 @@ namespace {
 
 // The table cull.glsl reads (its CullBuffers block).
 struct CullBuffers {
-    shader::address masks, wordStarts, compacted, commands, visibility, colors;
+    shader::address masks, wordStarts, compacted, commands, colors, smallMasks, smallStarts, smallList;
 };
 static_assert(sizeof(shader::CullParams) <= 128, "push constants: 128 bytes on every device");
 
@@ -38,8 +38,7 @@ gpu::Pipeline stagePipeline(gpu::Context& context, VkDescriptorSetLayout layout,
                             bool backFaces, const CullSplit* split) {
     std::vector<gpu::SpecializationConstant> constants = {{SPEC_CULL_STAGE, stage},
                                                           {SPEC_CULL_BACK_FACES, backFaces ? 1u : 0u}};
-    // Only the classify stage rasterises; the others are the same in both shaders.
-    bool splitting = split && stage == CULL_STAGE_CLASSIFY;
+    bool splitting = split != nullptr;
     if (splitting) {
         constants.push_back({SPEC_CULL_COLOR, split->shade ? 1u : 0u});
         constants.push_back({SPEC_CULL_VERTEX_COLORS, split->perVertexColors ? 1u : 0u});
@@ -85,15 +84,24 @@ CullPass::CullPass(gpu::Context& context, const gpu::Buffer& indices, std::uint3
     wordStarts_ = gpu::Buffer(context, words * 4, kStorage, gpu::MemoryUse::DeviceLocal);
     compacted_ = gpu::Buffer(context, VkDeviceSize(capacity_) * 12, kStorage | VK_BUFFER_USAGE_INDEX_BUFFER_BIT,
                              gpu::MemoryUse::DeviceLocal);
-    commands_ = gpu::Buffer(context, 2 * sizeof(VkDrawIndexedIndirectCommand),
+    // The split variant adds the raster stage's dispatch and the small triangles' count (CULL_COMMAND_RASTER).
+    commands_ = gpu::Buffer(context, 2 * sizeof(VkDrawIndexedIndirectCommand) + (split ? 16 : 0),
                             kStorage | VK_BUFFER_USAGE_INDIRECT_BUFFER_BIT | VK_BUFFER_USAGE_TRANSFER_SRC_BIT,
                             gpu::MemoryUse::DeviceLocal);
+    if (split) {
+        // Every triangle may be small: the list has room for all (4 bytes each, a third of the index buffer).
+        smallMasks_ = gpu::Buffer(context, words * 4, kStorage, gpu::MemoryUse::DeviceLocal);
+        smallStarts_ = gpu::Buffer(context, words * 4, kStorage, gpu::MemoryUse::DeviceLocal);
+        smallList_ = gpu::Buffer(context, VkDeviceSize(triangleCount) * 4, kStorage, gpu::MemoryUse::DeviceLocal);
+    }
     CullBuffers table{masks_.address(),
                       wordStarts_.address(),
                       compacted_.address(),
                       commands_.address(),
-                      0,
-                      split && split->colors ? split->colors->address() : 0};
+                      split && split->colors ? split->colors->address() : 0,
+                      split ? smallMasks_.address() : 0,
+                      split ? smallStarts_.address() : 0,
+                      split ? smallList_.address() : 0};
     table_ = gpu::uploadBuffer(context, &table, sizeof table, kStorage);
     // The split variant's visibility buffer is binding 2, a storage buffer.
     std::vector<const gpu::Buffer*> storage;
@@ -104,6 +112,7 @@ CullPass::CullPass(gpu::Context& context, const gpu::Buffer& indices, std::uint3
     classify_ = stagePipeline(context, texels_.layout(), CULL_STAGE_CLASSIFY, backFaces, split);
     scan_ = stagePipeline(context, texels_.layout(), CULL_STAGE_SCAN, backFaces, split);
     compact_ = stagePipeline(context, texels_.layout(), CULL_STAGE_COMPACT, backFaces, split);
+    if (split) raster_ = stagePipeline(context, texels_.layout(), CULL_STAGE_RASTER, backFaces, split);
 }
 
 void CullPass::record(VkCommandBuffer cmd, const glm::mat4& viewProjection, std::uint32_t width,
@@ -139,6 +148,15 @@ void CullPass::record(VkCommandBuffer cmd, const glm::mat4& viewProjection, std:
     stage(scan_, CULL_WORKGROUP_SIZE);
     computeBarrier(cmd, kCompute, kCompute, kReadWrite);
     stage(compact_, (std::uint64_t(triangleCount_) + 31) / 32);
+    if (raster_.handle() != VK_NULL_HANDLE) {
+        // The small triangles listed, one invocation each, as many as the scan stage wrote into the dispatch.
+        computeBarrier(cmd, kCompute, kCompute | VK_PIPELINE_STAGE_2_DRAW_INDIRECT_BIT,
+                       kReadWrite | VK_ACCESS_2_INDIRECT_COMMAND_READ_BIT);
+        vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, raster_.handle());
+        vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, raster_.layout(), 0, 1, &set, 0, nullptr);
+        vkCmdPushConstants(cmd, raster_.layout(), VK_SHADER_STAGE_COMPUTE_BIT, 0, sizeof params, &params);
+        vkCmdDispatchIndirect(cmd, commands_.handle(), CULL_COMMAND_RASTER * sizeof(std::uint32_t));
+    }
     computeBarrier(cmd, kCompute, VK_PIPELINE_STAGE_2_INDEX_INPUT_BIT | VK_PIPELINE_STAGE_2_DRAW_INDIRECT_BIT,
                    VK_ACCESS_2_INDEX_READ_BIT | VK_ACCESS_2_INDIRECT_COMMAND_READ_BIT);
 }

@@ -73,8 +73,10 @@ private:
     float margin_ = 0.0f;
     float smallBox_ = 0.0f;
     gpu::Buffer masks_, wordStarts_, compacted_, commands_, table_;
+    gpu::Buffer smallMasks_, smallStarts_, smallList_; // the split variant's
+
     gpu::TexelBufferSet texels_;
-    gpu::Pipeline classify_, scan_, compact_;
+    gpu::Pipeline classify_, scan_, compact_, raster_;
 };
 
 } // namespace vkmorph

@@ -14,7 +14,8 @@ static_assert(sizeof(shader::VisibilityResolveParams) <= 128, "push constants: 1
 // A key as the resolve reads it: (colour, depth bits).
 constexpr VkFormat kKeyFormat = VK_FORMAT_R32G32_UINT;
 
-// Auto on a CPU device: from this many triangles a pixel on (docs/performance.md, "The surface in compute").
+// Auto on a CPU device: from this many triangles a pixel on (docs/performance.md, "The surface in compute": even
+// at 0.3, 1.2x faster at 0.76).
 constexpr double kCpuTrianglesPerPixel = 0.5;
 
 } // namespace

@@ -27,10 +27,10 @@ namespace gpu { class Context; }
 class SurfacePass;
 
 // Triangles whose screen box is at most this many pixels across (both ways) are rasterised in compute.
-constexpr float kComputeTriangleMaxBox = 8.0f;
+constexpr float kComputeTriangleMaxBox = 3.0f;
 
 // Whether a segment's surface of `vertices` and `triangles` is drawn with its small triangles in compute
-// (RasterSettings::path; Auto: by the triangles per pixel on a CPU device, never on a GPU; docs/performance.md).
+// (RasterSettings::path; Auto: from half a triangle a pixel on a CPU device, never on a GPU; docs/performance.md).
 // Only what the resolve reproduces: Gouraud shading (or the depth-only surface of hidden-line), one sample a pixel,
 // a device with 64-bit buffer atomics, and the cull pass possible and not turned off.
 bool chooseComputeSurface(gpu::Context& context, const RenderSettings& settings, std::uint64_t vertices,

@@ -33,11 +33,13 @@ Frames render(gpu::Context& context, const MeshData& a, const MeshData& b, Rende
     return frames;
 }
 
-// 96 x 80 pixels: a 20k-vertex sphere is dense there (about 10 triangles a pixel).
+// 96 x 80 pixels: a 20k-vertex sphere is dense there (about 10 triangles a pixel). The graphics path's cull pass
+// (auto would draw so dense a surface's small triangles in compute: test_compute_raster.cpp).
 RenderSettings smallFrame() {
     RenderSettings settings;
     settings.width = 96;
     settings.height = 80;
+    settings.raster.path = RasterPath::Graphics;
     return settings;
 }
 
