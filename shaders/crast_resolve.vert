@@ -1,6 +1,7 @@
 #version 460
 
-// A triangle over the whole frame, for the coverage resolve (crast_resolve.frag).
+// A triangle over the whole frame, for the coverage resolve (crast_resolve.frag) and the visibility buffer's
+// (vis_resolve.frag).
 
 void main() {
     vec2 p = vec2((gl_VertexIndex << 1) & 2, gl_VertexIndex & 2);

@@ -204,4 +204,18 @@ void dispatchLinear(VkCommandBuffer cmd, const VkPhysicalDeviceLimits& limits, s
     vkCmdDispatch(cmd, x, std::uint32_t(y), 1);
 }
 
+void drawFullScreen(VkCommandBuffer cmd, const Pipeline& pipeline, std::uint32_t width, std::uint32_t height,
+                    const void* push, std::uint32_t pushSize, VkDescriptorSet set) {
+    VkViewport viewport{0.0f, 0.0f, float(width), float(height), 0.0f, 1.0f};
+    VkRect2D scissor{{0, 0}, {width, height}};
+    vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipeline.handle());
+    if (set != VK_NULL_HANDLE)
+        vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipeline.layout(), 0, 1, &set, 0, nullptr);
+    vkCmdSetViewport(cmd, 0, 1, &viewport);
+    vkCmdSetScissor(cmd, 0, 1, &scissor);
+    vkCmdPushConstants(cmd, pipeline.layout(), VK_SHADER_STAGE_VERTEX_BIT | VK_SHADER_STAGE_FRAGMENT_BIT, 0, pushSize,
+                       push);
+    vkCmdDraw(cmd, 3, 1, 0, 0);
+}
+
 } // namespace vkmorph::gpu

@@ -73,4 +73,10 @@ Pipeline createGraphicsPipeline(Context& context, const GraphicsPipelineDesc& de
 void dispatchLinear(VkCommandBuffer cmd, const VkPhysicalDeviceLimits& limits, std::uint64_t count,
                     std::uint32_t workgroupSize);
 
+// Inside a rendering scope of width x height: `pipeline` (whose vertex shader makes one triangle over the frame
+// from gl_VertexIndex) with `pushSize` bytes of push constants for the vertex and fragment stages and, where given,
+// descriptor set 0, drawn once.
+void drawFullScreen(VkCommandBuffer cmd, const Pipeline& pipeline, std::uint32_t width, std::uint32_t height,
+                    const void* push, std::uint32_t pushSize, VkDescriptorSet set = VK_NULL_HANDLE);
+
 } // namespace vkmorph::gpu

@@ -152,14 +152,7 @@ void ComputeRasterPass::recordResolve(VkCommandBuffer cmd, const ComputeRasterFr
         .coverage = coverage_.address(),
         .width = width_,
     };
-    VkViewport viewport{0.0f, 0.0f, float(width_), float(height_), 0.0f, 1.0f};
-    VkRect2D scissor{{0, 0}, {width_, height_}};
-    vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, resolve_.handle());
-    vkCmdSetViewport(cmd, 0, 1, &viewport);
-    vkCmdSetScissor(cmd, 0, 1, &scissor);
-    vkCmdPushConstants(cmd, resolve_.layout(), VK_SHADER_STAGE_VERTEX_BIT | VK_SHADER_STAGE_FRAGMENT_BIT, 0,
-                       sizeof(params), &params);
-    vkCmdDraw(cmd, 3, 1, 0, 0);
+    gpu::drawFullScreen(cmd, resolve_, width_, height_, &params, sizeof params);
 }
 
 } // namespace vkmorph

@@ -95,16 +95,7 @@ void VisibilityPass::recordRasterised(VkCommandBuffer cmd) const {
 
 void VisibilityPass::recordResolve(VkCommandBuffer cmd, float alpha) const {
     shader::VisibilityResolveParams params{.width = width_, .alpha = alpha};
-    VkDescriptorSet set = keyTexels_.set();
-    VkViewport viewport{0.0f, 0.0f, float(width_), float(height_), 0.0f, 1.0f};
-    VkRect2D scissor{{0, 0}, {width_, height_}};
-    vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, resolve_.handle());
-    vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, resolve_.layout(), 0, 1, &set, 0, nullptr);
-    vkCmdSetViewport(cmd, 0, 1, &viewport);
-    vkCmdSetScissor(cmd, 0, 1, &scissor);
-    vkCmdPushConstants(cmd, resolve_.layout(), VK_SHADER_STAGE_VERTEX_BIT | VK_SHADER_STAGE_FRAGMENT_BIT, 0,
-                       sizeof(params), &params);
-    vkCmdDraw(cmd, 3, 1, 0, 0);
+    gpu::drawFullScreen(cmd, resolve_, width_, height_, &params, sizeof params, keyTexels_.set());
 }
 
 } // namespace vkmorph
