@@ -89,16 +89,24 @@ struct MorphParams {
 #define CULL_STAGE_CLASSIFY 0u // a bit per triangle, can it produce a fragment? An invocation per 32-bit word
 #define CULL_STAGE_SCAN 1u     // one workgroup: each mask word's first output slot, and the draw commands
 #define CULL_STAGE_COMPACT 2u  // an invocation per mask word: its kept triangles' indices into their slots
+#define CULL_STAGE_RASTER 3u   // cull_split.comp: an invocation per small triangle, into the visibility buffer
+#define CULL_COMMAND_RASTER 10 // cull_split.comp: the raster stage's dispatch (3 uint) and count (1), in commands
 #define CULL_WORKGROUP_SIZE 256 // the scan stage is one such workgroup
 #define SPEC_CULL_BACK_FACES 1 // 1: also drop triangles that face away (closed surfaces)
+#define SPEC_CULL_COLOR 2      // cull_split.comp: 1 = shade the small triangles' pixels, 0 = depth only
+#define SPEC_CULL_VERTEX_COLORS 3 // cull_split.comp: 1 = a colour per vertex, 0 = one for all
 
-// Cull pass push constants. `buffers` is the address of the table declared in cull.comp (CullBuffers).
+// Cull pass push constants. `buffers` is the address of the table declared in cull.glsl (CullBuffers).
 struct CullParams {
     mat4 viewProjection;
-    vec4 viewport;      // width, height in pixels; z = how far outside its box a triangle may still reach a sample
+    vec4 viewport;      // width, height in pixels; z = how far outside its box a triangle may still reach a sample;
+                        // w = cull_split.comp: the largest screen box (pixels) of a triangle rasterised in compute
     address buffers;
     uint triangleCount;
     uint capacity;      // triangles the compacted index buffer holds; past it the full draw is used
+    // cull_split.comp: the surface's lighting (RasterParams), for the small triangles' colours.
+    vec4 lightPosition; // world space; w = ambient
+    vec4 lightColor;    // rgb; a = diffuse intensity
 };
 
 // The volume pass (shaders/volume.comp, src/render/volume_pass.h): four dispatches of one shader, picked by
@@ -195,6 +203,20 @@ struct CoverageResolveParams {
     vec4 pointColor;
     address coverage;
     uint width;
+};
+
+// The surface in compute (src/render/visibility_pass.h): the cull pass's split variant (shaders/cull_split.comp)
+// rasterises small triangles into a visibility buffer of one 64-bit key a pixel, (depth bits << 32 | the pixel's
+// Gouraud colour as RGBA8), both halves VIS_EMPTY_WORD where none; a full-screen draw in the surface's rendering
+// scope (shaders/vis_resolve.frag) writes each covered pixel's colour and depth, depth-tested against what the
+// graphics pipeline drew.
+#define VIS_EMPTY_WORD 0xffffffffu
+#define SPEC_VIS_COLOR 0           // 1: write colour and depth; 0: depth only (hidden-line)
+
+// Vis resolve push constants.
+struct VisibilityResolveParams {
+    uint width;          // of the keys, row by row (set 0, binding 0: an RG32UI texel buffer)
+    float alpha;         // the output alpha
 };
 
 #ifdef __cplusplus
