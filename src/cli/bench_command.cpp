@@ -160,8 +160,7 @@ int runBench(const BenchCommand& c) {
         grids = parseGrids(c.grids);
     }
     if (!c.align.empty() && grids.empty()) throw Error(ErrorKind::Usage, "--align needs --grids");
-    const std::string alignName = c.align.empty() ? "bounds" : c.align;
-    const auto align = Alignment(parseChoice("align", alignName, kAlignmentNames));
+    const auto align = Alignment(parseChoice("align", c.align.empty() ? "bounds" : c.align, kAlignmentNames));
 
     std::error_code error;
     fs::path scratch = fs::temp_directory_path(error) / ("vkmorph-bench-" + std::to_string(::getpid()));
@@ -234,7 +233,7 @@ int runBench(const BenchCommand& c) {
         else { // the pair as a volume at each grid, in place of its frame rows
             Mesh start = Mesh::load(c.model), end = Mesh::load(c.modelEnd);
             for (std::uint32_t grid : grids) {
-                report.volumeRows.push_back(bench::measureVolumeRow(engine, name, start, end, grid, align, alignName, options));
+                report.volumeRows.push_back(bench::measureVolumeRow(engine, name, start, end, grid, align, options));
                 bench::printVolumeRow(stdout, report.volumeRows.back(), report.volumeRows.size() == 1);
             }
         }

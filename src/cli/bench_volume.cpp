@@ -4,6 +4,7 @@
 #include <chrono>
 
 #include "cli/bench_report.h"
+#include "cli/option_values.h"
 
 namespace vkmorph::bench {
 namespace {
@@ -23,12 +24,11 @@ std::string latticeOf(const CorrespondenceReport& report) {
 } // namespace
 
 VolumeRow measureVolumeRow(Engine& engine, const std::string& model, const Mesh& start, const Mesh& end,
-                           std::uint32_t grid, Alignment align, const std::string& alignName,
-                           const BenchOptions& options) {
+                           std::uint32_t grid, Alignment align, const BenchOptions& options) {
     VolumeRow row;
     row.model = model;
     row.grid = grid;
-    row.align = alignName;
+    row.align = kAlignmentNames.at(std::size_t(align));
     Clock::time_point begin = Clock::now();
     Morph morph({start, end}, {.align = align, .correspondence = CorrespondenceMethod::Volume, .grid = grid});
     row.buildMs = msSince(begin);

@@ -26,11 +26,10 @@ struct VolumeRow {
     double middleVolume = 0;  // volume enclosed at t = 1/2 over the ends' mean
 };
 
-// Builds start -> end as a volume on `grid`, the end aligned by `align` (its name in `alignName`), and renders its
-// surface in between the ends, measured.
+// Builds start -> end as a volume on `grid`, the end aligned by `align`, and renders its surface in between the
+// ends, measured.
 VolumeRow measureVolumeRow(Engine& engine, const std::string& model, const Mesh& start, const Mesh& end,
-                           std::uint32_t grid, Alignment align, const std::string& alignName,
-                           const BenchOptions& options);
+                           std::uint32_t grid, Alignment align, const BenchOptions& options);
 
 std::string volumeCsvHeader();
 std::string volumeCsvLine(const std::string& device, const VolumeRow& row);

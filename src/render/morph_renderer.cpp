@@ -119,6 +119,17 @@ private:
     std::future<std::optional<std::vector<std::uint32_t>>> order_;
 };
 
+// The surface's camera and lighting: for the surface pass, and for the small triangles the cull pass shades.
+shader::RasterParams surfaceParams(const RenderSettings& s, const CameraSetup& camera) {
+    return {
+        .viewProjection = camera.viewProjection,
+        .lightPosition = glm::vec4(camera.lightPosition, 1.0f),
+        .lightColor = glm::vec4(glm::vec3(toGlm(s.light.color)), 1.0f),
+        .baseColor = glm::vec4(glm::vec3(toGlm(s.baseColor)), 1.0f),
+        .lighting = glm::vec4(s.light.ambient, s.light.intensity, 0.0f, 0.0f),
+    };
+}
+
 } // namespace
 
 struct MorphRenderer::Segment {
@@ -261,8 +272,9 @@ std::unique_ptr<MorphRenderer::Segment> MorphRenderer::buildSegment(gpu::Context
     if (segment->surface) clock.lap("surface pass (index upload)");
     if (segment->surface && chooseComputeSurface(context, settings, segment->morph.vertexCount(),
                                                  segment->surface->triangleCount()))
-        segment->visibility.emplace(context, settings.width, settings.height, *segment->surface, settings.vertexColors ? segment->morph.colors() : nullptr,
-                                    modes.surface, color, depth);
+        segment->visibility.emplace(context, settings.width, settings.height, *segment->surface,
+                                    settings.vertexColors ? segment->morph.colors() : nullptr, modes.surface, color,
+                                    depth);
     std::optional<CullSplit> split;
     if (segment->visibility) split = segment->visibility->split();
     if (segment->surface &&
@@ -484,10 +496,10 @@ CameraSetup MorphRenderer::camera(float sequenceFraction) const {
 }
 
 void MorphRenderer::recordCull(VkCommandBuffer cmd, Segment& segment, const CameraSetup& camera) const {
-    const RenderSettings& s = settings_;
-    // The surface's lighting, as recordRaster gives it to the surface pass.
-    CullLighting lighting{.position = glm::vec4(camera.lightPosition, s.light.ambient),
-                          .color = glm::vec4(glm::vec3(toGlm(s.light.color)), s.light.intensity)};
+    // The small triangles are lit as the surface pass lights the others.
+    const shader::RasterParams params = surfaceParams(settings_, camera);
+    CullLighting lighting{.position = glm::vec4(glm::vec3(params.lightPosition), params.lighting.x),
+                          .color = glm::vec4(glm::vec3(params.lightColor), params.lighting.y)};
     if (segment.visibility) segment.visibility->recordClear(cmd);
     if (segment.cull)
         segment.cull->record(cmd, camera.viewProjection, passes_->target.width(), passes_->target.height(), lighting);
@@ -504,13 +516,7 @@ void MorphRenderer::recordRaster(VkCommandBuffer cmd, Segment& segment, float se
     if (withCull) recordCull(cmd, segment, camera);
     p.target.beginRendering(cmd, toGlm(s.background), external);
     if (segment.surface || volume) {
-        shader::RasterParams params{
-            .viewProjection = camera.viewProjection,
-            .lightPosition = glm::vec4(camera.lightPosition, 1.0f),
-            .lightColor = glm::vec4(glm::vec3(toGlm(s.light.color)), 1.0f),
-            .baseColor = glm::vec4(glm::vec3(toGlm(s.baseColor)), 1.0f),
-            .lighting = glm::vec4(s.light.ambient, s.light.intensity, 0.0f, 0.0f),
-        };
+        const shader::RasterParams params = surfaceParams(settings_, camera);
         if (volume) {
             volume->drawSurface(cmd, params, width, height);
         } else {
