@@ -45,6 +45,15 @@ void forEachSlice(std::uint32_t count, const Body& body) {
     for (std::thread& thread : pool) thread.join();
 }
 
+// Runs body(n) for n in [0, count) on a few threads, in chunks of 256; each n is independent.
+template <class Body>
+void forEachInChunks(std::size_t count, const Body& body) {
+    constexpr std::size_t kChunk = 256;
+    forEachSlice(std::uint32_t((count + kChunk - 1) / kChunk), [&](std::uint32_t chunk) {
+        for (std::size_t n = chunk * kChunk; n < std::min(count, (chunk + 1) * kChunk); ++n) body(n);
+    });
+}
+
 struct MeshQueries {
     TriangleBvh bvh;
     WindingNumber winding;
@@ -144,32 +153,29 @@ std::vector<std::uint32_t> thinTriangles(const VolumeField& f, const MeshData& m
         const glm::vec3& a = mesh.positions[mesh.triangles[3 * t]];
         return glm::cross(mesh.positions[mesh.triangles[3 * t + 1]] - a, mesh.positions[mesh.triangles[3 * t + 2]] - a);
     };
-    constexpr std::uint32_t kChunk = 256;
     std::vector<std::uint8_t> thin(count, 0);
-    forEachSlice(std::uint32_t((count + kChunk - 1) / kChunk), [&](std::uint32_t chunk) {
-        for (std::size_t t = std::size_t(chunk) * kChunk; t < std::min(count, std::size_t(chunk + 1) * kChunk); ++t) {
-            const glm::vec3 cross = normalOf(t);
-            const float length = glm::length(cross);
-            if (!(length > 0.0f)) continue;
-            const glm::vec3 n = cross / length;
-            const glm::vec3 centroid = (mesh.positions[mesh.triangles[3 * t]] + mesh.positions[mesh.triangles[3 * t + 1]] +
-                                        mesh.positions[mesh.triangles[3 * t + 2]]) / 3.0f;
-            for (float side : {-1.0f, 1.0f}) {
-                const glm::vec3 direction = side * n;
-                const SurfaceHit hit = queries.bvh.firstHit(centroid, direction, reach, std::uint32_t(t));
-                if (!hit.found()) continue;
-                const glm::vec3 other = normalOf(hit.triangle);
-                const float otherLength = glm::length(other);
-                if (!(otherLength > 0.0f) || std::abs(glm::dot(other, n)) < 0.5f * otherLength) continue;
-                const float s = std::sqrt(hit.distanceSquared);
-                const glm::vec3 beyond = centroid + (s + past) * direction;
-                if (std::abs(queries.winding.at(centroid + 0.5f * s * direction, kWindingAccuracy)) > 0.5 &&
-                    std::abs(queries.winding.at(beyond, kWindingAccuracy)) < 0.5 &&
-                    !queries.bvh.firstHit(beyond, direction, kThinClearance * f.cell, hit.triangle).found() &&
-                    !queries.bvh.firstHit(centroid, -direction, kThinClearance * f.cell, std::uint32_t(t)).found()) {
-                    thin[t] = 1;
-                    break;
-                }
+    forEachInChunks(count, [&](std::size_t t) {
+        const glm::vec3 cross = normalOf(t);
+        const float length = glm::length(cross);
+        if (!(length > 0.0f)) return;
+        const glm::vec3 n = cross / length;
+        const glm::vec3 centroid = (mesh.positions[mesh.triangles[3 * t]] + mesh.positions[mesh.triangles[3 * t + 1]] +
+                                    mesh.positions[mesh.triangles[3 * t + 2]]) / 3.0f;
+        for (float side : {-1.0f, 1.0f}) {
+            const glm::vec3 direction = side * n;
+            const SurfaceHit hit = queries.bvh.firstHit(centroid, direction, reach, std::uint32_t(t));
+            if (!hit.found()) continue;
+            const glm::vec3 other = normalOf(hit.triangle);
+            const float otherLength = glm::length(other);
+            if (!(otherLength > 0.0f) || std::abs(glm::dot(other, n)) < 0.5f * otherLength) continue;
+            const float s = std::sqrt(hit.distanceSquared);
+            const glm::vec3 beyond = centroid + (s + past) * direction;
+            if (std::abs(queries.winding.at(centroid + 0.5f * s * direction, kWindingAccuracy)) > 0.5 &&
+                std::abs(queries.winding.at(beyond, kWindingAccuracy)) < 0.5 &&
+                !queries.bvh.firstHit(beyond, direction, kThinClearance * f.cell, hit.triangle).found() &&
+                !queries.bvh.firstHit(centroid, -direction, kThinClearance * f.cell, std::uint32_t(t)).found()) {
+                thin[t] = 1;
+                break;
             }
         }
     });
@@ -241,12 +247,10 @@ void correctInterpolated(const VolumeField& f, const MeshQueries& queries, const
     const std::size_t stride[3] = {1, f.nx, std::size_t(f.nx) * f.ny};
     while (!todo.empty()) {
         std::vector<float> value(todo.size());
-        forEachSlice(std::uint32_t((todo.size() + 255) / 256), [&](std::uint32_t chunk) {
-            for (std::size_t n = std::size_t(chunk) * 256; n < std::min(todo.size(), std::size_t(chunk + 1) * 256); ++n) {
-                const std::size_t s = todo[n];
-                const glm::vec3 p(float(s % f.nx), float(s / f.nx % f.ny), float(s / stride[2]));
-                value[n] = queries.signedDistance(f.origin + f.cell * p);
-            }
+        forEachInChunks(todo.size(), [&](std::size_t n) {
+            const std::size_t s = todo[n];
+            const glm::vec3 p(float(s % f.nx), float(s / f.nx % f.ny), float(s / stride[2]));
+            value[n] = queries.signedDistance(f.origin + f.cell * p);
         });
         for (std::size_t n = 0; n < todo.size(); ++n) out[todo[n]] = value[n], exact[todo[n]] = 1;
         std::vector<std::size_t> next;
