@@ -135,6 +135,7 @@ struct VolumeParams {
     uint nx, ny, nz;    // samples per axis
     float t;
     uint vertexCapacity, quadCapacity; // what the output buffers hold
+    float capA, capB;   // the outside distances of a and b at this t are read as at most these (blendCaps)
 };
 
 // Surface pass push constants (std430, 128 bytes: the most every device offers).

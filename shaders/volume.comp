@@ -70,8 +70,9 @@ void blend() {
     uint n = sampleCount();
     if (s < n) {
         Floats fields = Floats(VolumeBuffers(params.buffers).fields);
-        precise float x = (1.0 - params.t) * fields.v[s];
-        precise float y = params.t * fields.v[n + s];
+        // The outside distances capped as blendCaps says (the caps leave every sign and both ends as they are).
+        precise float x = (1.0 - params.t) * min(fields.v[s], params.capA);
+        precise float y = params.t * min(fields.v[n + s], params.capB);
         precise float sum = x + y;
         Floats(VolumeBuffers(params.buffers).blended).v[s] = sum;
     }

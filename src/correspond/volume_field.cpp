@@ -4,6 +4,7 @@
 #include <bit>
 #include <chrono>
 #include <cmath>
+#include <limits>
 #include <thread>
 #include <utility>
 
@@ -353,7 +354,8 @@ VolumeField buildVolumeField(const MeshData& a, const MeshData& b, std::uint32_t
     MeshQueries qa(a), qb(b);
     fillField(f, a, qa, coarseLattice(f, qa), f.a);
     fillField(f, b, qb, coarseLattice(f, qb), f.b);
-    f.liveWords = liveWords(f);
+    f.liveWords = liveWords(f); // the caps keep every sign, so the same words are live
+    f.reach = kBlendReach * f.cell;
     for (int k = 0; k <= 4; ++k) {
         SurfaceNetCounts counts = countSurfaceNet(f, float(k) / 4.0f);
         f.vertexCapacity = std::max(f.vertexCapacity, counts.vertices);
@@ -365,14 +367,22 @@ VolumeField buildVolumeField(const MeshData& a, const MeshData& b, std::uint32_t
     return f;
 }
 
+BlendCaps blendCaps(float reach, float t) {
+    constexpr float kNone = std::numeric_limits<float>::max();
+    if (!(reach > 0.0f)) return {kNone, kNone};
+    const float r = 1.0f - t;
+    return {t > 0.0f ? std::min(reach / (t * t), kNone) : kNone, r > 0.0f ? std::min(reach / (r * r), kNone) : kNone};
+}
+
 namespace {
 
 // The blended field at t, as the device computes it (no contraction: exact at t = 0 and 1).
 std::vector<float> blendField(const VolumeField& f, float t) {
     std::vector<float> g(f.sampleCount());
+    BlendCaps caps = blendCaps(f.reach, t);
     for (std::size_t s = 0; s < g.size(); ++s) {
-        volatile float x = (1.0f - t) * f.a[s];
-        volatile float y = t * f.b[s];
+        volatile float x = (1.0f - t) * std::min(f.a[s], caps.a);
+        volatile float y = t * std::min(f.b[s], caps.b);
         g[s] = x + y;
     }
     return g;

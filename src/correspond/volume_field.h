@@ -15,6 +15,9 @@ namespace vkmorph {
 
 // Samples along the longest axis of the grid when none is asked for (see MorphSettings::grid).
 inline constexpr std::uint32_t kDefaultVolumeGrid = 128;
+// blendCaps' reach, in cells. At least sqrt(3): every corner of a cell the surface passes through is within that of
+// it, so the caps leave the fields' surface at t = 0 and t = 1 (positions and normals) as it is.
+inline constexpr float kBlendReach = 2.0f;
 
 struct VolumeField {
     std::uint32_t nx = 0, ny = 0, nz = 0; // samples per axis; sample (i, j, k) is at origin + cell * (i, j, k)
@@ -29,6 +32,7 @@ struct VolumeField {
     // Room the device needs for a frame's surface: the most vertices and quads at t = 0, 1/4, ..., 1, with half
     // as much again to spare (a frame that makes more draws what fits).
     std::size_t vertexCapacity = 0, quadCapacity = 0;
+    float reach = 0.0f;      // blendCaps' reach: kBlendReach cells (0: the plain linear blend)
 
     std::size_t sampleCount() const { return std::size_t(nx) * ny * nz; }
 };
@@ -42,11 +46,23 @@ struct VolumeField {
 // triangles.
 VolumeField buildVolumeField(const MeshData& a, const MeshData& b, std::uint32_t grid = kDefaultVolumeGrid);
 
-// The closed surface where (1 - t) a + t b = 0, by surface nets: a vertex in each cell whose corners change sign,
-// at the mean of the crossings on its edges, with the normal of the trilinear field there; a quad (two
-// triangles, counter-clockwise from outside) across each grid edge that changes sign. Vertices in the order of
-// their cells, quads in the order of their edges' lower samples (x, y, then z edges), as the device makes them.
+// The closed surface where (1 - t) a + t b = 0 (a and b capped as blendCaps says), by surface nets: a vertex in
+// each cell whose corners change sign, at the mean of the crossings on its edges, with the normal of the
+// trilinear field there; a quad (two triangles, counter-clockwise from outside) across each grid edge that
+// changes sign. Vertices in the order of their cells, quads in the order of their edges' lower samples (x, y,
+// then z edges), as the device makes them.
 MeshData polygonise(const VolumeField& field, float t);
+
+// The most of each field's outside distance (positive values) the blend at t reads: reach / t^2 of a's and
+// reach / (1 - t)^2 of b's (no bound at the end the field belongs to). A linear blend wears a part of one shape
+// that the other does not overlap away at t = r / (r + D) (r its depth, D its distance from the other shape), so
+// a thin part far off went in the first frames after its end and the other shape's thin parts came only in the
+// last; read this way, at most about reach * t / (1 - t)^3 of the one is worn off near t = 0 (reach * (1 - t) /
+// t^3 of the other grown near t = 1), and from the middle on the bound is far past where the surface is.
+struct BlendCaps {
+    float a, b;
+};
+BlendCaps blendCaps(float reach, float t);
 
 // The volume a closed, outward-wound surface encloses (the divergence theorem over its triangles).
 double enclosedVolume(const MeshData& surface);

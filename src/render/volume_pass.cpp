@@ -50,6 +50,7 @@ VolumePass::VolumePass(gpu::Context& context, const VolumeField& field, const gl
         throw Error(ErrorKind::Usage, "the volume's grid is larger than the device pass takes");
     vertexCapacity_ = std::uint32_t(field.vertexCapacity);
     quadCapacity_ = std::uint32_t(field.quadCapacity);
+    reach_ = field.reach;
     // Grid coordinates to world: the grid's own placement, then the frame's transform.
     model_ = model * glm::translate(glm::mat4(1.0f), field.origin) * glm::scale(glm::mat4(1.0f), glm::vec3(field.cell));
 
@@ -101,6 +102,7 @@ void VolumePass::record(VkCommandBuffer cmd, float t) const {
     constexpr VkAccessFlags2 kReadWrite = VK_ACCESS_2_SHADER_STORAGE_READ_BIT | VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT;
     // The previous frame's draws and passes are done with the buffers this one overwrites.
     volumeBarrier(cmd, kDrawStages | kCompute, VK_ACCESS_2_NONE, kCompute, kReadWrite);
+    BlendCaps caps = blendCaps(reach_, t);
     shader::VolumeParams params{
         .model = model_,
         .buffers = table_.address(),
@@ -110,6 +112,8 @@ void VolumePass::record(VkCommandBuffer cmd, float t) const {
         .t = t,
         .vertexCapacity = vertexCapacity_,
         .quadCapacity = quadCapacity_,
+        .capA = caps.a,
+        .capB = caps.b,
     };
     const VkPhysicalDeviceLimits& limits = context_->limits();
     std::uint64_t samples = std::uint64_t(nx_) * ny_ * nz_, words = (samples + 31) / 32;

@@ -46,6 +46,7 @@ private:
     gpu::Context* context_ = nullptr;
     std::uint32_t nx_ = 0, ny_ = 0, nz_ = 0;
     std::uint32_t vertexCapacity_ = 0, quadCapacity_ = 0;
+    float reach_ = 0.0f;
     glm::mat4 model_{1.0f};
     gpu::Buffer fields_, live_, blended_, words_, vertices_, triangles_, edges_, markers_, commands_, table_;
     gpu::Pipeline blend_, classify_, scan_, emit_;

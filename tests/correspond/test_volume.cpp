@@ -188,6 +188,40 @@ TEST_CASE("the fields have no bubble inside a part a few cells thick", "[corresp
     CHECK(openEdges(surface) == 0);
 }
 
+TEST_CASE("A part the other shape does not overlap wears away gradually, not in the first frame", "[correspond][volume]") {
+    // A cube with a rod 1.3 cells thick reaching 16 cells out, into a cube alone. The linear blend keeps the rod
+    // only where its distance D from the cube is below 1.3 (1 - t) / t cells: by the first frame of twelve it has
+    // lost its last three cells, by the second more than half of it. With the caps on the outside distances the
+    // rod is there in both, within a cell and within two of its tip, a quarter and two thirds of a cell thinner. The
+    // ends are the same either way.
+    MeshData rod = volumetest::cylinder(16, 1.6f, 0.12f);
+    for (glm::vec3& p : rod.positions) p += glm::vec3(0.9f, 0.5f, 0.5f);
+    MeshData a = correspondtest::combined(correspondtest::cube(), rod), b = correspondtest::cube();
+    vkmorph::VolumeField capped = vkmorph::buildVolumeField(a, b, 32), plain = capped;
+    plain.reach = 0.0f;
+    REQUIRE(capped.reach == Approx(vkmorph::kBlendReach * capped.cell));
+    REQUIRE(0.12f / capped.cell == Approx(1.3f).margin(0.05f));
+    auto reach = [](const MeshData& m) {
+        float x = -INFINITY;
+        for (const glm::vec3& p : m.positions) x = std::max(x, p.x);
+        return x;
+    };
+    const float next = 1.0f / 11.0f;
+    CHECK(reach(vkmorph::polygonise(plain, next)) < 2.5f - 2.0f * capped.cell);
+    CHECK(reach(vkmorph::polygonise(plain, 2.0f * next)) < 1.8f);
+    CHECK(reach(vkmorph::polygonise(capped, next)) > 2.5f - capped.cell);
+    CHECK(reach(vkmorph::polygonise(capped, 2.0f * next)) > 2.5f - 2.0f * capped.cell);
+    const MeshData start = vkmorph::polygonise(capped, 0.0f);
+    CHECK(vkmorph::directedHausdorff(start, vkmorph::polygonise(capped, next), 0.1 * capped.cell) < capped.cell);
+    for (float t : {0.0f, 1.0f}) {
+        const MeshData x = vkmorph::polygonise(capped, t), y = vkmorph::polygonise(plain, t);
+        CHECK(x.positions == y.positions);
+        CHECK(x.normals == y.normals);
+        CHECK(x.triangles == y.triangles);
+    }
+    CHECK(openEdges(vkmorph::polygonise(capped, 0.5f)) == 0);
+}
+
 TEST_CASE("A ray through the triangle hierarchy meets the first triangle on it", "[correspond][volume]") {
     const MeshData box = correspondtest::cube();
     const vkmorph::TriangleBvh bvh(box.positions, box.triangles);

@@ -41,7 +41,11 @@ TEST_CASE("The volume pass makes the CPU's surface nets, vertex for vertex and t
     const MorphTopology m = sphereToTorus();
     REQUIRE(m.volume);
     VolumePass pass(context, *m.volume, glm::mat4(1.0f));
-    for (float t : {0.0f, 0.5f, 1.0f}) {
+    // Near the ends the caps on the outside distances (blendCaps) shape the surface: the device must apply them too.
+    VolumeField plain = *m.volume;
+    plain.reach = 0.0f;
+    REQUIRE(polygonise(plain, 0.15f).positions != polygonise(*m.volume, 0.15f).positions);
+    for (float t : {0.0f, 0.15f, 0.5f, 0.85f, 1.0f}) {
         INFO("t = " << t);
         context.submitOnce([&](VkCommandBuffer cmd) { pass.record(cmd, t); });
         const MeshData cpu = polygonise(*m.volume, t);

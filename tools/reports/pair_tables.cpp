@@ -4,12 +4,16 @@
 //     vkmorph_pair_tables cracks DIR [START]      open edges at t = 0.25 / 0.5 / 0.75 (welded) with auto and two-way
 //     vkmorph_pair_tables surface DIR             auto's method, Hausdorff at both ends, open edges between the ends
 //                                                 against the inputs' own, shared triangles, build time
+//     vkmorph_pair_tables frames DIR [N]          the volumetric morph over N frames (default 12): the pieces of
+//                                                 each frame between the ends, how far each end's fields' surface
+//                                                 is from the frame next to it, the volume at t = 0.5
 //
 // DIR holds the meshes (*.obj; e.g. ../shared/models/real), or is a comma-separated list of such folders and .obj
 // files; METHOD is auto, sphere, two-way, project or index.
 // The figures in docs/morphing.md come from these; the goals they report on are asserted by the test suite.
 #include <algorithm>
 #include <cstdio>
+#include <cstdlib>
 #include <cstring>
 #include <filesystem>
 #include <string>
@@ -19,6 +23,7 @@
 #include "correspond/correspondence.h"
 #include "correspond/fidelity.h"
 #include "correspond/mesh_stats.h"
+#include "correspond/volume_field.h"
 #include "mesh/obj_loader.h"
 
 namespace fs = std::filesystem;
@@ -34,11 +39,13 @@ std::size_t openEdgesAt(const MorphTopology& m, float t) {
 
 int main(int argc, char** argv) {
     if (argc < 3 || (std::strcmp(argv[1], "fidelity") != 0 && std::strcmp(argv[1], "cracks") != 0 &&
-                     std::strcmp(argv[1], "surface") != 0)) {
-        std::fprintf(stderr, "usage: vkmorph_pair_tables fidelity|cracks|surface DIR[,DIR|FILE...] [METHOD|START]\n");
+                     std::strcmp(argv[1], "surface") != 0 && std::strcmp(argv[1], "frames") != 0)) {
+        std::fprintf(stderr,
+                     "usage: vkmorph_pair_tables fidelity|cracks|surface|frames DIR[,DIR|FILE...] [METHOD|START|N]\n");
         return 2;
     }
     const bool cracks = std::strcmp(argv[1], "cracks") == 0, surface = std::strcmp(argv[1], "surface") == 0;
+    const bool frames = std::strcmp(argv[1], "frames") == 0;
     std::vector<std::pair<std::string, MeshData>> meshes;
     std::vector<fs::path> files;
     const std::string list = argv[2];
@@ -57,14 +64,23 @@ int main(int argc, char** argv) {
     for (const fs::path& f : files) meshes.emplace_back(f.stem().string(), loadObj(f));
     auto method = CorrespondenceMethod::Auto;
     const char* start = nullptr;
-    if (argc > 3 && !cracks) {
+    const int frameCount = frames && argc > 3 ? std::max(3, std::atoi(argv[3])) : 12;
+    if (frames) {
+        method = CorrespondenceMethod::Volume;
+    } else if (argc > 3 && !cracks) {
         for (auto m : {CorrespondenceMethod::Sphere, CorrespondenceMethod::TwoWay, CorrespondenceMethod::Project,
                        CorrespondenceMethod::Index})
             if (methodName(m) == argv[3]) method = m;
     } else if (argc > 3) {
         start = argv[3];
     }
-    if (surface) {
+    if (frames) {
+        std::printf("%d frames; pieces of the fields' surface at t = 0, each frame between, t = 1; from each end's "
+                    "fields' surface to the frame next to it (directed Hausdorff, %% of the diagonal); volume at "
+                    "t = 0.5 against the mean of the ends'.\n\n| A → B | pieces | t = 0 → next | t = 1 → previous | "
+                    "volume at ½ |\n|---|---|---:|---:|---:|\n",
+                    frameCount);
+    } else if (surface) {
         std::printf("| A → B | method | t = 0 | t = 1 | open edges at t = 0.25 / 0.5 / 0.75 | the inputs' own | "
                     "shared triangles | build ms |\n|---|---|---:|---:|---:|---:|---:|---:|\n");
     } else if (cracks) {
@@ -78,10 +94,26 @@ int main(int argc, char** argv) {
     }
     for (const auto& [an, ma] : meshes)
         for (const auto& [bn, mb] : meshes) {
-            if ((cracks || surface) && (an == bn || (start && an != start))) continue;
+            if ((cracks || surface || frames) && (an == bn || (start && an != start))) continue;
             MeshData a = ma, b = mb;
             align(a, b);
             const MorphTopology m = buildCorrespondence(a, b, method);
+            if (frames) {
+                const float step = 1.0f / float(frameCount - 1);
+                std::string pieces;
+                for (int k = 0; k < frameCount; ++k)
+                    pieces += (k ? " " : "") + std::to_string(analyse(polygonise(*m.volume, float(k) * step)).components);
+                const MeshData s0 = polygonise(*m.volume, 0.0f), s1 = polygonise(*m.volume, 1.0f);
+                const double diagonal = merge(computeBounds(s0), computeBounds(s1)).diagonal();
+                const double spacing = fidelitySpacing * diagonal;
+                const double next = directedHausdorff(s0, polygonise(*m.volume, step), spacing) / diagonal;
+                const double previous = directedHausdorff(s1, polygonise(*m.volume, 1.0f - step), spacing) / diagonal;
+                const double ends = 0.5 * (enclosedVolume(s0) + enclosedVolume(s1));
+                std::printf("| %s → %s | %s | %.2f %% | %.2f %% | %.1f %% |\n", an.c_str(), bn.c_str(), pieces.c_str(),
+                            100 * next, 100 * previous, 100 * enclosedVolume(polygonise(*m.volume, 0.5f)) / ends);
+                std::fflush(stdout);
+                continue;
+            }
             const Fidelity f = measureFidelity(m, a, b);
             if (surface) {
                 std::printf("| %s → %s | %s | %.3f %% | %.3f %% | %zu / %zu / %zu | %zu / %zu | %zu | %.0f |\n",
