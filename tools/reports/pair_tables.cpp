@@ -6,7 +6,8 @@
 //                                                 against the inputs' own, shared triangles, build time
 //     vkmorph_pair_tables frames DIR [N]          the volumetric morph over N frames (default 12): the pieces of
 //                                                 each frame between the ends, how far each end's fields' surface
-//                                                 is from the frame next to it, the volume at t = 0.5
+//                                                 is from the frame next to it, the largest step between two
+//                                                 frames, the volume at t = 0.5
 //
 // DIR holds the meshes (*.obj; e.g. ../shared/models/real), or is a comma-separated list of such folders and .obj
 // files; METHOD is auto, sphere, two-way, project or index.
@@ -77,8 +78,9 @@ int main(int argc, char** argv) {
     if (frames) {
         std::printf("%d frames; pieces of the fields' surface at t = 0, each frame between, t = 1; from each end's "
                     "fields' surface to the frame next to it (directed Hausdorff, %% of the diagonal); volume at "
-                    "t = 0.5 against the mean of the ends'.\n\n| A → B | pieces | t = 0 → next | t = 1 → previous | "
-                    "volume at ½ |\n|---|---|---:|---:|---:|\n",
+                    "t = 0.5 against the mean of the ends'; the largest symmetric Hausdorff distance between two "
+                    "frames in a row (k: between frames k and k + 1).\n\n| A → B | pieces | t = 0 → next | "
+                    "t = 1 → previous | largest step (k) | volume at ½ |\n|---|---|---:|---:|---:|---:|\n",
                     frameCount);
     } else if (surface) {
         std::printf("| A → B | method | t = 0 | t = 1 | open edges at t = 0.25 / 0.5 / 0.75 | the inputs' own | "
@@ -100,17 +102,27 @@ int main(int argc, char** argv) {
             const MorphTopology m = buildCorrespondence(a, b, method);
             if (frames) {
                 const float step = 1.0f / float(frameCount - 1);
+                std::vector<MeshData> shapes;
                 std::string pieces;
-                for (int k = 0; k < frameCount; ++k)
-                    pieces += (k ? " " : "") + std::to_string(analyse(polygonise(*m.volume, float(k) * step)).components);
-                const MeshData s0 = polygonise(*m.volume, 0.0f), s1 = polygonise(*m.volume, 1.0f);
+                for (int k = 0; k < frameCount; ++k) {
+                    shapes.push_back(polygonise(*m.volume, k + 1 == frameCount ? 1.0f : float(k) * step));
+                    pieces += (k ? " " : "") + std::to_string(analyse(shapes.back()).components);
+                }
+                const MeshData &s0 = shapes.front(), &s1 = shapes.back();
                 const double diagonal = merge(computeBounds(s0), computeBounds(s1)).diagonal();
                 const double spacing = fidelitySpacing * diagonal;
-                const double next = directedHausdorff(s0, polygonise(*m.volume, step), spacing) / diagonal;
-                const double previous = directedHausdorff(s1, polygonise(*m.volume, 1.0f - step), spacing) / diagonal;
+                const double next = directedHausdorff(s0, shapes[1], spacing) / diagonal;
+                const double previous = directedHausdorff(s1, shapes[shapes.size() - 2], spacing) / diagonal;
+                double largest = 0.0;
+                int where = 0;
+                for (int k = 0; k + 1 < frameCount; ++k) {
+                    const double d = hausdorff(shapes[k], shapes[k + 1], spacing) / diagonal;
+                    if (d > largest) largest = d, where = k;
+                }
                 const double ends = 0.5 * (enclosedVolume(s0) + enclosedVolume(s1));
-                std::printf("| %s → %s | %s | %.2f %% | %.2f %% | %.1f %% |\n", an.c_str(), bn.c_str(), pieces.c_str(),
-                            100 * next, 100 * previous, 100 * enclosedVolume(polygonise(*m.volume, 0.5f)) / ends);
+                std::printf("| %s → %s | %s | %.2f %% | %.2f %% | %.2f %% (%d) | %.1f %% |\n", an.c_str(), bn.c_str(),
+                            pieces.c_str(), 100 * next, 100 * previous, 100 * largest, where,
+                            100 * enclosedVolume(polygonise(*m.volume, 0.5f)) / ends);
                 std::fflush(stdout);
                 continue;
             }
