@@ -4,8 +4,8 @@
 #extension GL_EXT_buffer_reference_uvec2 : require
 #include "shared.h"
 
-// 1-pixel solid edges or vertex markers (SPEC_CRAST_KIND), one invocation each, into the coverage buffer: the
-// pixels the graphics pipeline's lines and marker quads cover (overlay.vert, line.vert), with the same depth
+// 1-pixel solid edges or vertex markers (SPEC_CRAST_KIND), one invocation each, into the colour image or the
+// coverage buffer: the pixels the graphics pipeline's lines and marker quads cover (overlay.vert, line.vert), with the same depth
 // bias, clipping and depth test (LESS_OR_EQUAL against the surface's depth). lavapipe runs the graphics front end
 // (vertex shading, primitive setup, binning) on one thread; this runs on every core (docs/performance.md).
 
@@ -24,6 +24,7 @@ layout(push_constant) uniform Push { ComputeRasterParams params; };
 layout(set = 0, binding = 0) uniform samplerBuffer vertexTexels;
 layout(set = 0, binding = 1) uniform usamplerBuffer elementTexels;
 layout(set = 0, binding = 2) uniform sampler2D depthImage;
+layout(set = 0, binding = 3, rgba8) uniform writeonly image2D colorImage;
 
 uint elementAt(uint i) {
     return texels != 0u ? texelFetch(elementTexels, int(i)).x : Uints(params.elements).v[i];
@@ -32,7 +33,7 @@ uint elementAt(uint i) {
 vec4 clipPosition(uint vertex) {
     vec3 p = texels != 0u ? texelFetch(vertexTexels, int(2 * vertex)).xyz : Vertices(params.morphed).v[2 * vertex].xyz;
     vec4 c = params.viewProjection * vec4(p, 1.0);
-    c.z -= params.depth.x * c.w; // pulled toward the camera, as the overlay shaders do
+    c.z -= params.depthBias * c.w; // pulled toward the camera, as the overlay shaders do
     return c;
 }
 
@@ -43,9 +44,12 @@ vec2 toPixels(vec4 clip) { return snapped((clip.xy / clip.w * 0.5 + 0.5) * param
 
 // Pixel q at depth z (in [0, 1]): covered unless the surface is nearer.
 void cover(ivec2 q, float z, uint value) {
-    if (params.depth.y > 0.0) z = round(z * params.depth.y) / params.depth.y;
+    if (params.depthLevels > 0.0) z = round(z * params.depthLevels) / params.depthLevels;
     if (depthTest != 0u && z > texelFetch(depthImage, q, 0).r) return;
-    Coverage(params.coverage).v[uint(q.y) * uint(params.sizing.z) + uint(q.x)] = value;
+    if (params.coverage != uvec2(0u))
+        Coverage(params.coverage).v[uint(q.y) * uint(params.sizing.z) + uint(q.x)] = value;
+    else
+        imageStore(colorImage, q, unpackUnorm4x8(value == CRAST_COVER_POINT ? params.pointColor : params.edgeColor));
 }
 
 // A marker: the quad of side `size` around the vertex (overlay.vert), at the vertex's depth; its pixels are those

@@ -172,10 +172,11 @@ struct OverlayParams {
 #define OVERLAY_POINTS 1 // one vertex index per marker
 
 // The compute raster pass (shaders/crast_raster.comp, src/render/compute_raster_pass.h): 1-pixel solid edges and
-// vertex markers rasterised by a compute shader into a coverage buffer of one uint per pixel, tested against the
-// depth the graphics pipeline wrote, then composited over the colour image by a full-screen draw
-// (shaders/crast_resolve.*). Edges and markers write no depth and each has one colour, so a pixel needs only to
-// know which of them covers it: markers are rasterised after edges and overwrite them, as their draws do.
+// vertex markers rasterised by a compute shader, tested against the depth the graphics pipeline wrote, straight
+// into the colour image (a storage image); into an application's image, which may not be one, through a coverage
+// buffer of one uint per pixel that a full-screen draw composites (shaders/crast_resolve.*). Edges and markers
+// write no depth and each has one colour, so a pixel needs only to know which of them covers it: markers are
+// rasterised after edges and overwrite them, as their draws do.
 #define CRAST_WORKGROUP_SIZE 64
 #define SPEC_CRAST_KIND 0       // CRAST_EDGES or CRAST_POINTS
 #define SPEC_CRAST_TEXELS 1     // 1: vertices and elements read as texels (set 0, bindings 0 and 1), 0: by address
@@ -189,11 +190,14 @@ struct OverlayParams {
 struct ComputeRasterParams {
     mat4 viewProjection;
     vec4 sizing;         // x = marker size in pixels, y = 1 for round markers, zw = target width and height
-    vec4 depth;          // x = depth bias toward the camera (clip space, times w), y = 2^bits - 1 of a UNORM depth
-                         // image (the depth is rounded to it as the attachment stores it), 0 for a float one
+    float depthBias;     // toward the camera (clip space, times w)
+    float depthLevels;   // 2^bits - 1 of a UNORM depth image (the depth is rounded to it as the attachment stores
+                         // it), 0 for a float one
+    uint edgeColor;      // RGBA8 (packUnorm4x8), written into the colour image where `coverage` is 0
+    uint pointColor;
     address morphed;     // MORPHED_VERTEX_FLOATS floats per vertex
     address elements;    // two vertex indices per edge, or one per marker
-    address coverage;    // width * height uint, row by row
+    address coverage;    // width * height uint, row by row; 0: the colour image itself (set 0, binding 3)
     uint count;          // edges or markers
 };
 

@@ -9,7 +9,8 @@
 namespace vkmorph::gpu {
 
 TexelBufferSet::TexelBufferSet(Context& context, const std::vector<TexelView>& views, VkShaderStageFlags stages,
-                               const SampledImage* image, const std::vector<const Buffer*>& storage) {
+                               const SampledImage* image, const std::vector<const Buffer*>& storage,
+                               VkImageView storageImage) {
     VkDevice device = context.device();
     std::vector<VkDescriptorSetLayoutBinding> bindings;
     for (std::uint32_t i = 0; i < views.size(); ++i) {
@@ -39,6 +40,12 @@ TexelBufferSet::TexelBufferSet(Context& context, const std::vector<TexelView>& v
                             .descriptorType = VK_DESCRIPTOR_TYPE_STORAGE_BUFFER,
                             .descriptorCount = 1,
                             .stageFlags = stages});
+    auto storageImageBinding = std::uint32_t(storageBinding + storage.size());
+    if (storageImage != VK_NULL_HANDLE)
+        bindings.push_back({.binding = storageImageBinding,
+                            .descriptorType = VK_DESCRIPTOR_TYPE_STORAGE_IMAGE,
+                            .descriptorCount = 1,
+                            .stageFlags = stages});
     VkDescriptorSetLayoutCreateInfo layoutInfo{
         .sType = VK_STRUCTURE_TYPE_DESCRIPTOR_SET_LAYOUT_CREATE_INFO,
         .bindingCount = std::uint32_t(bindings.size()),
@@ -51,6 +58,7 @@ TexelBufferSet::TexelBufferSet(Context& context, const std::vector<TexelView>& v
     if (image) sizes.push_back({.type = VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, .descriptorCount = 1});
     if (!storage.empty())
         sizes.push_back({.type = VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, .descriptorCount = std::uint32_t(storage.size())});
+    if (storageImage != VK_NULL_HANDLE) sizes.push_back({.type = VK_DESCRIPTOR_TYPE_STORAGE_IMAGE, .descriptorCount = 1});
     VkDescriptorPoolCreateInfo poolInfo{
         .sType = VK_STRUCTURE_TYPE_DESCRIPTOR_POOL_CREATE_INFO,
         .maxSets = 1,
@@ -95,6 +103,14 @@ TexelBufferSet::TexelBufferSet(Context& context, const std::vector<TexelView>& v
                           .descriptorCount = 1,
                           .descriptorType = VK_DESCRIPTOR_TYPE_STORAGE_BUFFER,
                           .pBufferInfo = &buffers[i]});
+    VkDescriptorImageInfo storageImageInfo{.imageView = storageImage, .imageLayout = VK_IMAGE_LAYOUT_GENERAL};
+    if (storageImage != VK_NULL_HANDLE)
+        writes.push_back({.sType = VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET,
+                          .dstSet = set_,
+                          .dstBinding = storageImageBinding,
+                          .descriptorCount = 1,
+                          .descriptorType = VK_DESCRIPTOR_TYPE_STORAGE_IMAGE,
+                          .pImageInfo = &storageImageInfo});
     vkUpdateDescriptorSets(device, std::uint32_t(writes.size()), writes.data(), 0, nullptr);
 }
 

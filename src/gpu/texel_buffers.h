@@ -31,8 +31,10 @@ public:
     // The buffers must have VK_BUFFER_USAGE_UNIFORM_TEXEL_BUFFER_BIT and hold at most maxTexelBufferElements texels.
     // `image`, where given, is one more binding (after the views): a combined image sampler. `storage` buffers
     // come after those, one storage-buffer binding each (whole buffer, within maxStorageBufferRange).
+    // `storageImage`, where given, is the last binding: a storage image, in GENERAL when the shaders run.
     TexelBufferSet(Context& context, const std::vector<TexelView>& views, VkShaderStageFlags stages,
-                   const SampledImage* image = nullptr, const std::vector<const Buffer*>& storage = {});
+                   const SampledImage* image = nullptr, const std::vector<const Buffer*>& storage = {},
+                   VkImageView storageImage = VK_NULL_HANDLE);
 
     VkDescriptorSetLayout layout() const { return layout_; }
     VkDescriptorSet set() const { return set_; }

@@ -1,5 +1,7 @@
 #include "render/compute_raster_pass.h"
 
+#include <glm/packing.hpp>
+
 #include "gpu/barriers.h"
 #include "gpu/check.h"
 #include "gpu/context.h"
@@ -44,7 +46,7 @@ ComputeRasterChoice chooseComputeRaster(gpu::Context& context, const RenderSetti
 ComputeRasterPass::ComputeRasterPass(gpu::Context& context, const gpu::Buffer& morphed,
                                      const std::vector<std::uint32_t>* edges, const std::vector<std::uint32_t>* points,
                                      const RenderSettings& settings, VkImageView depthView, VkFormat depthFormat,
-                                     bool depthTested, VkFormat colorFormat)
+                                     bool depthTested, VkImageView colorView, VkFormat colorFormat)
     : context_(&context), width_(settings.width), height_(settings.height), markerSize_(settings.vertexSize),
       roundMarkers_(settings.vertexShape == VertexShape::Circle), morphed_(morphed.address()) {
     depthLevels_ = depthFormat == VK_FORMAT_D16_UNORM ? 65535.0f : 0.0f;
@@ -84,7 +86,7 @@ ComputeRasterPass::ComputeRasterPass(gpu::Context& context, const gpu::Buffer& m
         k.set = gpu::TexelBufferSet(context,
                                     {{texels ? &morphed : &placeholder_, VK_FORMAT_R32G32B32A32_SFLOAT},
                                      {texels ? &k.elements : &placeholder_, VK_FORMAT_R32_UINT}},
-                                    VK_SHADER_STAGE_COMPUTE_BIT, &depth);
+                                    VK_SHADER_STAGE_COMPUTE_BIT, &depth, {}, colorView);
         k.pipeline = gpu::createComputePipeline(context, gpu::shaders::computeRaster(), k.set.layout(),
                                                 sizeof(shader::ComputeRasterParams),
                                                 {{SPEC_CRAST_KIND, kind},
@@ -107,15 +109,18 @@ ComputeRasterPass::ComputeRasterPass(gpu::Context& context, const gpu::Buffer& m
 }
 
 void ComputeRasterPass::recordKind(VkCommandBuffer cmd, const Kind& kind, const ComputeRasterFrame& frame,
-                                   bool points) const {
+                                   bool points, bool coverage) const {
     if (kind.count == 0) return;
     shader::ComputeRasterParams params{
         .viewProjection = frame.viewProjection,
         .sizing = glm::vec4(markerSize_, roundMarkers_ ? 1.0f : 0.0f, float(width_), float(height_)),
-        .depth = glm::vec4(points ? frame.pointBias : frame.edgeBias, depthLevels_, 0.0f, 0.0f),
+        .depthBias = points ? frame.pointBias : frame.edgeBias,
+        .depthLevels = depthLevels_,
+        .edgeColor = glm::packUnorm4x8(frame.edgeColor),
+        .pointColor = glm::packUnorm4x8(frame.pointColor),
         .morphed = morphed_,
         .elements = kind.elements.address(),
-        .coverage = coverage_.address(),
+        .coverage = coverage ? coverage_.address() : 0,
         .count = kind.count,
     };
     vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, kind.pipeline.handle());
@@ -125,7 +130,16 @@ void ComputeRasterPass::recordKind(VkCommandBuffer cmd, const Kind& kind, const 
     gpu::dispatchLinear(cmd, context_->limits(), kind.count, CRAST_WORKGROUP_SIZE);
 }
 
-void ComputeRasterPass::record(VkCommandBuffer cmd, const ComputeRasterFrame& frame) const {
+void ComputeRasterPass::record(VkCommandBuffer cmd, const ComputeRasterFrame& frame, bool coverage) const {
+    if (!coverage) {
+        // Edges, then markers over them, into the colour image.
+        if (edges_) recordKind(cmd, *edges_, frame, false, false);
+        if (edges_ && points_)
+            gpu::memoryBarrier(cmd, VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT, VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT,
+                               VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT, VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT);
+        if (points_) recordKind(cmd, *points_, frame, true, false);
+        return;
+    }
     // The previous frame's rasterisation and resolve are done with the coverage before it is cleared.
     gpu::bufferBarrier(cmd, coverage_.handle(),
                        VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT | VK_PIPELINE_STAGE_2_FRAGMENT_SHADER_BIT,
@@ -134,12 +148,12 @@ void ComputeRasterPass::record(VkCommandBuffer cmd, const ComputeRasterFrame& fr
     vkCmdFillBuffer(cmd, coverage_.handle(), 0, VK_WHOLE_SIZE, 0);
     gpu::bufferBarrier(cmd, coverage_.handle(), VK_PIPELINE_STAGE_2_CLEAR_BIT, VK_ACCESS_2_TRANSFER_WRITE_BIT,
                        VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT, VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT);
-    if (edges_) recordKind(cmd, *edges_, frame, false);
+    if (edges_) recordKind(cmd, *edges_, frame, false, true);
     if (edges_ && points_)
         gpu::bufferBarrier(cmd, coverage_.handle(), VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT,
                            VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT, VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT,
                            VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT);
-    if (points_) recordKind(cmd, *points_, frame, true);
+    if (points_) recordKind(cmd, *points_, frame, true, true);
     gpu::bufferBarrier(cmd, coverage_.handle(), VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT,
                        VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT, VK_PIPELINE_STAGE_2_FRAGMENT_SHADER_BIT,
                        VK_ACCESS_2_SHADER_STORAGE_READ_BIT);

@@ -3,10 +3,12 @@
 // little work for a rasteriser but as much front-end work as a large triangle (docs/performance.md).
 //
 // A frame: the graphics pipeline draws the surface (and what this pass does not draw) into the colour and depth
-// images; after that rendering scope, record() clears a coverage buffer of one uint per pixel and rasterises the
-// edges, then the markers, into it, each pixel tested against the depth image as the overlay pipelines test it;
-// in a second rendering scope over the colour image, recordResolve() writes the edge or marker colour where a pixel
-// is covered. The pixels are those of the graphics pipeline's 1-pixel lines and marker quads (overlay_pass.h).
+// images; after that rendering scope, record() rasterises the edges, then the markers, each pixel tested against
+// the depth image as the overlay pipelines test it, and writes their colours straight into the target's colour
+// image. Into an application's image (ExternalColorTarget), which need not be a storage image, record() clears a
+// coverage buffer of one uint per pixel and rasterises into it instead, and in a second rendering scope over that
+// image recordResolve() writes the edge or marker colour where a pixel is covered. The pixels are those of the
+// graphics pipeline's 1-pixel lines and marker quads (overlay_pass.h).
 #pragma once
 
 #include <cstdint>
@@ -58,15 +60,16 @@ struct ComputeRasterFrame {
 class ComputeRasterPass {
 public:
     // `edges`: two vertex indices per edge (none: the graphics pipeline draws them); `points`: one per marker.
-    // `morphed` is read as texels where it fits, else by address. `depthView`: the target's depth
-    // (OffscreenTarget::endRenderingForCompute); `depthTested` false where nothing draws depth (no surface).
+    // `morphed` is read as texels where it fits, else by address. `depthView`, `colorView`: the target's depth and
+    // colour (OffscreenTarget::endRenderingForCompute); `depthTested` false where nothing draws depth (no surface).
     ComputeRasterPass(gpu::Context& context, const gpu::Buffer& morphed, const std::vector<std::uint32_t>* edges,
                       const std::vector<std::uint32_t>* points, const RenderSettings& settings, VkImageView depthView,
-                      VkFormat depthFormat, bool depthTested, VkFormat colorFormat);
+                      VkFormat depthFormat, bool depthTested, VkImageView colorView, VkFormat colorFormat);
 
-    // Outside a rendering scope, with the depth readable by compute shaders.
-    void record(VkCommandBuffer cmd, const ComputeRasterFrame& frame) const;
-    // Inside the rendering scope that follows (colour only).
+    // Outside a rendering scope, with the depth readable and the colour image writable by compute shaders; into
+    // the coverage buffer where `coverage` (an external colour image), then recordResolve follows.
+    void record(VkCommandBuffer cmd, const ComputeRasterFrame& frame, bool coverage) const;
+    // Inside the rendering scope that follows a record into the coverage buffer (colour only).
     void recordResolve(VkCommandBuffer cmd, const ComputeRasterFrame& frame) const;
 
 private:
@@ -76,7 +79,8 @@ private:
         gpu::Pipeline pipeline;
         gpu::TexelBufferSet set; // vertices, elements, depth
     };
-    void recordKind(VkCommandBuffer cmd, const Kind& kind, const ComputeRasterFrame& frame, bool points) const;
+    void recordKind(VkCommandBuffer cmd, const Kind& kind, const ComputeRasterFrame& frame, bool points,
+                    bool coverage) const;
 
     gpu::Context* context_ = nullptr;
     std::uint32_t width_ = 0, height_ = 0;

@@ -300,7 +300,7 @@ std::unique_ptr<MorphRenderer::Segment> MorphRenderer::buildSegment(gpu::Context
     if (computeRaster.any())
         segment->compute.emplace(context, segment->morph.output(), computeRaster.edges ? &edges : nullptr,
                                  computeRaster.points ? &points : nullptr, settings, passes_->target.depthView(),
-                                 depth, modes.surface || modes.hiddenLine, color);
+                                 depth, modes.surface || modes.hiddenLine, passes_->target.colorView(), color);
     if (modes.wire || modes.hiddenLine || modes.points) clock.lap("edges and markers");
     return segment;
 }
@@ -559,10 +559,15 @@ void MorphRenderer::recordRaster(VkCommandBuffer cmd, Segment& segment, float se
                                  .pointBias = 2.0f * bias,
                                  .edgeColor = effectiveEdgeColor(s),
                                  .pointColor = toGlm(s.vertexColor)};
-        p.target.endRenderingForCompute(cmd);
-        segment.compute->record(cmd, frame);
-        p.target.resumeColorRendering(cmd, external);
-        segment.compute->recordResolve(cmd, frame);
+        // Straight into the target's colour image; an application's through the coverage buffer and a resolve.
+        p.target.endRenderingForCompute(cmd, external != nullptr);
+        segment.compute->record(cmd, frame, external != nullptr);
+        if (external) {
+            p.target.resumeColorRendering(cmd, external);
+            segment.compute->recordResolve(cmd, frame);
+        } else {
+            p.target.endComputeColor(cmd);
+        }
     }
 }
 

@@ -40,8 +40,10 @@ OffscreenTarget::OffscreenTarget(gpu::Context& context, std::uint32_t width, std
         throw settingError("samples", std::to_string(samples) + " samples per pixel: " + context.info().name +
                                           " supports " + supported);
     samples_ = VkSampleCountFlagBits(samples);
+    // With `sampledDepth` compute shaders also write the colour image (the compute raster pass).
     color_ = gpu::Image(context, width, height, kColorFormat,
-                        VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT | VK_IMAGE_USAGE_TRANSFER_SRC_BIT,
+                        VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT | VK_IMAGE_USAGE_TRANSFER_SRC_BIT |
+                            (sampledDepth_ ? VkImageUsageFlags(VK_IMAGE_USAGE_STORAGE_BIT) : 0u),
                         VK_IMAGE_ASPECT_COLOR_BIT);
     if (samples > 1)
         multisampled_ = gpu::Image(context, width, height, kColorFormat,
@@ -108,6 +110,7 @@ void OffscreenTarget::beginRendering(VkCommandBuffer cmd, const glm::vec4& backg
         .clearValue = {.depthStencil = {1.0f, 0}},
     };
     beginScope(cmd, width(), height(), colorAttachment, &depthAttachment);
+    rendering_ = true;
 }
 
 bool OffscreenTarget::canSampleDepth(gpu::Context& context) {
@@ -118,14 +121,58 @@ bool OffscreenTarget::canSampleDepth(gpu::Context& context) {
     return (props.optimalTilingFeatures & VK_FORMAT_FEATURE_SAMPLED_IMAGE_BIT) != 0;
 }
 
-void OffscreenTarget::endRenderingForCompute(VkCommandBuffer cmd) const {
+void OffscreenTarget::endRenderingForCompute(VkCommandBuffer cmd, bool external) const {
     if (!sampledDepth_) throw Error(ErrorKind::Usage, "the target's depth is not kept for compute shaders");
+    endRendering(cmd);
+    // One barrier command for both images: lavapipe flushes and waits at each.
+    VkImageMemoryBarrier2 barriers[2] = {
+        {
+            .sType = VK_STRUCTURE_TYPE_IMAGE_MEMORY_BARRIER_2,
+            .srcStageMask = VK_PIPELINE_STAGE_2_EARLY_FRAGMENT_TESTS_BIT | VK_PIPELINE_STAGE_2_LATE_FRAGMENT_TESTS_BIT,
+            .srcAccessMask = VK_ACCESS_2_DEPTH_STENCIL_ATTACHMENT_WRITE_BIT,
+            .dstStageMask = VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT,
+            .dstAccessMask = VK_ACCESS_2_SHADER_SAMPLED_READ_BIT,
+            .oldLayout = VK_IMAGE_LAYOUT_DEPTH_ATTACHMENT_OPTIMAL,
+            .newLayout = VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL,
+            .srcQueueFamilyIndex = VK_QUEUE_FAMILY_IGNORED,
+            .dstQueueFamilyIndex = VK_QUEUE_FAMILY_IGNORED,
+            .image = depth_.handle(),
+            .subresourceRange = {depth_.aspect(), 0, 1, 0, 1},
+        },
+        {
+            .sType = VK_STRUCTURE_TYPE_IMAGE_MEMORY_BARRIER_2,
+            // Drawn into in this frame, or (unused while an external image is drawn) last read by a copy.
+            .srcStageMask = VK_PIPELINE_STAGE_2_COLOR_ATTACHMENT_OUTPUT_BIT | VK_PIPELINE_STAGE_2_COPY_BIT,
+            .srcAccessMask = VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT,
+            .dstStageMask = VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT,
+            .dstAccessMask = VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT,
+            .oldLayout = external ? VK_IMAGE_LAYOUT_UNDEFINED : VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL,
+            .newLayout = VK_IMAGE_LAYOUT_GENERAL,
+            .srcQueueFamilyIndex = VK_QUEUE_FAMILY_IGNORED,
+            .dstQueueFamilyIndex = VK_QUEUE_FAMILY_IGNORED,
+            .image = color_.handle(),
+            .subresourceRange = {VK_IMAGE_ASPECT_COLOR_BIT, 0, 1, 0, 1},
+        },
+    };
+    VkDependencyInfo dependency{
+        .sType = VK_STRUCTURE_TYPE_DEPENDENCY_INFO,
+        .imageMemoryBarrierCount = 2,
+        .pImageMemoryBarriers = barriers,
+    };
+    vkCmdPipelineBarrier2(cmd, &dependency);
+}
+
+void OffscreenTarget::endComputeColor(VkCommandBuffer cmd) const {
+    gpu::imageBarrier(cmd, color_.handle(), VK_IMAGE_ASPECT_COLOR_BIT, VK_IMAGE_LAYOUT_GENERAL,
+                      VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL, VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT,
+                      VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT, VK_PIPELINE_STAGE_2_COLOR_ATTACHMENT_OUTPUT_BIT,
+                      VK_ACCESS_2_COLOR_ATTACHMENT_READ_BIT | VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT);
+}
+
+void OffscreenTarget::endRendering(VkCommandBuffer cmd) const {
+    if (!rendering_) return;
     vkCmdEndRendering(cmd);
-    gpu::imageBarrier(cmd, depth_.handle(), depth_.aspect(), VK_IMAGE_LAYOUT_DEPTH_ATTACHMENT_OPTIMAL,
-                      VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL,
-                      VK_PIPELINE_STAGE_2_EARLY_FRAGMENT_TESTS_BIT | VK_PIPELINE_STAGE_2_LATE_FRAGMENT_TESTS_BIT,
-                      VK_ACCESS_2_DEPTH_STENCIL_ATTACHMENT_WRITE_BIT, VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT,
-                      VK_ACCESS_2_SHADER_SAMPLED_READ_BIT);
+    rendering_ = false;
 }
 
 void OffscreenTarget::resumeColorRendering(VkCommandBuffer cmd, const ExternalColorTarget* external) const {
@@ -142,6 +189,7 @@ void OffscreenTarget::resumeColorRendering(VkCommandBuffer cmd, const ExternalCo
         .storeOp = VK_ATTACHMENT_STORE_OP_STORE,
     };
     beginScope(cmd, width(), height(), colorAttachment, nullptr);
+    rendering_ = true;
 }
 
 void OffscreenTarget::copyToReadback(VkCommandBuffer cmd, std::uint32_t slot) const {

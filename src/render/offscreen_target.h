@@ -49,13 +49,17 @@ public:
         endRendering(cmd);
         copyToReadback(cmd, slot);
     }
-    // Ends rendering and makes the depth readable by compute shaders (SHADER_READ_ONLY_OPTIMAL, depthView) for
-    // the rest of the frame; needs `sampledDepth`.
-    void endRenderingForCompute(VkCommandBuffer cmd) const;
+    // Ends rendering and makes the depth readable by compute shaders (SHADER_READ_ONLY_OPTIMAL, depthView) and the
+    // target's own colour image writable by them (GENERAL, colorView) for the rest of the frame, in one barrier;
+    // needs `sampledDepth`. With `external` the own colour image's contents are discarded (it is only bound).
+    void endRenderingForCompute(VkCommandBuffer cmd, bool external = false) const;
+    // After compute shaders wrote the own colour image: back to COLOR_ATTACHMENT_OPTIMAL, as rendering leaves it.
+    void endComputeColor(VkCommandBuffer cmd) const;
     // Begins a second rendering scope of the frame over what it drew: the colour image only, loaded.
     void resumeColorRendering(VkCommandBuffer cmd, const ExternalColorTarget* external = nullptr) const;
-    // Ends rendering (into an external image, see ExternalColorTarget, nothing more is needed).
-    void endRendering(VkCommandBuffer cmd) const { vkCmdEndRendering(cmd); }
+    // Ends the rendering scope the recorded commands have open, if any (into an external image, see
+    // ExternalColorTarget, nothing more is needed).
+    void endRendering(VkCommandBuffer cmd) const;
     // Copies the rendered colour image into readback buffer `slot`.
     void copyToReadback(VkCommandBuffer cmd, std::uint32_t slot = 0) const;
     // The frame copied into `slot`; call after the copy's commands have been waited for.
@@ -65,6 +69,7 @@ public:
     std::uint32_t height() const { return color_.height(); }
     VkFormat depthFormat() const { return depth_.format(); }
     VkImageView depthView() const { return depth_.view(); }
+    VkImageView colorView() const { return color_.view(); } // a storage image with `sampledDepth`
     VkSampleCountFlagBits samples() const { return samples_; }
 
 private:
@@ -74,6 +79,8 @@ private:
     gpu::Image depth_;
     std::vector<gpu::Buffer> readback_;
     bool sampledDepth_ = false;
+    // Whether the commands being recorded have a rendering scope open (endRenderingForCompute leaves none).
+    mutable bool rendering_ = false;
 };
 
 } // namespace vkmorph

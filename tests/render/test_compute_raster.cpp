@@ -4,7 +4,13 @@
 
 #include "support/modes.h"
 
+#include <cstring>
+
 #include "core/error.h"
+#include "gpu/barriers.h"
+#include "gpu/buffer.h"
+#include "gpu/context.h"
+#include "gpu/image.h"
 #include "mesh/demo_shapes.h"
 #include "render/compute_raster_pass.h"
 #include "render/morph_renderer.h"
@@ -94,6 +100,51 @@ TEST_CASE("compute-rasterised edges are clipped at the near plane as lines are",
     INFO(d.failingPixels << " of " << drawn << " drawn pixels differ");
     CHECK(drawn > 300);
     CHECK(d.failingPixels <= 2 + drawn / 1000);
+    REQUIRE(validation.messages() == 0);
+}
+
+// The compute pass writes the target's own colour image directly; an application's image, which need not be a
+// storage image, through its coverage buffer and a resolve draw: both give the same bytes.
+TEST_CASE("compute-rasterised edges and markers draw into an application's colour image as into the target's",
+          "[gpu][render][crast]") {
+    gpu::Context& context = test::validatedContext();
+    test::ValidationScope validation(context);
+    RenderSettings settings;
+    settings.width = 96;
+    settings.height = 80;
+    settings.modes = parseModes("surface+wire+points");
+    settings.vertexSize = 3.0f;
+    settings.raster.path = RasterPath::Compute;
+    MorphRenderer renderer(context, demoSphere(12), demoCube(12), settings);
+    RgbaImage own = renderer.renderFrame(0.5f);
+
+    gpu::Image image(context, settings.width, settings.height, VK_FORMAT_R8G8B8A8_UNORM,
+                     VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT | VK_IMAGE_USAGE_TRANSFER_SRC_BIT, VK_IMAGE_ASPECT_COLOR_BIT);
+    VkDeviceSize bytes = VkDeviceSize(settings.width) * settings.height * 4;
+    gpu::Buffer readback(context, bytes, VK_BUFFER_USAGE_TRANSFER_DST_BIT, gpu::MemoryUse::Readback);
+    context.submitOnce([&](VkCommandBuffer cmd) {
+        renderer.recordFrame(cmd, 0, 0.5f, {.image = image.handle(), .view = image.view(),
+                                            .layout = VK_IMAGE_LAYOUT_UNDEFINED});
+        gpu::imageBarrier(cmd, image.handle(), VK_IMAGE_ASPECT_COLOR_BIT, VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL,
+                          VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL, VK_PIPELINE_STAGE_2_COLOR_ATTACHMENT_OUTPUT_BIT,
+                          VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT, VK_PIPELINE_STAGE_2_COPY_BIT,
+                          VK_ACCESS_2_TRANSFER_READ_BIT);
+        VkBufferImageCopy region{.imageSubresource = {VK_IMAGE_ASPECT_COLOR_BIT, 0, 0, 1},
+                                 .imageExtent = {settings.width, settings.height, 1}};
+        vkCmdCopyImageToBuffer(cmd, image.handle(), VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL, readback.handle(), 1,
+                               &region);
+        gpu::bufferBarrier(cmd, readback.handle(), VK_PIPELINE_STAGE_2_COPY_BIT, VK_ACCESS_2_TRANSFER_WRITE_BIT,
+                           VK_PIPELINE_STAGE_2_HOST_BIT, VK_ACCESS_2_HOST_READ_BIT);
+    });
+    readback.invalidate();
+    RgbaImage external{.width = settings.width, .height = settings.height, .pixels = std::vector<std::uint8_t>(bytes)};
+    std::memcpy(external.pixels.data(), readback.mapped(), bytes);
+    // And the target's own again after the external frame (its colour image was only bound meanwhile).
+    RgbaImage ownAgain = renderer.renderFrame(0.5f);
+    const std::uint8_t background[3] = {31, 33, 41};
+    CHECK(test::pixelsDifferentFrom(own, background, 0) > 1000);
+    CHECK(test::compareImages(external, own, 0).failingPixels == 0);
+    CHECK(test::compareImages(ownAgain, own, 0).failingPixels == 0);
     REQUIRE(validation.messages() == 0);
 }
 
