@@ -24,7 +24,7 @@ layout(push_constant) uniform Push { ComputeRasterParams params; };
 layout(set = 0, binding = 0) uniform samplerBuffer vertexTexels;
 layout(set = 0, binding = 1) uniform usamplerBuffer elementTexels;
 layout(set = 0, binding = 2) uniform sampler2D depthImage;
-layout(set = 0, binding = 3, rgba8) uniform writeonly image2D colorImage;
+layout(set = 0, binding = 3, r32ui) uniform writeonly uimage2D colorImage; // RGBA8 packed into a uint
 
 uint elementAt(uint i) {
     return texels != 0u ? texelFetch(elementTexels, int(i)).x : Uints(params.elements).v[i];
@@ -49,7 +49,7 @@ void cover(ivec2 q, float z, uint value) {
     if (params.coverage != uvec2(0u))
         Coverage(params.coverage).v[uint(q.y) * uint(params.sizing.z) + uint(q.x)] = value;
     else
-        imageStore(colorImage, q, unpackUnorm4x8(value == CRAST_COVER_POINT ? params.pointColor : params.edgeColor));
+        imageStore(colorImage, q, uvec4(value == CRAST_COVER_POINT ? params.pointColor : params.edgeColor));
 }
 
 // A marker: the quad of side `size` around the vertex (overlay.vert), at the vertex's depth; its pixels are those

@@ -8,7 +8,7 @@
 namespace vkmorph::gpu {
 
 Image::Image(Context& context, std::uint32_t width, std::uint32_t height, VkFormat format, VkImageUsageFlags usage,
-             VkImageAspectFlags aspect, VkSampleCountFlagBits samples)
+             VkImageAspectFlags aspect, VkSampleCountFlagBits samples, VkFormat storageFormat)
     : format_(format), aspect_(aspect), width_(width), height_(height) {
     VkDevice device = context.device();
     std::uint32_t maxSize = context.limits().maxImageDimension2D;
@@ -18,6 +18,7 @@ Image::Image(Context& context, std::uint32_t width, std::uint32_t height, VkForm
                                           " (maxImageDimension2D of " + context.info().name + ")");
     VkImageCreateInfo info{
         .sType = VK_STRUCTURE_TYPE_IMAGE_CREATE_INFO,
+        .flags = storageFormat != VK_FORMAT_UNDEFINED ? VkImageCreateFlags(VK_IMAGE_CREATE_MUTABLE_FORMAT_BIT) : 0u,
         .imageType = VK_IMAGE_TYPE_2D,
         .format = format,
         .extent = {width, height, 1},
@@ -49,6 +50,10 @@ Image::Image(Context& context, std::uint32_t width, std::uint32_t height, VkForm
                                  .layerCount = 1},
         };
     check(vkCreateImageView(device, &viewInfo, nullptr, view_.replace(device)), "vkCreateImageView");
+    if (storageFormat != VK_FORMAT_UNDEFINED) {
+        viewInfo.format = storageFormat;
+        check(vkCreateImageView(device, &viewInfo, nullptr, storageView_.replace(device)), "vkCreateImageView");
+    }
 }
 
 bool supportsSampleCount(const Context& context, std::uint32_t samples, std::string* supported) {

@@ -15,11 +15,15 @@ class Context;
 class Image {
 public:
     Image() = default;
+    // `storageFormat`, where given: a second view of that (size-compatible) format, for shaders to write the image
+    // through as a storage image (the image is then made with a mutable format).
     Image(Context& context, std::uint32_t width, std::uint32_t height, VkFormat format, VkImageUsageFlags usage,
-          VkImageAspectFlags aspect, VkSampleCountFlagBits samples = VK_SAMPLE_COUNT_1_BIT);
+          VkImageAspectFlags aspect, VkSampleCountFlagBits samples = VK_SAMPLE_COUNT_1_BIT,
+          VkFormat storageFormat = VK_FORMAT_UNDEFINED);
 
     VkImage handle() const { return image_; }
     VkImageView view() const { return view_; }
+    VkImageView storageView() const { return storageView_; } // VK_NULL_HANDLE without a storage format
     VkFormat format() const { return format_; }
     VkImageAspectFlags aspect() const { return aspect_; }
     std::uint32_t width() const { return width_; }
@@ -28,7 +32,8 @@ public:
 private:
     OwnedMemory memory_;
     OwnedImage image_;    // destroyed before its memory
-    OwnedImageView view_; // and its view before it
+    OwnedImageView view_; // and its views before it
+    OwnedImageView storageView_;
     VkFormat format_ = VK_FORMAT_UNDEFINED;
     VkImageAspectFlags aspect_ = 0;
     std::uint32_t width_ = 0;

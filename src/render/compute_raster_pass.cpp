@@ -46,7 +46,7 @@ ComputeRasterChoice chooseComputeRaster(gpu::Context& context, const RenderSetti
 ComputeRasterPass::ComputeRasterPass(gpu::Context& context, const gpu::Buffer& morphed,
                                      const std::vector<std::uint32_t>* edges, const std::vector<std::uint32_t>* points,
                                      const RenderSettings& settings, VkImageView depthView, VkFormat depthFormat,
-                                     bool depthTested, VkImageView colorView, VkFormat colorFormat)
+                                     bool depthTested, VkImageView colorStorage, VkFormat colorFormat)
     : context_(&context), width_(settings.width), height_(settings.height), markerSize_(settings.vertexSize),
       roundMarkers_(settings.vertexShape == VertexShape::Circle), morphed_(morphed.address()) {
     depthLevels_ = depthFormat == VK_FORMAT_D16_UNORM ? 65535.0f : 0.0f;
@@ -86,7 +86,7 @@ ComputeRasterPass::ComputeRasterPass(gpu::Context& context, const gpu::Buffer& m
         k.set = gpu::TexelBufferSet(context,
                                     {{texels ? &morphed : &placeholder_, VK_FORMAT_R32G32B32A32_SFLOAT},
                                      {texels ? &k.elements : &placeholder_, VK_FORMAT_R32_UINT}},
-                                    VK_SHADER_STAGE_COMPUTE_BIT, &depth, {}, colorView);
+                                    VK_SHADER_STAGE_COMPUTE_BIT, &depth, {}, colorStorage);
         k.pipeline = gpu::createComputePipeline(context, gpu::shaders::computeRaster(), k.set.layout(),
                                                 sizeof(shader::ComputeRasterParams),
                                                 {{SPEC_CRAST_KIND, kind},

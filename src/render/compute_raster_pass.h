@@ -60,11 +60,12 @@ struct ComputeRasterFrame {
 class ComputeRasterPass {
 public:
     // `edges`: two vertex indices per edge (none: the graphics pipeline draws them); `points`: one per marker.
-    // `morphed` is read as texels where it fits, else by address. `depthView`, `colorView`: the target's depth and
-    // colour (OffscreenTarget::endRenderingForCompute); `depthTested` false where nothing draws depth (no surface).
+    // `morphed` is read as texels where it fits, else by address. `depthView`, `colorStorage`: the target's depth and
+    // colour (OffscreenTarget::endRenderingForCompute, colorStorageView); `depthTested` false where nothing draws
+    // depth (no surface).
     ComputeRasterPass(gpu::Context& context, const gpu::Buffer& morphed, const std::vector<std::uint32_t>* edges,
                       const std::vector<std::uint32_t>* points, const RenderSettings& settings, VkImageView depthView,
-                      VkFormat depthFormat, bool depthTested, VkImageView colorView, VkFormat colorFormat);
+                      VkFormat depthFormat, bool depthTested, VkImageView colorStorage, VkFormat colorFormat);
 
     // Outside a rendering scope, with the depth readable and the colour image writable by compute shaders; into
     // the coverage buffer where `coverage` (an external colour image), then recordResolve follows.

@@ -40,11 +40,13 @@ OffscreenTarget::OffscreenTarget(gpu::Context& context, std::uint32_t width, std
         throw settingError("samples", std::to_string(samples) + " samples per pixel: " + context.info().name +
                                           " supports " + supported);
     samples_ = VkSampleCountFlagBits(samples);
-    // With `sampledDepth` compute shaders also write the colour image (the compute raster pass).
+    // With `sampledDepth` compute shaders also write the colour image (the compute raster pass), a pixel as one
+    // uint: lavapipe converts and packs each lane's RGBA8 store one lane at a time.
     color_ = gpu::Image(context, width, height, kColorFormat,
                         VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT | VK_IMAGE_USAGE_TRANSFER_SRC_BIT |
                             (sampledDepth_ ? VkImageUsageFlags(VK_IMAGE_USAGE_STORAGE_BIT) : 0u),
-                        VK_IMAGE_ASPECT_COLOR_BIT);
+                        VK_IMAGE_ASPECT_COLOR_BIT, VK_SAMPLE_COUNT_1_BIT,
+                        sampledDepth_ ? VK_FORMAT_R32_UINT : VK_FORMAT_UNDEFINED);
     if (samples > 1)
         multisampled_ = gpu::Image(context, width, height, kColorFormat,
                                    VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT | VK_IMAGE_USAGE_TRANSIENT_ATTACHMENT_BIT,

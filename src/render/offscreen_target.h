@@ -50,7 +50,7 @@ public:
         copyToReadback(cmd, slot);
     }
     // Ends rendering and makes the depth readable by compute shaders (SHADER_READ_ONLY_OPTIMAL, depthView) and the
-    // target's own colour image writable by them (GENERAL, colorView) for the rest of the frame, in one barrier;
+    // target's own colour image writable by them (GENERAL, colorStorageView) for the rest of the frame, in one barrier;
     // needs `sampledDepth`. With `external` the own colour image's contents are discarded (it is only bound).
     void endRenderingForCompute(VkCommandBuffer cmd, bool external = false) const;
     // After compute shaders wrote the own colour image: back to COLOR_ATTACHMENT_OPTIMAL, as rendering leaves it.
@@ -69,7 +69,8 @@ public:
     std::uint32_t height() const { return color_.height(); }
     VkFormat depthFormat() const { return depth_.format(); }
     VkImageView depthView() const { return depth_.view(); }
-    VkImageView colorView() const { return color_.view(); } // a storage image with `sampledDepth`
+    // With `sampledDepth`: the colour image as a storage image of one R32_UINT (RGBA8 packed) a pixel.
+    VkImageView colorStorageView() const { return color_.storageView(); }
     VkSampleCountFlagBits samples() const { return samples_; }
 
 private:
