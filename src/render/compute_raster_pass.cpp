@@ -12,10 +12,11 @@
 namespace vkmorph {
 namespace {
 
-// Auto (docs/performance.md): on a CPU device the compute pass wins from about 1/16 edge or marker per pixel on
-// (below, its fixed cost outweighs the front-end work it saves); on a GPU the graphics pipeline's fixed-function
-// rasteriser is kept until primitives are denser than pixels.
-constexpr double kCpuMinPerPixel = 1.0 / 16.0;
+// Auto (docs/performance.md): on a CPU device the compute pass wins from about 1/64 edge or marker per pixel on
+// (below, over a surface, the barrier between the surface and the pass costs more than the front-end work it
+// saves; without one it is even); on a GPU the graphics pipeline's fixed-function rasteriser is kept until
+// primitives are denser than pixels.
+constexpr double kCpuMinPerPixel = 1.0 / 64.0;
 constexpr double kGpuMinPerPixel = 1.0;
 
 bool denseEnough(gpu::Context& context, std::uint64_t primitives, std::uint64_t pixels) {
