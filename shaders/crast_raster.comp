@@ -5,9 +5,10 @@
 #include "shared.h"
 
 // 1-pixel solid edges or vertex markers (SPEC_CRAST_KIND), one invocation each, into the colour image or the
-// coverage buffer: the pixels the graphics pipeline's lines and marker quads cover (overlay.vert, line.vert), with the same depth
-// bias, clipping and depth test (LESS_OR_EQUAL against the surface's depth). lavapipe runs the graphics front end
-// (vertex shading, primitive setup, binning) on one thread; this runs on every core (docs/performance.md).
+// coverage buffer: the pixels the graphics pipeline's lines and marker quads cover (overlay.vert, line.vert), with
+// the same depth bias, clipping and depth test (LESS_OR_EQUAL against the surface's depth). lavapipe runs the
+// graphics front end (vertex shading, primitive setup, binning) on one thread; this runs on every core
+// (docs/performance.md).
 
 layout(local_size_x = CRAST_WORKGROUP_SIZE) in;
 

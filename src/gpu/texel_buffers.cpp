@@ -58,7 +58,8 @@ TexelBufferSet::TexelBufferSet(Context& context, const std::vector<TexelView>& v
     if (image) sizes.push_back({.type = VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, .descriptorCount = 1});
     if (!storage.empty())
         sizes.push_back({.type = VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, .descriptorCount = std::uint32_t(storage.size())});
-    if (storageImage != VK_NULL_HANDLE) sizes.push_back({.type = VK_DESCRIPTOR_TYPE_STORAGE_IMAGE, .descriptorCount = 1});
+    if (storageImage != VK_NULL_HANDLE)
+        sizes.push_back({.type = VK_DESCRIPTOR_TYPE_STORAGE_IMAGE, .descriptorCount = 1});
     VkDescriptorPoolCreateInfo poolInfo{
         .sType = VK_STRUCTURE_TYPE_DESCRIPTOR_POOL_CREATE_INFO,
         .maxSets = 1,

@@ -31,6 +31,16 @@ RgbaImage renderWith(gpu::Context& context, RenderSettings settings, RasterPath 
     return frame;
 }
 
+// A small frame of `mode` with 3-pixel markers.
+RenderSettings smallFrame(const char* mode) {
+    RenderSettings settings;
+    settings.width = 96;
+    settings.height = 80;
+    settings.modes = parseModes(mode);
+    settings.vertexSize = 3.0f;
+    return settings;
+}
+
 } // namespace
 
 // The compute raster pass draws the pixels the graphics pipeline draws: a lost edge or marker, or a lost depth
@@ -85,11 +95,7 @@ TEST_CASE("compute-rasterised edges and markers match the graphics pipeline's", 
 TEST_CASE("compute-rasterised edges are clipped at the near plane as lines are", "[gpu][render][crast]") {
     gpu::Context& context = test::validatedContext();
     test::ValidationScope validation(context);
-    RenderSettings settings;
-    settings.width = 96;
-    settings.height = 80;
-    settings.modes = parseModes("wire+points");
-    settings.vertexSize = 3.0f;
+    RenderSettings settings = smallFrame("wire+points");
     settings.camera.projection = Projection::Perspective;
     settings.camera.eye = Vec3{0.2f, 0.1f, 0.3f}; // inside the demo's bounds
     RgbaImage graphics = renderWith(context, settings, RasterPath::Graphics, 12);
@@ -109,11 +115,7 @@ TEST_CASE("compute-rasterised edges and markers draw into an application's colou
           "[gpu][render][crast]") {
     gpu::Context& context = test::validatedContext();
     test::ValidationScope validation(context);
-    RenderSettings settings;
-    settings.width = 96;
-    settings.height = 80;
-    settings.modes = parseModes("surface+wire+points");
-    settings.vertexSize = 3.0f;
+    RenderSettings settings = smallFrame("surface+wire+points");
     settings.raster.path = RasterPath::Compute;
     MorphRenderer renderer(context, demoSphere(12), demoCube(12), settings);
     RgbaImage own = renderer.renderFrame(0.5f);
