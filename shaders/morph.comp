@@ -36,27 +36,38 @@ layout(set = 0, binding = 0) uniform samplerBuffer shapeTexels;
 layout(constant_id = SPEC_STORAGE_OUTPUT) const uint storageOutput = 1;
 layout(std430, set = 0, binding = 1) writeonly buffer MorphedVertices { vec4 morphedVertices[]; };
 
+// The push constants main reads before its first branch.
+uint vertexCount;
+float fromWeights[MORPH_MAX_SHAPES], toWeights[MORPH_MAX_SHAPES];
+
 vec3 load3(Floats data, uint k, uint i) {
-    uint o = 3 * (k * params.vertexCount + i);
+    uint o = 3 * (k * vertexCount + i);
     return vec3(data.v[o], data.v[o + 1], data.v[o + 2]);
 }
 
 float weight(uint k, float r, float s) {
-    precise float w = params.from[k / 4][k % 4] * r + params.to[k / 4][k % 4] * s;
+    precise float w = fromWeights[k] * r + toWeights[k] * s;
     return w;
 }
 
-// No early return and no loop around the work: lavapipe makes both costly (it runs masked SIMD vectors).
+// No loop around the work: lavapipe runs masked SIMD vectors. Every push constant is read before the first branch,
+// where lavapipe reads it once for all lanes; inside an `if`, or past an early return, it gathers it lane by lane
+// (eight loads of one value for eight invocations; docs/performance.md: the morph pass against its reference).
 void main() {
-    uint i = LINEAR_INVOCATION_INDEX;
-    if (i < params.vertexCount) {
-        MorphBuffers buffers = MorphBuffers(params.buffers);
+    vertexCount = params.vertexCount;
+    const float progress = params.progress, softness = params.softness;
+    for (uint k = 0; k < shapeCount; ++k) {
+        fromWeights[k] = params.from[k / 4][k % 4];
+        toWeights[k] = params.to[k / 4][k % 4];
+    }
+    MorphBuffers buffers = MorphBuffers(params.buffers);
 
-        precise float s = params.progress;
+    uint i = LINEAR_INVOCATION_INDEX;
+    if (i < vertexCount) {
+        precise float s = progress;
         // The ends are taken as they are: rounding in the ramp must not keep a vertex a hair short of its shape.
         if (hasPhase && s > 0.0 && s < 1.0)
-            s = clamp((params.progress * (1.0 + params.softness) - Floats(buffers.phase).v[i]) / params.softness,
-                      0.0, 1.0);
+            s = clamp((progress * (1.0 + softness) - Floats(buffers.phase).v[i]) / softness, 0.0, 1.0);
         precise float r = 1.0 - s;
 
         precise vec3 p = vec3(0.0);
@@ -68,7 +79,7 @@ void main() {
         for (uint k = 0; k < shapeCount; ++k) {
             precise float w = weight(k, r, s);
             if (shapeCount > 2 && w == 0.0) continue;
-            uint o = 2 * (k * params.vertexCount + i);
+            uint o = 2 * (k * vertexCount + i);
             vec4 a, b;
             if (texelShapes != 0u) {
                 a = texelFetch(shapeTexels, int(o));
