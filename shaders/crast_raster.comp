@@ -20,7 +20,10 @@ layout(buffer_reference, std430, buffer_reference_align = 16) readonly buffer Ve
 layout(buffer_reference, std430, buffer_reference_align = 4) readonly buffer Uints { uint v[]; };
 layout(buffer_reference, std430, buffer_reference_align = 4) writeonly buffer Coverage { uint v[]; };
 
-layout(push_constant) uniform Push { ComputeRasterParams params; };
+layout(push_constant) uniform Push { ComputeRasterParams pushed; };
+// The push constants, read at the top of main: lavapipe loads a push constant once for all SIMD lanes only outside
+// conditional code, and lane by lane (with a bounds check each) inside it.
+ComputeRasterParams params;
 
 layout(set = 0, binding = 0) uniform samplerBuffer vertexTexels;
 layout(set = 0, binding = 1) uniform usamplerBuffer elementTexels;
@@ -153,6 +156,7 @@ void edge(uint index) {
 }
 
 void main() {
+    params = pushed;
     uint index = LINEAR_INVOCATION_INDEX;
     if (index >= params.count) return;
     if (kind == CRAST_POINTS)

@@ -25,7 +25,10 @@ layout(buffer_reference, std430, buffer_reference_align = 8) readonly buffer Cul
     address smallList;
 };
 
-layout(push_constant) uniform Push { CullParams params; };
+layout(push_constant) uniform Push { CullParams pushed; };
+// The push constants, read at the top of main: lavapipe loads a push constant once for all SIMD lanes only outside
+// conditional code, and lane by lane (with a bounds check each) inside it.
+CullParams params;
 
 layout(set = 0, binding = 0) uniform samplerBuffer vertices; // the morphed vertices, two texels each
 layout(set = 0, binding = 1) uniform usamplerBuffer triangles; // RGB32UI: a triangle's three indices a texel
@@ -300,6 +303,7 @@ void rasterSmall() {
 #endif
 
 void main() {
+    params = pushed;
     if (stage == CULL_STAGE_CLASSIFY) classify();
     else if (stage == CULL_STAGE_SCAN) scan();
 #ifdef CULL_SPLIT
