@@ -20,10 +20,7 @@ layout(buffer_reference, std430, buffer_reference_align = 16) readonly buffer Ve
 layout(buffer_reference, std430, buffer_reference_align = 4) readonly buffer Uints { uint v[]; };
 layout(buffer_reference, std430, buffer_reference_align = 4) writeonly buffer Coverage { uint v[]; };
 
-layout(push_constant) uniform Push { ComputeRasterParams pushed; };
-// The push constants, read at the top of main: lavapipe loads a push constant once for all SIMD lanes only outside
-// conditional code, and lane by lane (with a bounds check each) inside it.
-ComputeRasterParams params;
+PUSH_CONSTANTS(ComputeRasterParams);
 
 layout(set = 0, binding = 0) uniform samplerBuffer vertexTexels;
 layout(set = 0, binding = 1) uniform usamplerBuffer elementTexels;
@@ -156,7 +153,7 @@ void edge(uint index) {
 }
 
 void main() {
-    params = pushed;
+    READ_PUSH_CONSTANTS();
     uint index = LINEAR_INVOCATION_INDEX;
     if (index >= params.count) return;
     if (kind == CRAST_POINTS)

@@ -25,10 +25,7 @@ layout(buffer_reference, std430, buffer_reference_align = 8) readonly buffer Cul
     address smallList;
 };
 
-layout(push_constant) uniform Push { CullParams pushed; };
-// The push constants, read at the top of main: lavapipe loads a push constant once for all SIMD lanes only outside
-// conditional code, and lane by lane (with a bounds check each) inside it.
-CullParams params;
+PUSH_CONSTANTS(CullParams);
 
 layout(set = 0, binding = 0) uniform samplerBuffer vertices; // the morphed vertices, two texels each
 layout(set = 0, binding = 1) uniform usamplerBuffer triangles; // RGB32UI: a triangle's three indices a texel
@@ -80,10 +77,10 @@ bool smallForCompute(vec4 c[3], vec2 lo, vec2 hi) {
     return true;
 }
 
-// A small triangle, rasterised into the visibility buffer: its pixels are those the rasteriser gives it (vertices snapped to 1/256 pixel, samples at pixel centres, the tie rule above,
-// back faces of closed surfaces culled by the snapped area's sign), each taking the least of (depth bits << 32 |
-// colour), the colour gouraud.frag would give it: the vertices' lighting interpolated perspective-correctly at the
-// pixel centre. On equal depths the lesser colour wins, where the graphics pipeline keeps the first triangle drawn.
+// A small triangle, rasterised into the visibility buffer: its pixels are those the rasteriser gives it (vertices
+// snapped to 1/256 pixel, samples at pixel centres, the tie rule above, back faces of closed surfaces culled by the
+// snapped area's sign), each taking the least of (depth bits << 32 | colour), the colour gouraud.frag would give
+// it: the vertices' lighting interpolated perspective-correctly at the pixel centre. On equal depths the lesser colour wins, where the graphics pipeline keeps the first triangle drawn.
 // Depth against what the graphics pipeline draws is tested by the resolve (vis_resolve.frag).
 void rasterise(uvec3 v, vec4 c[3], vec2 s[3]) {
     // Fixed point, 8 sub-pixel bits, with the sample of pixel (x, y) at (256 x, 256 y).
@@ -303,7 +300,7 @@ void rasterSmall() {
 #endif
 
 void main() {
-    params = pushed;
+    READ_PUSH_CONSTANTS();
     if (stage == CULL_STAGE_CLASSIFY) classify();
     else if (stage == CULL_STAGE_SCAN) scan();
 #ifdef CULL_SPLIT

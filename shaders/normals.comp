@@ -13,10 +13,7 @@ layout(local_size_x = NORMALS_WORKGROUP_SIZE) in;
 layout(buffer_reference, std430, buffer_reference_align = 16) buffer Vertices { vec4 v[]; }; // see MORPHED_VERTEX_FLOATS
 layout(buffer_reference, std430, buffer_reference_align = 4) readonly buffer Uints { uint v[]; };
 
-layout(push_constant) uniform Push { NormalsParams pushed; };
-// The push constants, read at the top of main: lavapipe loads a push constant once for all SIMD lanes only outside
-// conditional code, and lane by lane (with a bounds check each) inside it.
-NormalsParams params;
+PUSH_CONSTANTS(NormalsParams);
 
 // SPEC_NORMALS_DESCRIPTORS (see shared.h): 1 = everything through the descriptors below, 0 = by the addresses in
 // the push constants.
@@ -41,7 +38,7 @@ uint adjacent(Uints adjacency, uint a) {
 }
 
 void main() {
-    params = pushed;
+    READ_PUSH_CONSTANTS();
     uint i = LINEAR_INVOCATION_INDEX;
     if (i >= params.vertexCount) return;
     Vertices morphed = Vertices(params.morphed);

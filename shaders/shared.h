@@ -22,6 +22,14 @@ using address = std::uint64_t; // a VkDeviceAddress
 // least maxComputeWorkGroupCount devices offer), 4.2 M vertices at 64 per workgroup. See gpu::dispatchLinear.
 #define LINEAR_INVOCATION_INDEX \
     ((gl_WorkGroupID.y * gl_NumWorkGroups.x + gl_WorkGroupID.x) * gl_WorkGroupSize.x + gl_LocalInvocationID.x)
+
+// A compute shader's push constants as `params`, a copy that main() fills first with READ_PUSH_CONSTANTS: lavapipe
+// loads a push constant once for all SIMD lanes only outside conditional code, and lane by lane (a bounds check
+// each) inside it (docs/performance.md, "The morph pass against its reference").
+#define PUSH_CONSTANTS(Type) \
+    layout(push_constant) uniform Push { Type pushed; }; \
+    Type params
+#define READ_PUSH_CONSTANTS() params = pushed
 #endif
 
 // Invocations per workgroup of the morph pass.

@@ -30,10 +30,7 @@ layout(buffer_reference, std430, buffer_reference_align = 8) readonly buffer Vol
     address liveWords;  // a bit per word: clear where no blend changes sign (VolumeField::liveWords)
 };
 
-layout(push_constant) uniform Push { VolumeParams pushed; };
-// The push constants, read at the top of main: lavapipe loads a push constant once for all SIMD lanes only outside
-// conditional code, and lane by lane (with a bounds check each) inside it.
-VolumeParams params;
+PUSH_CONSTANTS(VolumeParams);
 
 shared uint partialCells[VOLUME_WORKGROUP_SIZE];
 shared uint partialQuads[VOLUME_WORKGROUP_SIZE];
@@ -246,7 +243,7 @@ void emit() {
 }
 
 void main() {
-    params = pushed;
+    READ_PUSH_CONSTANTS();
     if (stage == VOLUME_STAGE_BLEND) blend();
     else if (stage == VOLUME_STAGE_CLASSIFY) classify();
     else if (stage == VOLUME_STAGE_SCAN) scan();
