@@ -12,40 +12,55 @@ TexelBufferSet::TexelBufferSet(Context& context, const std::vector<TexelView>& v
                                const SampledImage* image, const std::vector<const Buffer*>& storage,
                                VkImageView storageImage) {
     VkDevice device = context.device();
-    std::vector<VkDescriptorSetLayoutBinding> bindings;
-    for (std::uint32_t i = 0; i < views.size(); ++i) {
+    for (const TexelView& view : views) {
         VkBufferViewCreateInfo info{
             .sType = VK_STRUCTURE_TYPE_BUFFER_VIEW_CREATE_INFO,
-            .buffer = views[i].buffer->handle(),
-            .format = views[i].format,
+            .buffer = view.buffer->handle(),
+            .format = view.format,
             .offset = 0,
             .range = VK_WHOLE_SIZE,
         };
         check(vkCreateBufferView(device, &info, nullptr, views_.emplace_back().replace(device)),
               "vkCreateBufferView");
-        bindings.push_back({.binding = i,
-                            .descriptorType = VK_DESCRIPTOR_TYPE_UNIFORM_TEXEL_BUFFER,
-                            .descriptorCount = 1,
-                            .stageFlags = stages});
     }
-    auto imageBinding = std::uint32_t(views.size());
+    // The bindings in order, each one descriptor: the texel buffers, the sampled image, the storage buffers, the
+    // storage image. Their infos stay where they are (reserved) until the set is written.
+    std::vector<VkBufferView> texels(views_.begin(), views_.end());
+    std::vector<VkDescriptorBufferInfo> buffers;
+    buffers.reserve(storage.size());
+    std::vector<VkDescriptorImageInfo> images;
+    images.reserve(2);
+    std::vector<VkWriteDescriptorSet> writes;
+    auto add = [&](VkDescriptorType type) -> VkWriteDescriptorSet& {
+        return writes.emplace_back(VkWriteDescriptorSet{.sType = VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET,
+                                                        .dstBinding = std::uint32_t(writes.size()),
+                                                        .descriptorCount = 1,
+                                                        .descriptorType = type});
+    };
+    for (const VkBufferView& texel : texels) add(VK_DESCRIPTOR_TYPE_UNIFORM_TEXEL_BUFFER).pTexelBufferView = &texel;
     if (image)
-        bindings.push_back({.binding = imageBinding,
-                            .descriptorType = VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER,
-                            .descriptorCount = 1,
-                            .stageFlags = stages});
-    std::uint32_t storageBinding = imageBinding + (image ? 1 : 0);
-    for (std::uint32_t i = 0; i < storage.size(); ++i)
-        bindings.push_back({.binding = storageBinding + i,
-                            .descriptorType = VK_DESCRIPTOR_TYPE_STORAGE_BUFFER,
-                            .descriptorCount = 1,
-                            .stageFlags = stages});
-    auto storageImageBinding = std::uint32_t(storageBinding + storage.size());
+        add(VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER).pImageInfo =
+            &images.emplace_back(VkDescriptorImageInfo{.sampler = image->sampler,
+                                                       .imageView = image->view,
+                                                       .imageLayout = VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL});
+    for (const Buffer* buffer : storage)
+        add(VK_DESCRIPTOR_TYPE_STORAGE_BUFFER).pBufferInfo = &buffers.emplace_back(
+            VkDescriptorBufferInfo{.buffer = buffer->handle(), .offset = 0, .range = VK_WHOLE_SIZE});
     if (storageImage != VK_NULL_HANDLE)
-        bindings.push_back({.binding = storageImageBinding,
-                            .descriptorType = VK_DESCRIPTOR_TYPE_STORAGE_IMAGE,
+        add(VK_DESCRIPTOR_TYPE_STORAGE_IMAGE).pImageInfo = &images.emplace_back(
+            VkDescriptorImageInfo{.imageView = storageImage, .imageLayout = VK_IMAGE_LAYOUT_GENERAL});
+
+    std::vector<VkDescriptorSetLayoutBinding> bindings;
+    std::vector<VkDescriptorPoolSize> sizes;
+    for (const VkWriteDescriptorSet& write : writes) {
+        bindings.push_back({.binding = write.dstBinding,
+                            .descriptorType = write.descriptorType,
                             .descriptorCount = 1,
                             .stageFlags = stages});
+        if (sizes.empty() || sizes.back().type != write.descriptorType)
+            sizes.push_back({.type = write.descriptorType, .descriptorCount = 0});
+        ++sizes.back().descriptorCount;
+    }
     VkDescriptorSetLayoutCreateInfo layoutInfo{
         .sType = VK_STRUCTURE_TYPE_DESCRIPTOR_SET_LAYOUT_CREATE_INFO,
         .bindingCount = std::uint32_t(bindings.size()),
@@ -53,13 +68,6 @@ TexelBufferSet::TexelBufferSet(Context& context, const std::vector<TexelView>& v
     };
     check(vkCreateDescriptorSetLayout(device, &layoutInfo, nullptr, layout_.replace(device)),
           "vkCreateDescriptorSetLayout");
-    std::vector<VkDescriptorPoolSize> sizes = {
-        {.type = VK_DESCRIPTOR_TYPE_UNIFORM_TEXEL_BUFFER, .descriptorCount = std::uint32_t(views.size())}};
-    if (image) sizes.push_back({.type = VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, .descriptorCount = 1});
-    if (!storage.empty())
-        sizes.push_back({.type = VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, .descriptorCount = std::uint32_t(storage.size())});
-    if (storageImage != VK_NULL_HANDLE)
-        sizes.push_back({.type = VK_DESCRIPTOR_TYPE_STORAGE_IMAGE, .descriptorCount = 1});
     VkDescriptorPoolCreateInfo poolInfo{
         .sType = VK_STRUCTURE_TYPE_DESCRIPTOR_POOL_CREATE_INFO,
         .maxSets = 1,
@@ -75,43 +83,7 @@ TexelBufferSet::TexelBufferSet(Context& context, const std::vector<TexelView>& v
         .pSetLayouts = &setLayout,
     };
     check(vkAllocateDescriptorSets(device, &allocInfo, &set_), "vkAllocateDescriptorSets");
-    std::vector<VkBufferView> handles(views_.begin(), views_.end());
-    std::vector<VkWriteDescriptorSet> writes;
-    for (std::uint32_t i = 0; i < handles.size(); ++i)
-        writes.push_back({.sType = VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET,
-                          .dstSet = set_,
-                          .dstBinding = i,
-                          .descriptorCount = 1,
-                          .descriptorType = VK_DESCRIPTOR_TYPE_UNIFORM_TEXEL_BUFFER,
-                          .pTexelBufferView = &handles[i]});
-    VkDescriptorImageInfo imageInfo{};
-    if (image) {
-        imageInfo = {.sampler = image->sampler, .imageView = image->view,
-                     .imageLayout = VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL};
-        writes.push_back({.sType = VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET,
-                          .dstSet = set_,
-                          .dstBinding = imageBinding,
-                          .descriptorCount = 1,
-                          .descriptorType = VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER,
-                          .pImageInfo = &imageInfo});
-    }
-    std::vector<VkDescriptorBufferInfo> buffers;
-    for (const Buffer* buffer : storage) buffers.push_back({.buffer = buffer->handle(), .offset = 0, .range = VK_WHOLE_SIZE});
-    for (std::uint32_t i = 0; i < buffers.size(); ++i)
-        writes.push_back({.sType = VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET,
-                          .dstSet = set_,
-                          .dstBinding = storageBinding + i,
-                          .descriptorCount = 1,
-                          .descriptorType = VK_DESCRIPTOR_TYPE_STORAGE_BUFFER,
-                          .pBufferInfo = &buffers[i]});
-    VkDescriptorImageInfo storageImageInfo{.imageView = storageImage, .imageLayout = VK_IMAGE_LAYOUT_GENERAL};
-    if (storageImage != VK_NULL_HANDLE)
-        writes.push_back({.sType = VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET,
-                          .dstSet = set_,
-                          .dstBinding = storageImageBinding,
-                          .descriptorCount = 1,
-                          .descriptorType = VK_DESCRIPTOR_TYPE_STORAGE_IMAGE,
-                          .pImageInfo = &storageImageInfo});
+    for (VkWriteDescriptorSet& write : writes) write.dstSet = set_;
     vkUpdateDescriptorSets(device, std::uint32_t(writes.size()), writes.data(), 0, nullptr);
 }
 
