@@ -132,32 +132,26 @@ void ComputeRasterPass::recordKind(VkCommandBuffer cmd, const Kind& kind, const 
 }
 
 void ComputeRasterPass::record(VkCommandBuffer cmd, const ComputeRasterFrame& frame, bool coverage) const {
-    if (!coverage) {
-        // Edges, then markers over them, into the colour image.
-        if (edges_) recordKind(cmd, *edges_, frame, false, false);
-        if (edges_ && points_)
-            gpu::memoryBarrier(cmd, VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT, VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT,
-                               VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT, VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT);
-        if (points_) recordKind(cmd, *points_, frame, true, false);
-        return;
+    if (coverage) {
+        // The previous frame's rasterisation and resolve are done with the coverage before it is cleared.
+        gpu::bufferBarrier(cmd, coverage_.handle(),
+                           VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT | VK_PIPELINE_STAGE_2_FRAGMENT_SHADER_BIT,
+                           VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT, VK_PIPELINE_STAGE_2_CLEAR_BIT,
+                           VK_ACCESS_2_TRANSFER_WRITE_BIT);
+        vkCmdFillBuffer(cmd, coverage_.handle(), 0, VK_WHOLE_SIZE, 0);
+        gpu::bufferBarrier(cmd, coverage_.handle(), VK_PIPELINE_STAGE_2_CLEAR_BIT, VK_ACCESS_2_TRANSFER_WRITE_BIT,
+                           VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT, VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT);
     }
-    // The previous frame's rasterisation and resolve are done with the coverage before it is cleared.
-    gpu::bufferBarrier(cmd, coverage_.handle(),
-                       VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT | VK_PIPELINE_STAGE_2_FRAGMENT_SHADER_BIT,
-                       VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT, VK_PIPELINE_STAGE_2_CLEAR_BIT,
-                       VK_ACCESS_2_TRANSFER_WRITE_BIT);
-    vkCmdFillBuffer(cmd, coverage_.handle(), 0, VK_WHOLE_SIZE, 0);
-    gpu::bufferBarrier(cmd, coverage_.handle(), VK_PIPELINE_STAGE_2_CLEAR_BIT, VK_ACCESS_2_TRANSFER_WRITE_BIT,
-                       VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT, VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT);
-    if (edges_) recordKind(cmd, *edges_, frame, false, true);
+    // Edges, then markers over them (into the colour image, or the coverage buffer).
+    if (edges_) recordKind(cmd, *edges_, frame, false, coverage);
     if (edges_ && points_)
+        gpu::memoryBarrier(cmd, VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT, VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT,
+                           VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT, VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT);
+    if (points_) recordKind(cmd, *points_, frame, true, coverage);
+    if (coverage)
         gpu::bufferBarrier(cmd, coverage_.handle(), VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT,
-                           VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT, VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT,
-                           VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT);
-    if (points_) recordKind(cmd, *points_, frame, true, true);
-    gpu::bufferBarrier(cmd, coverage_.handle(), VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT,
-                       VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT, VK_PIPELINE_STAGE_2_FRAGMENT_SHADER_BIT,
-                       VK_ACCESS_2_SHADER_STORAGE_READ_BIT);
+                           VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT, VK_PIPELINE_STAGE_2_FRAGMENT_SHADER_BIT,
+                           VK_ACCESS_2_SHADER_STORAGE_READ_BIT);
 }
 
 void ComputeRasterPass::recordResolve(VkCommandBuffer cmd, const ComputeRasterFrame& frame) const {

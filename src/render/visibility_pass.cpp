@@ -41,9 +41,8 @@ bool chooseComputeSurface(gpu::Context& context, const RenderSettings& s, std::u
 }
 
 VisibilityPass::VisibilityPass(gpu::Context& context, std::uint32_t width, std::uint32_t height,
-                               const SurfacePass& surface,
-                               const gpu::Buffer* morphedColors, bool color, VkFormat colorFormat,
-                               VkFormat depthFormat)
+                               const SurfacePass& surface, const gpu::Buffer* morphedColors, bool color,
+                               VkFormat colorFormat, VkFormat depthFormat)
     : width_(width), height_(height), perVertexColors_(surface.perVertexColors()), color_(color) {
     constexpr VkBufferUsageFlags kStorage =
         VK_BUFFER_USAGE_STORAGE_BUFFER_BIT | VK_BUFFER_USAGE_SHADER_DEVICE_ADDRESS_BIT;

@@ -40,8 +40,8 @@ class VisibilityPass {
 public:
     // `surface` and `morphedColors` (when given and the surface has per-vertex colours, they replace its own) must
     // outlive the pass. `color` false: depth only (hidden-line).
-    VisibilityPass(gpu::Context& context, std::uint32_t width, std::uint32_t height, const SurfacePass& surface, const gpu::Buffer* morphedColors, bool color, VkFormat colorFormat,
-                   VkFormat depthFormat);
+    VisibilityPass(gpu::Context& context, std::uint32_t width, std::uint32_t height, const SurfacePass& surface,
+                   const gpu::Buffer* morphedColors, bool color, VkFormat colorFormat, VkFormat depthFormat);
 
     // What the cull pass rasterises into, with what.
     CullSplit split() const;
