@@ -125,6 +125,9 @@ struct CullParams {
 #define VOLUME_STAGE_CLASSIFY 1u // an invocation per 32 samples: a bit per cell that changes sign, quads per word
 #define VOLUME_STAGE_SCAN 2u     // one workgroup: each word's first vertex and quad, and the draw commands
 #define VOLUME_STAGE_EMIT 3u     // an invocation per 32 samples: their vertices and quads
+#define VOLUME_STAGE_SPECKS 4u   // an invocation per 32 samples: mark the samples of the specks removeSpecks takes out
+#define VOLUME_STAGE_FLIP 5u     // an invocation per 32 samples: the marked samples change sign
+#define SPECK_REACH_MOST 3       // kSpeckReach: the most removeSpecks takes
 #define VOLUME_WORKGROUP_SIZE 256
 // The commands buffer, in uints: the surface (VkDrawIndexedIndirectCommand), the edges as lines (the same), the
 // edges as quads (VkDrawIndirectCommand), the markers (the same), then the vertices and quads made (unclamped).
@@ -144,6 +147,8 @@ struct VolumeParams {
     float t;
     uint vertexCapacity, quadCapacity; // what the output buffers hold
     float capA, capB;   // the outside distances of a and b at this t are read as at most these (blendCaps)
+    uint speckReach;    // removeSpecks' reach at this t (speckReach); 0: the specks stages do not run
+    float cell;         // the grid's spacing in world units (VolumeField::cell)
 };
 
 // Surface pass push constants (std430, 128 bytes: the most every device offers).

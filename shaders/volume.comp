@@ -4,7 +4,7 @@
 #extension GL_EXT_buffer_reference_uvec2 : require
 #include "shared.h"
 
-// The volumetric morph's frame: blend the two fields, find the cells whose corners change sign (one vertex each, at
+// The volumetric morph's frame: blend the two fields, take out its specks (removeSpecks), find the cells whose corners change sign (one vertex each, at
 // the mean of the crossings on the cell's edges, normal from the trilinear field's gradient) and the grid edges that
 // change sign (a quad each between the four cells about it, two triangles counter-clockwise from outside). A prefix
 // sum over 32-sample words puts every vertex and quad in the slot polygonise() gives it on the CPU, so frames are
@@ -28,9 +28,13 @@ layout(buffer_reference, std430, buffer_reference_align = 8) readonly buffer Vol
     address edges;      // 8 uint per quad (its four sides)
     address commands;   // VOLUME_COMMAND_UINTS uint
     address liveWords;  // a bit per word: clear where no blend changes sign (VolumeField::liveWords)
+    address keep;       // a bit per sample of the inputs' own specks, which stay (VolumeField::keep)
+    address speckMasks; // two masks of a bit per sample (removeSpecks): inside ones, then outside ones, to change sign
 };
 
 PUSH_CONSTANTS(VolumeParams);
+
+const float FLT_MIN_NORMAL = 1.17549435e-38; // std::numeric_limits<float>::min()
 
 shared uint partialCells[VOLUME_WORKGROUP_SIZE];
 shared uint partialQuads[VOLUME_WORKGROUP_SIZE];
@@ -75,6 +79,113 @@ void blend() {
         precise float y = params.t * min(fields.v[n + s], params.capB);
         precise float sum = x + y;
         Floats(VolumeBuffers(params.buffers).blended).v[s] = sum;
+        if (s % 32u == 0u) {
+            Uints masks = Uints(VolumeBuffers(params.buffers).speckMasks);
+            masks.v[s / 32u] = 0u;
+            masks.v[wordCount() + s / 32u] = 0u;
+        }
+    }
+}
+
+bool insideAt(Floats g, ivec3 p) {
+    return all(greaterThanEqual(p, ivec3(0))) && all(lessThan(p, ivec3(params.nx, params.ny, params.nz))) &&
+           field(g, uvec3(p)) < 0.0;
+}
+
+bool kept(uint s) { return (Uints(VolumeBuffers(params.buffers).keep).v[s / 32u] & (1u << (s % 32u))) != 0u; }
+
+// removeSpecks: a sample whose piece (its sign's samples joined to it through cells) lies within speckReach - 1
+// of it and has no kept sample marks the piece's samples (inside ones in the first mask, outside ones in the
+// second). The piece is followed depth first, in a window of (2 SPECK_REACH_MOST + 1)^3 samples about the sample.
+#define SPECK_WINDOW (2 * SPECK_REACH_MOST + 1)
+#define SPECK_INNER ((2 * SPECK_REACH_MOST - 1) * (2 * SPECK_REACH_MOST - 1) * (2 * SPECK_REACH_MOST - 1))
+void speckAt(uint s) {
+    VolumeBuffers buffers = VolumeBuffers(params.buffers);
+    Floats g = Floats(buffers.blended);
+    float value = g.v[s];
+    int r = int(params.speckReach);
+    // Farther than the reach from 0: no sample of the other sign within the reach, a larger piece (removeSpecks).
+    if (!(abs(value) <= float(r) * params.cell)) return;
+    bool inside = value < 0.0;
+    ivec3 p = ivec3(position(s));
+    // A straight run of the sample's sign out to the shell: its piece is larger (most samples).
+    for (int axis = 0; axis < 6; ++axis) {
+        ivec3 e = ivec3(0);
+        e[axis / 2] = (axis & 1) != 0 ? -1 : 1;
+        bool run = true;
+        for (int d = 1; d <= r && run; ++d) run = insideAt(g, p + d * e) == inside;
+        if (run) return;
+    }
+    if (kept(s)) return;
+    const int w = SPECK_WINDOW;
+    uint seen[(SPECK_WINDOW * SPECK_WINDOW * SPECK_WINDOW + 31) / 32];
+    for (int i = 0; i < seen.length(); ++i) seen[i] = 0u;
+    uint stack[SPECK_INNER];
+    int top = 0;
+    int centre = SPECK_REACH_MOST * (1 + w + w * w);
+    seen[centre / 32] |= 1u << (centre % 32);
+    stack[top++] = uint(centre);
+    bool enclosed = true;
+    ivec3 n = ivec3(params.nx, params.ny, params.nz);
+    while (top > 0 && enclosed) {
+        int c = int(stack[--top]);
+        ivec3 o = ivec3(c % w, (c / w) % w, c / (w * w)) - SPECK_REACH_MOST;
+        for (int q = 0; q < 27 && enclosed; ++q) {
+            ivec3 d = o + ivec3(q % 3, (q / 3) % 3, q / 9) - 1;
+            int l = (d.x + SPECK_REACH_MOST) + w * ((d.y + SPECK_REACH_MOST) + w * (d.z + SPECK_REACH_MOST));
+            if ((seen[l / 32] & (1u << (l % 32))) != 0u) continue;
+            ivec3 a = p + d;
+            if (any(lessThan(a, ivec3(0))) || any(greaterThanEqual(a, n))) {
+                if (!inside) enclosed = false; // a bubble open to the grid's border
+                continue;
+            }
+            if ((field(g, uvec3(a)) < 0.0) != inside) continue;
+            if (max(abs(d.x), max(abs(d.y), abs(d.z))) == r || kept(at(uvec3(a)))) {
+                enclosed = false;
+                continue;
+            }
+            seen[l / 32] |= 1u << (l % 32);
+            stack[top++] = uint(l);
+        }
+    }
+    if (!enclosed) return;
+    Uints masks = Uints(buffers.speckMasks);
+    uint offset = inside ? 0u : wordCount();
+    for (int l = 0; l < w * w * w; ++l) {
+        if ((seen[l / 32] & (1u << (l % 32))) == 0u) continue;
+        uint q = at(uvec3(p + ivec3(l % w, (l / w) % w, l / (w * w)) - SPECK_REACH_MOST));
+        atomicOr(masks.v[offset + q / 32u], 1u << (q % 32u));
+    }
+}
+
+// An invocation per 32 samples, as in classify.
+void specks() {
+    uint w = LINEAR_INVOCATION_INDEX;
+    for (uint j = 0u; j < 32u; ++j) {
+        uint s = 32u * w + j;
+        if (s >= sampleCount()) break;
+        speckAt(s);
+    }
+}
+
+// The marked samples change sign: inside ones in the first mask, outside ones in the second.
+void flip() {
+    uint w = LINEAR_INVOCATION_INDEX;
+    if (w >= wordCount()) return;
+    VolumeBuffers buffers = VolumeBuffers(params.buffers);
+    Uints masks = Uints(buffers.speckMasks);
+    uint mask = masks.v[w] | masks.v[wordCount() + w];
+    Floats g = Floats(buffers.blended);
+    while (mask != 0u) {
+        uint bit = uint(findLSB(mask));
+        mask &= mask - 1u;
+        uint s = 32u * w + bit;
+        float v = g.v[s];
+        if (v < 0.0) {
+            if ((masks.v[w] & (1u << bit)) != 0u) g.v[s] = -v;
+        } else if ((masks.v[wordCount() + w] & (1u << bit)) != 0u) {
+            g.v[s] = v > 0.0 ? -v : -FLT_MIN_NORMAL;
+        }
     }
 }
 
@@ -245,6 +356,8 @@ void emit() {
 void main() {
     READ_PUSH_CONSTANTS();
     if (stage == VOLUME_STAGE_BLEND) blend();
+    else if (stage == VOLUME_STAGE_SPECKS) specks();
+    else if (stage == VOLUME_STAGE_FLIP) flip();
     else if (stage == VOLUME_STAGE_CLASSIFY) classify();
     else if (stage == VOLUME_STAGE_SCAN) scan();
     else emit();

@@ -329,6 +329,80 @@ std::vector<std::uint32_t> liveWords(const VolumeField& f) {
     return live;
 }
 
+// removeSpecks' pieces of g at `reach` (at least 1): bit 0 of a sample of an inside piece, bit 1 of a bubble's.
+// A piece with a sample in `keep` (a bit per sample; empty: none) is not one.
+std::vector<std::uint8_t> findSpecks(const VolumeField& f, const std::vector<float>& g, std::uint32_t reach,
+                                     const std::vector<std::uint32_t>& keep) {
+    const std::int64_t r = std::min(reach, kSpeckReach), n[3] = {f.nx, f.ny, f.nz}, w = 2 * r + 1;
+    auto at = [&](std::int64_t i, std::int64_t j, std::int64_t k) { return std::size_t(i + n[0] * (j + n[1] * k)); };
+    auto kept = [&](std::size_t s) { return !keep.empty() && (keep[s / 32] >> (s % 32) & 1); };
+    auto onGrid = [&](std::int64_t i, std::int64_t j, std::int64_t k) {
+        return i >= 0 && j >= 0 && k >= 0 && i < n[0] && j < n[1] && k < n[2];
+    };
+    // Off the grid counts as outside.
+    auto inside = [&](std::int64_t i, std::int64_t j, std::int64_t k) {
+        return onGrid(i, j, k) && g[at(i, j, k)] < 0.0f;
+    };
+    // Bit 0: in an enclosed inside piece; bit 1: in an enclosed outside one (a bubble).
+    std::vector<std::uint8_t> speck(g.size(), 0);
+    std::vector<std::uint8_t> seen(std::size_t(w * w * w));
+    std::vector<std::int64_t> stack;
+    auto local = [&](std::int64_t x, std::int64_t y, std::int64_t z) { return (x + r) + w * ((y + r) + w * (z + r)); };
+    for (std::int64_t k = 0; k < n[2]; ++k)
+        for (std::int64_t j = 0; j < n[1]; ++j)
+            for (std::int64_t i = 0; i < n[0]; ++i) {
+                const float value = g[at(i, j, k)];
+                // Farther than the reach from 0 (a blend of distances changes by at most a cell a cell): the sample
+                // has no sample of the other sign within the reach, so its piece is larger.
+                if (!(std::abs(value) <= float(r) * f.cell)) continue;
+                const bool in = value < 0.0f;
+                // A straight run of the sample's sign out to the shell: its piece is larger (most samples).
+                bool run = false;
+                for (int axis = 0; axis < 6 && !run; ++axis) {
+                    const std::int64_t e = axis & 1 ? -1 : 1;
+                    run = true;
+                    for (std::int64_t d = 1; d <= r && run; ++d) {
+                        const std::int64_t o[3] = {axis / 2 == 0 ? d * e : 0, axis / 2 == 1 ? d * e : 0,
+                                                   axis / 2 == 2 ? d * e : 0};
+                        run = inside(i + o[0], j + o[1], k + o[2]) == in;
+                    }
+                }
+                if (run || kept(at(i, j, k))) continue;
+                // The sample's piece: its sign's samples joined to it through cells (26 neighbours), within the
+                // shell. It is enclosed when none of them is on the shell or kept (nor, for a bubble, off the grid).
+                std::fill(seen.begin(), seen.end(), 0);
+                stack.assign(1, local(0, 0, 0));
+                seen[std::size_t(local(0, 0, 0))] = 1;
+                bool enclosed = true;
+                while (!stack.empty() && enclosed) {
+                    const std::int64_t c = stack.back();
+                    stack.pop_back();
+                    const std::int64_t cx = c % w - r, cy = c / w % w - r, cz = c / (w * w) - r;
+                    for (int q = 0; q < 27 && enclosed; ++q) {
+                        const std::int64_t x = cx + q % 3 - 1, y = cy + q / 3 % 3 - 1, z = cz + q / 9 - 1;
+                        if (seen[std::size_t(local(x, y, z))]) continue;
+                        if (!onGrid(i + x, j + y, k + z)) {
+                            if (!in) enclosed = false; // a bubble open to the grid's border
+                            continue;
+                        }
+                        if ((g[at(i + x, j + y, k + z)] < 0.0f) != in) continue;
+                        if (std::max({std::abs(x), std::abs(y), std::abs(z)}) == r || kept(at(i + x, j + y, k + z))) {
+                            enclosed = false;
+                            continue;
+                        }
+                        seen[std::size_t(local(x, y, z))] = 1;
+                        stack.push_back(local(x, y, z));
+                    }
+                }
+                if (!enclosed) continue;
+                for (std::int64_t z = -r + 1; z < r; ++z)
+                    for (std::int64_t y = -r + 1; y < r; ++y)
+                        for (std::int64_t x = -r + 1; x < r; ++x)
+                            if (seen[std::size_t(local(x, y, z))]) speck[at(i + x, j + y, k + z)] |= in ? 1 : 2;
+            }
+    return speck;
+}
+
 } // namespace
 
 VolumeField buildVolumeField(const MeshData& a, const MeshData& b, std::uint32_t grid) {
@@ -356,6 +430,14 @@ VolumeField buildVolumeField(const MeshData& a, const MeshData& b, std::uint32_t
     fillField(f, b, qb, coarseLattice(f, qb), f.b);
     f.liveWords = liveWords(f); // the caps keep every sign, so the same words are live
     f.reach = kBlendReach * f.cell;
+    f.speckReach = kSpeckReach;
+    // The inputs' own specks are theirs: a frame's piece with a sample of one stays.
+    f.keep.assign((f.sampleCount() + 31) / 32, 0);
+    for (const std::vector<float>* field : {&f.a, &f.b}) {
+        const std::vector<std::uint8_t> own = findSpecks(f, *field, kSpeckReach, {});
+        for (std::size_t s = 0; s < own.size(); ++s)
+            if (own[s]) f.keep[s / 32] |= 1u << (s % 32);
+    }
     for (int k = 0; k <= 4; ++k) {
         SurfaceNetCounts counts = countSurfaceNet(f, float(k) / 4.0f);
         f.vertexCapacity = std::max(f.vertexCapacity, counts.vertices);
@@ -374,6 +456,25 @@ BlendCaps blendCaps(float reach, float t) {
     return {t > 0.0f ? std::min(reach / (t * t), kNone) : kNone, r > 0.0f ? std::min(reach / (r * r), kNone) : kNone};
 }
 
+void removeSpecks(const VolumeField& f, std::vector<float>& g, std::uint32_t reach) {
+    if (reach == 0) return;
+    const std::vector<std::uint8_t> speck = findSpecks(f, g, reach, f.keep);
+    for (std::size_t s = 0; s < g.size(); ++s) {
+        if (g[s] < 0.0f) {
+            if (speck[s] & 1) g[s] = -g[s];
+        } else if (speck[s] & 2) {
+            g[s] = g[s] > 0.0f ? -g[s] : -std::numeric_limits<float>::min();
+        }
+    }
+}
+
+std::uint32_t speckReach(std::uint32_t most, float t) {
+    // A quarter of the way in reaches the most; before, in steps of 1 / (4 most) of the way.
+    const float d = std::min(t, 1.0f - t);
+    if (!(d > 0.0f)) return 0;
+    return std::min(most, std::uint32_t(4.0f * float(most) * d));
+}
+
 namespace {
 
 // The blended field at t, as the device computes it (no contraction: exact at t = 0 and 1).
@@ -385,6 +486,7 @@ std::vector<float> blendField(const VolumeField& f, float t) {
         volatile float y = t * std::min(f.b[s], caps.b);
         g[s] = x + y;
     }
+    removeSpecks(f, g, speckReach(f.speckReach, t));
     return g;
 }
 

@@ -18,6 +18,8 @@ inline constexpr std::uint32_t kDefaultVolumeGrid = 128;
 // blendCaps' reach, in cells. At least sqrt(3): every corner of a cell the surface passes through is within that of
 // it, so the caps leave the fields' surface at t = 0 and t = 1 (positions and normals) as it is.
 inline constexpr float kBlendReach = 2.0f;
+// removeSpecks' reach in the middle of a morph, in samples (see speckReach), and the most it takes.
+inline constexpr std::uint32_t kSpeckReach = 3; // SPECK_REACH_MOST in shaders/shared.h
 
 struct VolumeField {
     std::uint32_t nx = 0, ny = 0, nz = 0; // samples per axis; sample (i, j, k) is at origin + cell * (i, j, k)
@@ -33,6 +35,10 @@ struct VolumeField {
     // as much again to spare (a frame that makes more draws what fits).
     std::size_t vertexCapacity = 0, quadCapacity = 0;
     float reach = 0.0f;      // blendCaps' reach: kBlendReach cells (0: the plain linear blend)
+    std::uint32_t speckReach = 0; // speckReach's most: kSpeckReach samples (0: specks are kept)
+    // A bit per sample (as liveWords, a word per 32 samples): the samples of each field's own specks (removeSpecks
+    // on a and on b at kSpeckReach), which removeSpecks keeps. Empty: none.
+    std::vector<std::uint32_t> keep;
 
     std::size_t sampleCount() const { return std::size_t(nx) * ny * nz; }
 };
@@ -63,6 +69,22 @@ struct BlendCaps {
     float a, b;
 };
 BlendCaps blendCaps(float reach, float t);
+
+// A frame's small pieces and bubbles: the samples of one sign joined through cells (each to its 26 neighbours:
+// surface nets join two samples of a cell into one surface) into a piece that lies within Chebyshev distance
+// `reach` - 1 of one of them whose blend is within `reach` cells of 0 change sign (the blend negated), a bubble's
+// only where it does not reach off the grid, and a piece with a sample in field.keep (an input's own speck) not at
+// all. (A blend of distances is a distance: a sample farther from 0 than that has no sample of the other sign within
+// the reach, so it is no speck's.) The piece's surface goes and nothing
+// else changes: every cell with a corner in the piece has only corners of the other sign left (a corner of the
+// piece's sign would have joined it), every other cell keeps its corners, and the surface stays closed. The
+// largest piece that goes is 2 reach - 1 samples across (up to 2 reach cells of surface). 0 changes nothing; the
+// reach is at most kSpeckReach.
+void removeSpecks(const VolumeField& field, std::vector<float>& blend, std::uint32_t reach);
+
+// removeSpecks' reach at t for a field whose speckReach is `most`: 0 at the ends and next to them, so the frames
+// beside an end keep the end's own small parts, rising to `most` in the middle.
+std::uint32_t speckReach(std::uint32_t most, float t);
 
 // The volume a closed, outward-wound surface encloses (the divergence theorem over its triangles).
 double enclosedVolume(const MeshData& surface);

@@ -15,12 +15,13 @@
 namespace vkmorph {
 namespace {
 
-// The table of addresses volume.comp reads (its VolumeBuffers block: eleven uvec2).
+// The table of addresses volume.comp reads (its VolumeBuffers block: thirteen uvec2).
 struct VolumeBuffers {
     shader::address fields, blended, cellMasks, quadCounts, cellStarts, quadStarts, vertices, triangles, edges,
-        commands, liveWords;
+        commands, liveWords, keep, speckMasks;
 };
 static_assert(sizeof(shader::VolumeParams) <= 128, "push constants: 128 bytes on every device");
+static_assert(kSpeckReach == SPECK_REACH_MOST, "the specks stage's window holds the most reach");
 
 constexpr VkBufferUsageFlags kVolumeStorage =
     VK_BUFFER_USAGE_STORAGE_BUFFER_BIT | VK_BUFFER_USAGE_SHADER_DEVICE_ADDRESS_BIT;
@@ -51,6 +52,8 @@ VolumePass::VolumePass(gpu::Context& context, const VolumeField& field, const gl
     vertexCapacity_ = std::uint32_t(field.vertexCapacity);
     quadCapacity_ = std::uint32_t(field.quadCapacity);
     reach_ = field.reach;
+    speckReach_ = field.speckReach;
+    cell_ = field.cell;
     // Grid coordinates to world: the grid's own placement, then the frame's transform.
     model_ = model * glm::translate(glm::mat4(1.0f), field.origin) * glm::scale(glm::mat4(1.0f), glm::vec3(field.cell));
 
@@ -60,7 +63,7 @@ VolumePass::VolumePass(gpu::Context& context, const VolumeField& field, const gl
     });
     VkDeviceSize words = (VkDeviceSize(samples) + 31) / 32;
     blended_ = gpu::Buffer(context, samples * sizeof(float), kVolumeStorage, gpu::MemoryUse::DeviceLocal);
-    words_ = gpu::Buffer(context, 4 * words * 4, kVolumeStorage, gpu::MemoryUse::DeviceLocal);
+    words_ = gpu::Buffer(context, 6 * words * 4, kVolumeStorage, gpu::MemoryUse::DeviceLocal);
     vertices_ = gpu::Buffer(context, VkDeviceSize(vertexCapacity_) * MORPHED_VERTEX_FLOATS * sizeof(float),
                             kVolumeStorage | VK_BUFFER_USAGE_VERTEX_BUFFER_BIT | VK_BUFFER_USAGE_TRANSFER_SRC_BIT |
                                 VK_BUFFER_USAGE_UNIFORM_TEXEL_BUFFER_BIT,
@@ -82,10 +85,14 @@ VolumePass::VolumePass(gpu::Context& context, const VolumeField& field, const gl
     if (field.liveWords.size() != (words + 31) / 32)
         throw Error(ErrorKind::Usage, "a volume segment needs its fields' live words");
     live_ = gpu::uploadBuffer(context, field.liveWords.data(), field.liveWords.size() * 4, kVolumeStorage);
+    std::vector<std::uint32_t> keep = field.keep;
+    if (keep.empty()) keep.assign(words, 0u);
+    if (keep.size() != words) throw Error(ErrorKind::Usage, "a volume segment's kept specks do not match its grid");
+    keep_ = gpu::uploadBuffer(context, keep.data(), keep.size() * 4, kVolumeStorage);
     VkDeviceAddress w = words_.address();
     VolumeBuffers table{fields_.address(), blended_.address(), w,        w + 4 * words,      w + 8 * words,
                         w + 12 * words,    vertices_.address(), triangles_.address(), edges_.address(),
-                        commands_.address(), live_.address()};
+                        commands_.address(), live_.address(), keep_.address(), w + 16 * words};
     table_ = gpu::uploadBuffer(context, &table, sizeof table, kVolumeStorage);
     auto stage = [&](std::uint32_t which) {
         return gpu::createComputePipeline(context, gpu::shaders::volumeCompute(), VK_NULL_HANDLE,
@@ -95,6 +102,10 @@ VolumePass::VolumePass(gpu::Context& context, const VolumeField& field, const gl
     classify_ = stage(VOLUME_STAGE_CLASSIFY);
     scan_ = stage(VOLUME_STAGE_SCAN);
     emit_ = stage(VOLUME_STAGE_EMIT);
+    if (speckReach_ > 0) {
+        specks_ = stage(VOLUME_STAGE_SPECKS);
+        flip_ = stage(VOLUME_STAGE_FLIP);
+    }
 }
 
 void VolumePass::record(VkCommandBuffer cmd, float t) const {
@@ -114,6 +125,8 @@ void VolumePass::record(VkCommandBuffer cmd, float t) const {
         .quadCapacity = quadCapacity_,
         .capA = caps.a,
         .capB = caps.b,
+        .speckReach = speckReach(speckReach_, t),
+        .cell = cell_,
     };
     const VkPhysicalDeviceLimits& limits = context_->limits();
     std::uint64_t samples = std::uint64_t(nx_) * ny_ * nz_, words = (samples + 31) / 32;
@@ -124,6 +137,12 @@ void VolumePass::record(VkCommandBuffer cmd, float t) const {
     };
     dispatch(blend_, samples);
     volumeBarrier(cmd, kCompute, VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT, kCompute, kReadWrite);
+    if (params.speckReach > 0) {
+        dispatch(specks_, words);
+        volumeBarrier(cmd, kCompute, VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT, kCompute, kReadWrite);
+        dispatch(flip_, words);
+        volumeBarrier(cmd, kCompute, VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT, kCompute, kReadWrite);
+    }
     dispatch(classify_, words);
     volumeBarrier(cmd, kCompute, VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT, kCompute, kReadWrite);
     dispatch(scan_, VOLUME_WORKGROUP_SIZE);

@@ -22,8 +22,8 @@ public:
     // frame draws them (the scene transform).
     VolumePass(gpu::Context& context, const VolumeField& field, const glm::mat4& model);
 
-    // Outside a rendering scope: the four dispatches and their barriers, after waiting for earlier draws that read
-    // the output buffers.
+    // Outside a rendering scope: the four dispatches (six where the frame takes out specks: removeSpecks) and their
+    // barriers, after waiting for earlier draws that read the output buffers.
     void record(VkCommandBuffer cmd, float t) const;
 
     // MORPHED_VERTEX_FLOATS floats per vertex, the triangles (3 uint each), the edges (2 uint each), one index per
@@ -47,9 +47,11 @@ private:
     std::uint32_t nx_ = 0, ny_ = 0, nz_ = 0;
     std::uint32_t vertexCapacity_ = 0, quadCapacity_ = 0;
     float reach_ = 0.0f;
+    std::uint32_t speckReach_ = 0;
+    float cell_ = 0.0f;
     glm::mat4 model_{1.0f};
-    gpu::Buffer fields_, live_, blended_, words_, vertices_, triangles_, edges_, markers_, commands_, table_;
-    gpu::Pipeline blend_, classify_, scan_, emit_;
+    gpu::Buffer fields_, live_, keep_, blended_, words_, vertices_, triangles_, edges_, markers_, commands_, table_;
+    gpu::Pipeline blend_, classify_, scan_, emit_, specks_, flip_; // specks_, flip_ only where speckReach_ > 0
 };
 
 } // namespace vkmorph

@@ -242,3 +242,95 @@ TEST_CASE("A ray through the triangle hierarchy meets the first triangle on it",
     REQUIRE(past.found());
     CHECK(past.point.y == Approx(0.0f).margin(1e-6));
 }
+
+TEST_CASE("A frame's small pieces and bubbles go, and nothing else changes", "[correspond][volume]") {
+    // Samples on a 20^3 grid, outside (1) but for a slab (inside, -1) holding a one-sample bubble, and above it a
+    // 2 x 2 x 2 speck, two single samples one sample apart (two pieces: no cell holds both), a bar of five samples
+    // and one of six.
+    vkmorph::VolumeField f;
+    f.nx = f.ny = f.nz = 20;
+    f.cell = 1.0f;
+    auto at = [&](int i, int j, int k) { return std::size_t(i + 20 * (j + 20 * k)); };
+    std::vector<float> g(f.sampleCount(), 1.0f);
+    for (int k = 2; k <= 9; ++k)
+        for (int j = 2; j <= 17; ++j)
+            for (int i = 2; i <= 17; ++i) g[at(i, j, k)] = -1.0f;
+    g[at(8, 8, 5)] = 0.5f;
+    std::vector<std::size_t> speck, pair, five, six;
+    for (int c = 0; c < 8; ++c) speck.push_back(at(4 + (c & 1), 4 + (c >> 1 & 1), 13 + (c >> 2)));
+    pair = {at(12, 12, 13), at(12, 12, 15)};
+    for (int i = 10; i <= 14; ++i) five.push_back(at(i, 15, 13));
+    for (int i = 10; i <= 15; ++i) six.push_back(at(i, 5, 13));
+    for (const auto* part : {&speck, &pair, &five, &six})
+        for (std::size_t s : *part) g[s] = -0.25f;
+    auto changed = [&](std::uint32_t reach) {
+        std::vector<float> h = g;
+        vkmorph::removeSpecks(f, h, reach);
+        std::set<std::size_t> flipped;
+        for (std::size_t s = 0; s < g.size(); ++s) {
+            if (h[s] == g[s]) continue;
+            CHECK(h[s] == -g[s]); // a change is a change of sign, the value kept
+            flipped.insert(s);
+        }
+        return flipped;
+    };
+    auto join = [](std::initializer_list<const std::vector<std::size_t>*> parts) {
+        std::set<std::size_t> all;
+        for (const auto* part : parts) all.insert(part->begin(), part->end());
+        return all;
+    };
+    CHECK(changed(0).empty());
+    std::set<std::size_t> bubble = {at(8, 8, 5)};
+    std::set<std::size_t> two = join({&speck, &pair}), three = join({&speck, &pair, &five});
+    two.insert(at(8, 8, 5));
+    three.insert(at(8, 8, 5));
+    CHECK(changed(2) == two);
+    CHECK(changed(3) == three);
+    // A piece with a sample kept (an input's own speck) stays.
+    f.keep.assign((f.sampleCount() + 31) / 32, 0u);
+    f.keep[pair[1] / 32] |= 1u << (pair[1] % 32);
+    std::set<std::size_t> kept = three;
+    kept.erase(pair[1]);
+    CHECK(changed(3) == kept);
+    f.keep.clear();
+    // A bubble open to the grid's border is the outside itself: a grid all inside but two samples, one at a
+    // corner, one in the middle.
+    std::vector<float> full(f.sampleCount(), -1.0f);
+    full[at(0, 0, 0)] = full[at(10, 10, 10)] = 1.0f;
+    vkmorph::removeSpecks(f, full, 3);
+    CHECK(full[at(0, 0, 0)] == 1.0f);
+    CHECK(full[at(10, 10, 10)] == -1.0f);
+}
+
+TEST_CASE("A part the blend shrinks away goes once it is a speck, an input's own speck stays", "[correspond][volume]") {
+    // A cube with a box beside it eight cells wide, which the blend shrinks away, into the cube alone; both have
+    // a speck of about a cell (the inputs' own, which every frame keeps).
+    const MeshData speck = correspondtest::cube(glm::vec3(0.45f, 0.45f, -0.3f), 0.06f);
+    const MeshData b = correspondtest::combined(correspondtest::cube(), speck);
+    const MeshData a = correspondtest::combined(b, correspondtest::cube(glm::vec3(1.3f, 0.3f, 0.3f), 0.45f));
+    vkmorph::VolumeField field = vkmorph::buildVolumeField(a, b, 32), plain = field, unkept = field;
+    plain.speckReach = 0;
+    unkept.keep.clear();
+    REQUIRE(field.speckReach == vkmorph::kSpeckReach);
+    CHECK(vkmorph::speckReach(vkmorph::kSpeckReach, 0.0f) == 0);
+    CHECK(vkmorph::speckReach(vkmorph::kSpeckReach, 1.0f) == 0);
+    CHECK(vkmorph::speckReach(vkmorph::kSpeckReach, 0.05f) == 0);
+    CHECK(vkmorph::speckReach(vkmorph::kSpeckReach, 0.1f) == 1);
+    CHECK(vkmorph::speckReach(vkmorph::kSpeckReach, 0.5f) == vkmorph::kSpeckReach);
+    for (float t : {0.0f, 0.05f, 1.0f}) {
+        const MeshData x = vkmorph::polygonise(field, t), y = vkmorph::polygonise(plain, t);
+        CHECK(x.positions == y.positions);
+        CHECK(x.triangles == y.triangles);
+    }
+    auto pieces = [](const vkmorph::VolumeField& f, float t) { return vkmorph::analyse(vkmorph::polygonise(f, t)).components; };
+    CHECK(pieces(field, 0.0f) == 3);
+    // The box, shrunk to a few samples across, goes (the plain blend still has it); the speck stays, as the
+    // inputs' own (it would go were it not); the surface stays closed.
+    CHECK(pieces(plain, 0.3f) == 3);
+    const MeshData x = vkmorph::polygonise(field, 0.3f);
+    CHECK(vkmorph::analyse(x).components == 2);
+    CHECK(pieces(unkept, 0.3f) == 1);
+    CHECK(openEdges(x) == 0);
+    CHECK(vkmorph::countSurfaceNet(field, 0.3f).vertices == x.vertexCount());
+    CHECK(pieces(field, 0.5f) == 2);
+}

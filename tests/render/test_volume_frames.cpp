@@ -3,8 +3,11 @@
 #include <catch2/catch.hpp>
 
 #include <cstring>
+#include <utility>
 
+#include "correspond/correspond_checks.h"
 #include "correspond/correspondence.h"
+#include "correspond/mesh_stats.h"
 #include "correspond/volume_shapes.h"
 #include "gpu/buffer.h"
 #include "mesh/demo_shapes.h"
@@ -32,6 +35,32 @@ std::size_t litPixels(const RgbaImage& image) {
     return lit;
 }
 
+// The device's frame at t against polygonise(field, t): the same vertices (within 10^-3 of a cell, normals within
+// 10^-3) and the same triangles in the same order.
+void requireCpuSurface(gpu::Context& context, const VolumePass& pass, const VolumeField& field, float t) {
+    INFO("t = " << t);
+    context.submitOnce([&](VkCommandBuffer cmd) { pass.record(cmd, t); });
+    const MeshData cpu = polygonise(field, t);
+    VolumePass::Made made = pass.made();
+    REQUIRE(made.vertices == cpu.vertexCount());
+    REQUIRE(2 * made.quads == cpu.triangleCount());
+    std::vector<std::byte> triangles = gpu::downloadBuffer(context, pass.triangles());
+    std::vector<std::uint32_t> indices(cpu.triangles.size());
+    std::memcpy(indices.data(), triangles.data(), indices.size() * 4);
+    CHECK(indices == cpu.triangles);
+    std::vector<std::byte> vertices = gpu::downloadBuffer(context, pass.vertices());
+    std::vector<float> v(cpu.vertexCount() * MORPHED_VERTEX_FLOATS);
+    std::memcpy(v.data(), vertices.data(), v.size() * 4);
+    float worst = 0, worstNormal = 0;
+    for (std::size_t i = 0; i < cpu.vertexCount(); ++i) {
+        glm::vec3 p(v[8 * i], v[8 * i + 1], v[8 * i + 2]), n(v[8 * i + 3], v[8 * i + 4], v[8 * i + 5]);
+        worst = std::max(worst, glm::length(p - cpu.positions[i]));
+        worstNormal = std::max(worstNormal, glm::length(n - cpu.normals[i]));
+    }
+    CHECK(worst < 1e-3f * field.cell);
+    CHECK(worstNormal < 1e-3f);
+}
+
 } // namespace
 
 TEST_CASE("The volume pass makes the CPU's surface nets, vertex for vertex and triangle for triangle",
@@ -45,29 +74,27 @@ TEST_CASE("The volume pass makes the CPU's surface nets, vertex for vertex and t
     VolumeField plain = *m.volume;
     plain.reach = 0.0f;
     REQUIRE(polygonise(plain, 0.15f).positions != polygonise(*m.volume, 0.15f).positions);
-    for (float t : {0.0f, 0.15f, 0.5f, 0.85f, 1.0f}) {
-        INFO("t = " << t);
-        context.submitOnce([&](VkCommandBuffer cmd) { pass.record(cmd, t); });
-        const MeshData cpu = polygonise(*m.volume, t);
-        VolumePass::Made made = pass.made();
-        REQUIRE(made.vertices == cpu.vertexCount());
-        REQUIRE(2 * made.quads == cpu.triangleCount());
-        std::vector<std::byte> triangles = gpu::downloadBuffer(context, pass.triangles());
-        std::vector<std::uint32_t> indices(cpu.triangles.size());
-        std::memcpy(indices.data(), triangles.data(), indices.size() * 4);
-        CHECK(indices == cpu.triangles);
-        std::vector<std::byte> vertices = gpu::downloadBuffer(context, pass.vertices());
-        std::vector<float> v(cpu.vertexCount() * MORPHED_VERTEX_FLOATS);
-        std::memcpy(v.data(), vertices.data(), v.size() * 4);
-        float worst = 0, worstNormal = 0;
-        for (std::size_t i = 0; i < cpu.vertexCount(); ++i) {
-            glm::vec3 p(v[8 * i], v[8 * i + 1], v[8 * i + 2]), n(v[8 * i + 3], v[8 * i + 4], v[8 * i + 5]);
-            worst = std::max(worst, glm::length(p - cpu.positions[i]));
-            worstNormal = std::max(worstNormal, glm::length(n - cpu.normals[i]));
-        }
-        CHECK(worst < 1e-3f * m.volume->cell);
-        CHECK(worstNormal < 1e-3f);
-    }
+    for (float t : {0.0f, 0.15f, 0.5f, 0.85f, 1.0f}) requireCpuSurface(context, pass, *m.volume, t);
+    REQUIRE(validation.messages() == 0);
+}
+
+TEST_CASE("The volume pass takes out the specks polygonise() takes out", "[gpu][render][volume]") {
+    // A cube with a bubble inside (a box wound inwards) and a box beside it, into the cube alone: the blend fills
+    // the bubble and shrinks the box, and the frames take each out once it is a speck.
+    gpu::Context& context = test::validatedContext();
+    test::ValidationScope validation(context);
+    MeshData hole = correspondtest::cube(glm::vec3(0.3f), 0.4f);
+    for (std::size_t i = 0; i < hole.triangles.size(); i += 3) std::swap(hole.triangles[i + 1], hole.triangles[i + 2]);
+    const MeshData b = correspondtest::cube();
+    const MeshData a =
+        correspondtest::combined(correspondtest::combined(b, hole), correspondtest::cube(glm::vec3(1.3f, 0.3f, 0.3f), 0.45f));
+    const VolumeField field = buildVolumeField(a, b, 32);
+    VolumeField plain = field;
+    plain.speckReach = 0;
+    REQUIRE(analyse(polygonise(plain, 0.3f)).components == 3);
+    REQUIRE(analyse(polygonise(field, 0.3f)).components == 1);
+    VolumePass pass(context, field, glm::mat4(1.0f));
+    for (float t : {0.05f, 0.2f, 0.3f, 0.5f, 1.0f}) requireCpuSurface(context, pass, field, t);
     REQUIRE(validation.messages() == 0);
 }
 
