@@ -30,6 +30,7 @@ layout(buffer_reference, std430, buffer_reference_align = 8) readonly buffer Vol
     address liveWords;  // a bit per word: clear where no blend changes sign (VolumeField::liveWords)
     address keep;       // a bit per sample of the inputs' own specks, which stay (VolumeField::keep)
     address speckMasks; // two masks of a bit per sample (removeSpecks): inside ones, then outside ones, to change sign
+    address candidates; // a count, then the samples within speckReach cells of 0, for the specks stage
 };
 
 PUSH_CONSTANTS(VolumeParams);
@@ -79,6 +80,12 @@ void blend() {
         precise float y = params.t * min(fields.v[n + s], params.capB);
         precise float sum = x + y;
         Floats(VolumeBuffers(params.buffers).blended).v[s] = sum;
+        // The specks stage looks at the samples near the surface only (removeSpecks), as one list: lanes with
+        // work of the same kind.
+        if (params.speckReach > 0u && abs(sum) <= float(params.speckReach) * params.cell) {
+            Uints candidates = Uints(VolumeBuffers(params.buffers).candidates);
+            candidates.v[1u + atomicAdd(candidates.v[0], 1u)] = s;
+        }
         if (s % 32u == 0u) {
             Uints masks = Uints(VolumeBuffers(params.buffers).speckMasks);
             masks.v[s / 32u] = 0u;
@@ -104,8 +111,6 @@ void speckAt(uint s) {
     Floats g = Floats(buffers.blended);
     float value = g.v[s];
     int r = int(params.speckReach);
-    // Farther than the reach from 0: no sample of the other sign within the reach, a larger piece (removeSpecks).
-    if (!(abs(value) <= float(r) * params.cell)) return;
     bool inside = value < 0.0;
     ivec3 p = ivec3(position(s));
     // A straight run of the sample's sign out to the shell: its piece is larger (most samples).
@@ -158,14 +163,14 @@ void speckAt(uint s) {
     }
 }
 
-// An invocation per 32 samples, as in classify.
+// The blend's list of samples within the reach of 0 (farther ones have no sample of the other sign within it, so
+// their pieces are larger), an invocation per 32 samples of the grid, each taking every wordCount()-th of the list.
 void specks() {
-    uint w = LINEAR_INVOCATION_INDEX;
-    for (uint j = 0u; j < 32u; ++j) {
-        uint s = 32u * w + j;
-        if (s >= sampleCount()) break;
-        speckAt(s);
-    }
+    uint i = LINEAR_INVOCATION_INDEX;
+    if (i >= wordCount()) return;
+    Uints candidates = Uints(VolumeBuffers(params.buffers).candidates);
+    uint count = candidates.v[0];
+    for (uint c = i; c < count; c += wordCount()) speckAt(candidates.v[1u + c]);
 }
 
 // The marked samples change sign: inside ones in the first mask, outside ones in the second.

@@ -15,10 +15,10 @@
 namespace vkmorph {
 namespace {
 
-// The table of addresses volume.comp reads (its VolumeBuffers block: thirteen uvec2).
+// The table of addresses volume.comp reads (its VolumeBuffers block: fourteen uvec2).
 struct VolumeBuffers {
     shader::address fields, blended, cellMasks, quadCounts, cellStarts, quadStarts, vertices, triangles, edges,
-        commands, liveWords, keep, speckMasks;
+        commands, liveWords, keep, speckMasks, candidates;
 };
 static_assert(sizeof(shader::VolumeParams) <= 128, "push constants: 128 bytes on every device");
 static_assert(kSpeckReach == SPECK_REACH_MOST, "the specks stage's window holds the most reach");
@@ -89,10 +89,15 @@ VolumePass::VolumePass(gpu::Context& context, const VolumeField& field, const gl
     if (keep.empty()) keep.assign(words, 0u);
     if (keep.size() != words) throw Error(ErrorKind::Usage, "a volume segment's kept specks do not match its grid");
     keep_ = gpu::uploadBuffer(context, keep.data(), keep.size() * 4, kVolumeStorage);
+    // Where the frames take out specks: a count, then the samples the specks stage looks at.
+    if (speckReach_ > 0)
+        candidates_ = gpu::Buffer(context, 4 * (VkDeviceSize(samples) + 1),
+                                  kVolumeStorage | VK_BUFFER_USAGE_TRANSFER_DST_BIT, gpu::MemoryUse::DeviceLocal);
     VkDeviceAddress w = words_.address();
     VolumeBuffers table{fields_.address(), blended_.address(), w,        w + 4 * words,      w + 8 * words,
                         w + 12 * words,    vertices_.address(), triangles_.address(), edges_.address(),
-                        commands_.address(), live_.address(), keep_.address(), w + 16 * words};
+                        commands_.address(), live_.address(), keep_.address(), w + 16 * words,
+                        speckReach_ > 0 ? candidates_.address() : 0};
     table_ = gpu::uploadBuffer(context, &table, sizeof table, kVolumeStorage);
     auto stage = [&](std::uint32_t which) {
         return gpu::createComputePipeline(context, gpu::shaders::volumeCompute(), VK_NULL_HANDLE,
@@ -111,8 +116,6 @@ VolumePass::VolumePass(gpu::Context& context, const VolumeField& field, const gl
 void VolumePass::record(VkCommandBuffer cmd, float t) const {
     constexpr VkPipelineStageFlags2 kCompute = VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT;
     constexpr VkAccessFlags2 kReadWrite = VK_ACCESS_2_SHADER_STORAGE_READ_BIT | VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT;
-    // The previous frame's draws and passes are done with the buffers this one overwrites.
-    volumeBarrier(cmd, kDrawStages | kCompute, VK_ACCESS_2_NONE, kCompute, kReadWrite);
     BlendCaps caps = blendCaps(reach_, t);
     shader::VolumeParams params{
         .model = model_,
@@ -128,6 +131,14 @@ void VolumePass::record(VkCommandBuffer cmd, float t) const {
         .speckReach = speckReach(speckReach_, t),
         .cell = cell_,
     };
+    // The previous frame's draws and passes are done with the buffers this one overwrites; where the frame takes
+    // out specks, its list of candidates starts empty (a fill is a transfer: see VisibilityPass::recordClear).
+    volumeBarrier(cmd, kDrawStages | kCompute, VK_ACCESS_2_NONE, kCompute | VK_PIPELINE_STAGE_2_ALL_TRANSFER_BIT,
+                  kReadWrite | VK_ACCESS_2_TRANSFER_WRITE_BIT);
+    if (params.speckReach > 0) {
+        vkCmdFillBuffer(cmd, candidates_.handle(), 0, 4, 0);
+        volumeBarrier(cmd, VK_PIPELINE_STAGE_2_ALL_TRANSFER_BIT, VK_ACCESS_2_TRANSFER_WRITE_BIT, kCompute, kReadWrite);
+    }
     const VkPhysicalDeviceLimits& limits = context_->limits();
     std::uint64_t samples = std::uint64_t(nx_) * ny_ * nz_, words = (samples + 31) / 32;
     auto dispatch = [&](const gpu::Pipeline& pipeline, std::uint64_t invocations) {
