@@ -190,6 +190,10 @@ struct OverlayParams {
 #define SPEC_CRAST_KIND 0       // CRAST_EDGES or CRAST_POINTS
 #define SPEC_CRAST_TEXELS 1     // 1: vertices and elements read as texels (set 0, bindings 0 and 1), 0: by address
 #define SPEC_CRAST_DEPTH_TEST 2 // 1: tested against the depth image (set 0, binding 2); 0: nothing drew depth
+#define SPEC_CRAST_COVERAGE 3   // 1: into the coverage buffer (params.coverage), 0: into the colour image
+#define SPEC_CRAST_UNDER_MARKERS 4 // edges, 1: every vertex's marker is drawn over them and nothing tests depth
+                                   // (an edge pixel inside an endpoint's marker is left to the marker)
+#define SPEC_CRAST_SKIP_SAME 5  // 1: a pixel that already holds the colour is not stored again (dense markers)
 #define CRAST_EDGES 0
 #define CRAST_POINTS 1
 #define CRAST_COVER_EDGE 1u     // coverage values; 0 is empty
@@ -208,6 +212,7 @@ struct ComputeRasterParams {
     address elements;    // two vertex indices per edge, or one per marker
     address coverage;    // width * height uint, row by row; 0: the colour image itself (set 0, binding 3)
     uint count;          // edges or markers
+    float markerBias;    // the markers' depth bias (for edges under markers: which endpoints' markers are drawn)
 };
 
 // Push constants of the full-screen draw that composites the coverage buffer.

@@ -18,6 +18,8 @@ namespace {
 // primitives are denser than pixels.
 constexpr double kCpuMinPerPixel = 1.0 / 64.0;
 constexpr double kGpuMinPerPixel = 1.0;
+// Markers whose squares add up to this many times the frame's pixels are read before they are stored.
+constexpr double kSkipSameMarkerCover = 2.0;
 
 bool denseEnough(gpu::Context& context, std::uint64_t primitives, std::uint64_t pixels) {
     double perPixel = double(primitives) / double(pixels);
@@ -47,7 +49,8 @@ ComputeRasterChoice chooseComputeRaster(gpu::Context& context, const RenderSetti
 ComputeRasterPass::ComputeRasterPass(gpu::Context& context, const gpu::Buffer& morphed,
                                      const std::vector<std::uint32_t>* edges, const std::vector<std::uint32_t>* points,
                                      const RenderSettings& settings, VkImageView depthView, VkFormat depthFormat,
-                                     bool depthTested, VkImageView colorStorage, VkFormat colorFormat)
+                                     bool depthTested, bool markersOnEveryVertex, VkImageView colorStorage,
+                                     VkFormat colorFormat)
     : context_(&context), width_(settings.width), height_(settings.height), markerSize_(settings.vertexSize),
       roundMarkers_(settings.vertexShape == VertexShape::Circle), morphed_(morphed.address()) {
     depthLevels_ = depthFormat == VK_FORMAT_D16_UNORM ? 65535.0f : 0.0f;
@@ -77,6 +80,13 @@ ComputeRasterPass::ComputeRasterPass(gpu::Context& context, const gpu::Buffer& m
     // Texel fetches where both fit in maxTexelBufferElements (the morphed vertices are two texels each).
     std::uint64_t limit = context.limits().maxTexelBufferElements;
     gpu::SampledImage depth{.view = depthView, .sampler = sampler_};
+    // Markers pile up where there are several a marker's area (in the pixels they cover, each of them stored
+    // several times): there the pass reads a pixel before it stores it.
+    bool denseMarkers = points && double(points->size()) * markerSize_ * markerSize_ >=
+                                      kSkipSameMarkerCover * double(width_) * height_;
+    // Every edge's endpoints carry markers drawn over it, and nothing tests depth: the edges leave the markers'
+    // pixels to them.
+    bool underMarkers = points && markersOnEveryVertex && !depthTested;
     auto makeKind = [&](const std::vector<std::uint32_t>& elements, std::uint32_t perElement, std::uint32_t kind) {
         Kind k;
         k.count = std::uint32_t(elements.size() / perElement);
@@ -88,11 +98,14 @@ ComputeRasterPass::ComputeRasterPass(gpu::Context& context, const gpu::Buffer& m
                                     {{texels ? &morphed : &placeholder_, VK_FORMAT_R32G32B32A32_SFLOAT},
                                      {texels ? &k.elements : &placeholder_, VK_FORMAT_R32_UINT}},
                                     VK_SHADER_STAGE_COMPUTE_BIT, &depth, {}, colorStorage);
+        k.constants = {{SPEC_CRAST_KIND, kind},
+                       {SPEC_CRAST_TEXELS, texels ? 1u : 0u},
+                       {SPEC_CRAST_DEPTH_TEST, depthTested ? 1u : 0u},
+                       {SPEC_CRAST_COVERAGE, 0u},
+                       {SPEC_CRAST_UNDER_MARKERS, kind == CRAST_EDGES && underMarkers ? 1u : 0u},
+                       {SPEC_CRAST_SKIP_SAME, kind == CRAST_POINTS && denseMarkers ? 1u : 0u}};
         k.pipeline = gpu::createComputePipeline(context, gpu::shaders::computeRaster(), k.set.layout(),
-                                                sizeof(shader::ComputeRasterParams),
-                                                {{SPEC_CRAST_KIND, kind},
-                                                 {SPEC_CRAST_TEXELS, texels ? 1u : 0u},
-                                                 {SPEC_CRAST_DEPTH_TEST, depthTested ? 1u : 0u}});
+                                                sizeof(shader::ComputeRasterParams), k.constants);
         return k;
     };
     if (edges) edges_.emplace(makeKind(*edges, 2, CRAST_EDGES));
@@ -123,11 +136,22 @@ void ComputeRasterPass::recordKind(VkCommandBuffer cmd, const Kind& kind, const 
         .elements = kind.elements.address(),
         .coverage = coverage ? coverage_.address() : 0,
         .count = kind.count,
+        .markerBias = frame.pointBias,
     };
-    vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, kind.pipeline.handle());
+    // The coverage variant is made at its first use: only an application's own image needs it.
+    if (coverage && !kind.coveragePipeline) {
+        std::vector<gpu::SpecializationConstant> constants = kind.constants;
+        for (gpu::SpecializationConstant& c : constants)
+            if (c.id == SPEC_CRAST_COVERAGE) c.value = 1u;
+        kind.coveragePipeline = gpu::createComputePipeline(*context_, gpu::shaders::computeRaster(),
+                                                           kind.set.layout(), sizeof(shader::ComputeRasterParams),
+                                                           constants);
+    }
+    const gpu::Pipeline& pipeline = coverage ? *kind.coveragePipeline : kind.pipeline;
+    vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, pipeline.handle());
     VkDescriptorSet set = kind.set.set();
-    vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, kind.pipeline.layout(), 0, 1, &set, 0, nullptr);
-    vkCmdPushConstants(cmd, kind.pipeline.layout(), VK_SHADER_STAGE_COMPUTE_BIT, 0, sizeof(params), &params);
+    vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, pipeline.layout(), 0, 1, &set, 0, nullptr);
+    vkCmdPushConstants(cmd, pipeline.layout(), VK_SHADER_STAGE_COMPUTE_BIT, 0, sizeof(params), &params);
     gpu::dispatchLinear(cmd, context_->limits(), kind.count, CRAST_WORKGROUP_SIZE);
 }
 

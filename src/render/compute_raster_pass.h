@@ -62,10 +62,11 @@ public:
     // `edges`: two vertex indices per edge (none: the graphics pipeline draws them); `points`: one per marker.
     // `morphed` is read as texels where it fits, else by address. `depthView`, `colorStorage`: the target's depth and
     // colour (OffscreenTarget::endRenderingForCompute, colorStorageView); `depthTested` false where nothing draws
-    // depth (no surface).
+    // depth (no surface); `markersOnEveryVertex`: `points` names every vertex (so both ends of every edge).
     ComputeRasterPass(gpu::Context& context, const gpu::Buffer& morphed, const std::vector<std::uint32_t>* edges,
                       const std::vector<std::uint32_t>* points, const RenderSettings& settings, VkImageView depthView,
-                      VkFormat depthFormat, bool depthTested, VkImageView colorStorage, VkFormat colorFormat);
+                      VkFormat depthFormat, bool depthTested, bool markersOnEveryVertex, VkImageView colorStorage,
+                      VkFormat colorFormat);
 
     // Outside a rendering scope, with the depth readable and the colour image writable by compute shaders; into
     // the coverage buffer where `coverage` (an external colour image), then recordResolve follows.
@@ -77,7 +78,9 @@ private:
     struct Kind {
         std::uint32_t count = 0;
         gpu::Buffer elements;
-        gpu::Pipeline pipeline;
+        std::vector<gpu::SpecializationConstant> constants;
+        gpu::Pipeline pipeline;                            // into the colour image
+        mutable std::optional<gpu::Pipeline> coveragePipeline; // into the coverage buffer, made at its first use
         gpu::TexelBufferSet set; // vertices, elements, depth
     };
     void recordKind(VkCommandBuffer cmd, const Kind& kind, const ComputeRasterFrame& frame, bool points,

@@ -300,7 +300,8 @@ std::unique_ptr<MorphRenderer::Segment> MorphRenderer::buildSegment(gpu::Context
     if (computeRaster.any())
         segment->compute.emplace(context, segment->morph.output(), computeRaster.edges ? &edges : nullptr,
                                  computeRaster.points ? &points : nullptr, settings, passes_->target.depthView(),
-                                 depth, modes.surface || modes.hiddenLine, passes_->target.colorStorageView(), color);
+                                 depth, modes.surface || modes.hiddenLine, s.start.points.empty(),
+                                 passes_->target.colorStorageView(), color);
     if (modes.wire || modes.hiddenLine || modes.points) clock.lap("edges and markers");
     return segment;
 }

@@ -58,6 +58,10 @@ TEST_CASE("compute-rasterised edges and markers match the graphics pipeline's", 
         {"points", VertexShape::Square, 4.0f},       {"wire+points", VertexShape::Circle, 3.0f},
         {"surface+wire", VertexShape::Circle, 5.0f}, {"hidden-line", VertexShape::Circle, 5.0f},
         {"surface+wire+points", VertexShape::Square, 1.0f},
+        // Without a surface the edges leave the columns inside their ends' round markers to them: a column cut
+        // too far loses edge pixels between the markers (large markers leave the longest stretches).
+        {"wire+points", VertexShape::Circle, 5.0f},   {"wire+points", VertexShape::Circle, 11.0f},
+        {"wire+points", VertexShape::Square, 5.0f},
     };
     for (Projection projection : {Projection::Orthographic, Projection::Perspective}) {
         // Sparse (150 vertices: a lost edge or marker shows), and dense (3,700 vertices, about one per two pixels)
