@@ -132,9 +132,9 @@ vec2 between(float inverseK, float d, float lo, float hi) {
     return vec2(min(m0, m1), max(m0, m1));
 }
 
-// Narrows an edge's columns [c0, c1) (along its major axis, from end a at major coordinate a to end b at b; u, n
-// the unit direction in (major, minor) coordinates) to those with a pixel outside the round markers of
-// the ends named by markerA and markerB. A pixel of the rectangle in a column at major distance d from an end lies
+// Narrows an edge's columns [c0, c1) (along its major axis, from end a at major coordinate a to end b at b; u the
+// unit direction in (major, minor) coordinates) to those with a pixel outside the round markers of the ends named
+// by markerA and markerB. A pixel of the rectangle in a column at major distance d from an end lies
 // at most ((d + reach) / |u.x|)^2 + 1/4 squared from it (reach = |n.x| / 2), so the columns within
 // D = |u.x| sqrt(r^2 - 1/4) - reach of the end are inside a circle of radius r, here the marker's less a margin for
 // rounding and for the marker's centre being snapped on its own (1/256 pixel).
