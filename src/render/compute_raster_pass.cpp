@@ -168,9 +168,10 @@ void ComputeRasterPass::record(VkCommandBuffer cmd, const ComputeRasterFrame& fr
     }
     // Edges, then markers over them (into the colour image, or the coverage buffer).
     if (edges_) recordKind(cmd, *edges_, frame, false, coverage);
-    if (edges_ && points_)
+    if (edges_ && points_) // (dense markers read the pixels they store)
         gpu::memoryBarrier(cmd, VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT, VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT,
-                           VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT, VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT);
+                           VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT,
+                           VK_ACCESS_2_SHADER_STORAGE_READ_BIT | VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT);
     if (points_) recordKind(cmd, *points_, frame, true, coverage);
     if (coverage)
         gpu::bufferBarrier(cmd, coverage_.handle(), VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT,
