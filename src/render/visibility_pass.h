@@ -28,7 +28,7 @@ class SurfacePass;
 
 // Triangles whose screen box is at most this many pixels across (both ways) are rasterised in compute, in
 // CULL_BOX_CLASSES lists by box size (shaders/shared.h): up to a quarter of this, up to half, up to all of it.
-constexpr float kComputeTriangleMaxBox = 12.0f;
+constexpr float kComputeTriangleMaxBox = 6.0f;
 
 // Whether a segment's surface of `vertices` and `triangles` is drawn with its small triangles in compute
 // (RasterSettings::path; Auto: from half a triangle a pixel on a CPU device, never on a GPU; docs/performance.md).

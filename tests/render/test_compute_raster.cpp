@@ -263,11 +263,11 @@ TEST_CASE("every box class of the surface's small triangles is drawn as the grap
     settings.height = 112;
     settings.modes = parseModes("surface");
     settings.camera.projection = Projection::Perspective;
-    // Between the sphere and the cube, 14 divisions: triangles from under a pixel (near the cube's corners) to
-    // about the largest box.
+    // Between the sphere and the cube, 24 divisions: some hundreds of triangles in each class (box up to 1.5,
+    // 3 and 6 pixels across).
     MorphRenderer::TriangleCounts drawnBy;
-    RgbaImage graphics = renderWith(context, settings, RasterPath::Graphics, 14);
-    RgbaImage compute = renderWith(context, settings, RasterPath::Compute, 14, &drawnBy);
+    RgbaImage graphics = renderWith(context, settings, RasterPath::Graphics, 24);
+    RgbaImage compute = renderWith(context, settings, RasterPath::Compute, 24, &drawnBy);
     REQUIRE(drawnBy.computeClasses.size() == 3);
     INFO("by class " << drawnBy.computeClasses[0] << ", " << drawnBy.computeClasses[1] << ", "
                      << drawnBy.computeClasses[2] << "; the graphics pipeline drew " << drawnBy.kept << " of "
