@@ -17,9 +17,8 @@ layout(buffer_reference, std430, buffer_reference_align = 8) readonly buffer Cul
     address wordStarts;  // per mask word, the output slot of its first kept triangle
     address compacted;   // 3 uint per kept triangle, `capacity` triangles
     address commands;    // two VkDrawIndexedIndirectCommand (5 uint each): the compacted draw, the full draw
-    // CULL_SPLIT: the surface's colours (3 floats a vertex or one for all); the small triangles' masks and each
-    // word's first slot in its class's list (CULL_BOX_CLASSES arrays of wordCount() words each, class by class),
-    // and the lists (their ids, in order, class after class). The visibility buffer is binding 2.
+    // CULL_SPLIT: the surface's colours (3 floats a vertex or one for all); the small triangles' masks, each
+    // word's first slot in their list, and the list (their ids, in order). The visibility buffer is binding 2.
     address colors;
     address smallMasks;
     address smallStarts;
@@ -43,12 +42,8 @@ bool noCentre(float lo, float hi, float size, float margin) {
 #ifdef CULL_SPLIT
 layout(constant_id = SPEC_CULL_COLOR) const uint shade = 1;
 layout(constant_id = SPEC_CULL_VERTEX_COLORS) const uint perVertexColors = 0; // else one colour for all
-layout(constant_id = SPEC_CULL_LIT_VERTICES) const uint litVertices = 0;
 // Through a descriptor: lavapipe's atomics by address go one SIMD lane at a time.
 layout(set = 0, binding = 2, std430) buffer Visibility { uint64_t keys[]; };
-// With litVertices, each vertex's colour (RGB), written by the light stage and read by the raster stage; else a
-// placeholder.
-layout(set = 0, binding = 3, std430) buffer Lit { vec4 lit[]; };
 layout(buffer_reference, std430, buffer_reference_align = 4) readonly buffer Floats { float v[]; };
 
 // gouraud.vert's lighting of vertex v.
@@ -74,15 +69,12 @@ bool ownsSamples(ivec2 a, ivec2 b) { return b.y < a.y || (b.y == a.y && b.x > a.
 
 // A small triangle (screen box at most params.viewport.w pixels across, every vertex between the near and the
 // far plane) is rasterised in compute (the classify stage lists it, the raster stage draws it) instead of by the
-// graphics pipeline: its box class (CULL_BOX_CLASSES), or -1 where it is left to the graphics pipeline.
-int smallClass(vec4 c[3], vec2 lo, vec2 hi) {
+// graphics pipeline.
+bool smallForCompute(vec4 c[3], vec2 lo, vec2 hi) {
+    if (any(greaterThan(hi - lo, vec2(params.viewport.w)))) return false;
     for (int k = 0; k < 3; ++k)
-        if (!(c[k].z >= 0.0 && c[k].z <= c[k].w)) return -1; // clipped by the near or far plane
-    float box = max(hi.x - lo.x, hi.y - lo.y), limit = params.viewport.w;
-    if (!(box <= limit)) return -1;
-    int boxClass = CULL_BOX_CLASSES - 1;
-    for (; boxClass > 0 && box <= 0.5 * limit; --boxClass) limit *= 0.5;
-    return boxClass;
+        if (!(c[k].z >= 0.0 && c[k].z <= c[k].w)) return false; // clipped by the near or far plane
+    return true;
 }
 
 // A small triangle, rasterised into the visibility buffer: its pixels are those the rasteriser gives it (vertices
@@ -110,11 +102,7 @@ void rasterise(uvec3 v, vec4 c[3], vec2 s[3]) {
         v = v.xzy;
         area = -area;
     }
-    mat3 colors = mat3(0.0);
-    if (shade != 0u && litVertices != 0u)
-        colors = mat3(lit[v.x].rgb, lit[v.y].rgb, lit[v.z].rgb);
-    else if (shade != 0u)
-        colors = mat3(vertexColor(v.x), vertexColor(v.y), vertexColor(v.z));
+    mat3 colors = shade != 0u ? mat3(vertexColor(v.x), vertexColor(v.y), vertexColor(v.z)) : mat3(0.0);
     ivec2 boxLo = max((min(min(p0, p1), p2) + 255) >> 8, ivec2(0));
     ivec2 boxHi = min(max(max(p0, p1), p2) >> 8, ivec2(params.viewport.xy) - 1);
     ivec2 start = boxLo * 256;
@@ -125,34 +113,29 @@ void rasterise(uvec3 v, vec4 c[3], vec2 s[3]) {
     ivec3 dy = 256 * ivec3(p2.x - p1.x, p0.x - p2.x, p1.x - p0.x);
     // Depth is affine in screen space: the barycentric weights are the edge functions over the area.
     z /= float(area);
-    // The perspective-correct colour, sum(e_k c_k / w_k) / sum(e_k / w_k): numerator and denominator are affine
-    // in screen space, stepped from pixel to pixel (a division a pixel, no matrix product).
-    mat3 weighted = mat3(colors[0] * invW.x, colors[1] * invW.y, colors[2] * invW.z);
-    vec4 stepX = vec4(weighted * vec3(dx), dot(vec3(dx), invW));
-    vec4 stepY = vec4(weighted * vec3(dy), dot(vec3(dy), invW));
-    vec4 shadeRow = vec4(weighted * vec3(row0, row1, row2), dot(vec3(row0, row1, row2), invW));
     uint width = uint(params.viewport.x);
     for (int y = boxLo.y; y <= boxHi.y; ++y) {
         ivec3 e = ivec3(row0, row1, row2);
-        vec4 shading = shadeRow;
         for (int x = boxLo.x; x <= boxHi.x; ++x) {
             if (e.x + b0 >= 0 && e.y + b1 >= 0 && e.z + b2 >= 0) {
                 float depth = clamp(dot(vec3(e), z), 0.0, 1.0);
-                uint rgba = shade != 0u ? packUnorm4x8(vec4(shading.rgb / shading.a, 1.0)) : 0u;
+                uint rgba = 0u;
+                if (shade != 0u) {
+                    vec3 l = vec3(e) * invW;
+                    rgba = packUnorm4x8(vec4(colors * (l / (l.x + l.y + l.z)), 1.0));
+                }
                 uint64_t key = (uint64_t(floatBitsToUint(depth)) << 32) | uint64_t(rgba);
                 atomicMin(keys[uint(y) * width + uint(x)], key);
             }
             e += dx;
-            shading += stepX;
         }
         row0 += dy.x;
         row1 += dy.y;
         row2 += dy.z;
-        shadeRow += stepY;
     }
 }
 
-int smallHere = -1; // set by mayCover: the triangle's box class where it goes to the raster stage
+bool smallHere = false; // set by mayCover: the triangle goes to the raster stage
 #endif
 
 // Triangle t's vertices, in clip space and (where w > 0) in pixels.
@@ -173,6 +156,10 @@ bool mayCover(uint t) {
     float margin = params.viewport.z;
     if (noCentre(lo.x, hi.x, params.viewport.x, margin) || noCentre(lo.y, hi.y, params.viewport.y, margin))
         return false;
+#ifdef CULL_SPLIT
+    smallHere = smallForCompute(c, lo, hi);
+    if (smallHere) return false;
+#endif
     if (backFaces != 0u) {
         // Vulkan's signed area with y down: front faces (counter-clockwise) have a negative cross product here.
         // Snapping moves each vertex by under 1/256 pixel, which changes the cross product by less than the
@@ -182,11 +169,6 @@ bool mayCover(uint t) {
         float perimeter = length(e0) + length(e1) + length(e2);
         if (cross > perimeter * (1.0 / 64.0) + 1e-3) return false;
     }
-#ifdef CULL_SPLIT
-    // (After the back-face test: the raster stage need not see what certainly faces away.)
-    smallHere = smallClass(c, lo, hi);
-    if (smallHere >= 0) return false;
-#endif
     return true;
 }
 
@@ -197,24 +179,18 @@ uint wordCount() { return (params.triangleCount + 31u) / 32u; }
 void classify() {
     uint w = LINEAR_INVOCATION_INDEX;
     if (w < wordCount()) {
-        uint mask = 0u;
-#ifdef CULL_SPLIT
-        uint small[CULL_BOX_CLASSES];
-        for (int k = 0; k < CULL_BOX_CLASSES; ++k) small[k] = 0u;
-#endif
+        uint mask = 0u, small = 0u;
         for (uint j = 0; j < 32u; ++j) {
             uint t = 32u * w + j;
             if (t < params.triangleCount && mayCover(t)) mask |= 1u << j;
 #ifdef CULL_SPLIT
-            for (int k = 0; k < CULL_BOX_CLASSES; ++k)
-                if (smallHere == k) small[k] |= 1u << j;
-            smallHere = -1;
+            if (smallHere) small |= 1u << j;
+            smallHere = false;
 #endif
         }
         Uints(CullBuffers(params.buffers).masks).v[w] = mask;
 #ifdef CULL_SPLIT
-        for (uint k = 0; k < CULL_BOX_CLASSES; ++k)
-            Uints(CullBuffers(params.buffers).smallMasks).v[k * wordCount() + w] = small[k];
+        Uints(CullBuffers(params.buffers).smallMasks).v[w] = small;
 #endif
     }
 }
@@ -222,11 +198,11 @@ void classify() {
 shared uint total;
 
 // Each mask word's first slot among the set bits of all the words (starts), and the set bits in all (returned to
-// every invocation of the workgroup); the words from `offset` on in both.
-uint scanWords(Uints masks, Uints starts, uint offset) {
+// every invocation of the workgroup).
+uint scanWords(Uints masks, Uints starts) {
     uint local = gl_LocalInvocationID.x, n = wordCount();
     uint chunk = (n + CULL_WORKGROUP_SIZE - 1) / CULL_WORKGROUP_SIZE;
-    uint first = min(local * chunk, n) + offset, end = min(local * chunk + chunk, n) + offset;
+    uint first = min(local * chunk, n), end = min(first + chunk, n);
     uint sum = 0u;
     for (uint w = first; w < end; ++w) sum += bitCount(masks.v[w]);
     partial[local] = sum;
@@ -253,7 +229,7 @@ uint scanWords(Uints masks, Uints starts, uint offset) {
 
 void scan() {
     CullBuffers buffers = CullBuffers(params.buffers);
-    uint running = scanWords(Uints(buffers.masks), Uints(buffers.wordStarts), 0u);
+    uint running = scanWords(Uints(buffers.masks), Uints(buffers.wordStarts));
     Uints commands = Uints(buffers.commands);
     if (gl_LocalInvocationID.x == 0u) {
         // The compacted draw when it fits, else the full one: one of the two has an instance count of 0.
@@ -270,22 +246,11 @@ void scan() {
         commands.v[9] = 0u;
     }
 #ifdef CULL_SPLIT
-    // Class by class: each class's first workgroup of the raster stage and its first slot in the lists.
-    uint groups = 0u, small = 0u;
-    for (uint k = 0; k < CULL_BOX_CLASSES; ++k) {
-        uint count = scanWords(Uints(buffers.smallMasks), Uints(buffers.smallStarts), k * wordCount());
-        if (gl_LocalInvocationID.x == 0u) {
-            commands.v[CULL_COMMAND_GROUPS + k] = groups;
-            commands.v[CULL_COMMAND_SLOTS + k] = small;
-        }
-        groups += (count + CULL_WORKGROUP_SIZE - 1u) / CULL_WORKGROUP_SIZE;
-        small += count;
-    }
+    uint small = scanWords(Uints(buffers.smallMasks), Uints(buffers.smallStarts));
     if (gl_LocalInvocationID.x == 0u) {
-        commands.v[CULL_COMMAND_GROUPS + CULL_BOX_CLASSES] = groups;
-        commands.v[CULL_COMMAND_SLOTS + CULL_BOX_CLASSES] = small;
         // The raster stage's VkDispatchIndirectCommand (a 2D grid past 65,535 workgroups, as dispatchLinear
         // makes), then the small triangles' count.
+        uint groups = (small + CULL_WORKGROUP_SIZE - 1u) / CULL_WORKGROUP_SIZE;
         commands.v[CULL_COMMAND_RASTER] = min(groups, 65535u);
         commands.v[CULL_COMMAND_RASTER + 1] = max((groups + 65534u) / 65535u, 1u);
         commands.v[CULL_COMMAND_RASTER + 2] = 1u;
@@ -312,37 +277,24 @@ void compact() {
             ++slot;
         }
 #ifdef CULL_SPLIT
-        Uints list = Uints(buffers.smallList), commands = Uints(buffers.commands);
-        for (uint k = 0; k < CULL_BOX_CLASSES; ++k) {
-            uint small = Uints(buffers.smallMasks).v[k * wordCount() + w];
-            uint at = commands.v[CULL_COMMAND_SLOTS + k] + Uints(buffers.smallStarts).v[k * wordCount() + w];
-            for (; small != 0u; small &= small - 1u) list.v[at++] = 32u * w + uint(findLSB(small));
-        }
+        uint small = Uints(buffers.smallMasks).v[w];
+        uint at = Uints(buffers.smallStarts).v[w];
+        Uints list = Uints(buffers.smallList);
+        for (; small != 0u; small &= small - 1u) list.v[at++] = 32u * w + uint(findLSB(small));
 #endif
     }
 }
 
 #ifdef CULL_SPLIT
-// One invocation per vertex: its colour, once, where a vertex is shared by several small triangles.
-void light() {
-    uint v = LINEAR_INVOCATION_INDEX;
-    if (v < uint(textureSize(vertices)) / 2u) lit[v] = vec4(vertexColor(v), 1.0);
-}
-
-// One invocation per small triangle listed, each workgroup within one box class.
+// One invocation per small triangle listed.
 void rasterSmall() {
     CullBuffers buffers = CullBuffers(params.buffers);
-    Uints commands = Uints(buffers.commands);
-    uint group = gl_WorkGroupID.y * gl_NumWorkGroups.x + gl_WorkGroupID.x;
-    uint k = 0u;
-    while (k + 1u < CULL_BOX_CLASSES && group >= commands.v[CULL_COMMAND_GROUPS + k + 1u]) ++k;
-    uint i = (group - commands.v[CULL_COMMAND_GROUPS + k]) * CULL_WORKGROUP_SIZE + gl_LocalInvocationID.x;
-    uint slot = commands.v[CULL_COMMAND_SLOTS + k] + i;
-    if (slot >= commands.v[CULL_COMMAND_SLOTS + k + 1u]) return;
+    uint i = LINEAR_INVOCATION_INDEX;
+    if (i >= Uints(buffers.commands).v[CULL_COMMAND_RASTER + 3]) return;
     uvec3 v;
     vec4 c[3];
     vec2 s[3];
-    project(Uints(buffers.smallList).v[slot], v, c, s);
+    project(Uints(buffers.smallList).v[i], v, c, s);
     rasterise(v, c, s);
 }
 #endif
@@ -353,7 +305,6 @@ void main() {
     else if (stage == CULL_STAGE_SCAN) scan();
 #ifdef CULL_SPLIT
     else if (stage == CULL_STAGE_RASTER) rasterSmall();
-    else if (stage == CULL_STAGE_LIGHT) light();
 #endif
     else compact();
 }

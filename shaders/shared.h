@@ -98,22 +98,11 @@ struct MorphParams {
 #define CULL_STAGE_SCAN 1u     // one workgroup: each mask word's first output slot, and the draw commands
 #define CULL_STAGE_COMPACT 2u  // an invocation per mask word: its kept triangles' indices into their slots
 #define CULL_STAGE_RASTER 3u   // cull_split.comp: an invocation per small triangle, into the visibility buffer
-#define CULL_STAGE_LIGHT 4u    // cull_split.comp with SPEC_CULL_LIT_VERTICES: an invocation per vertex, its colour
-#define CULL_COMMAND_RASTER 10 // cull_split.comp: the raster stage's dispatch (3 uint) and count (1), in commands,
-                               // then per box class its first workgroup and its first slot in the list
-                               // (CULL_BOX_CLASSES + 1 uint each, the last the totals)
-#define CULL_COMMAND_GROUPS (CULL_COMMAND_RASTER + 4)
-#define CULL_COMMAND_SLOTS (CULL_COMMAND_GROUPS + CULL_BOX_CLASSES + 1)
-#define CULL_COMMAND_WORDS (CULL_COMMAND_SLOTS + CULL_BOX_CLASSES + 1)
-// cull_split.comp: the small triangles go into this many lists by the size of their screen box, class k holding
-// those up to (viewport.w >> (CULL_BOX_CLASSES - 1 - k)) pixels across, each rasterised by workgroups of its own
-// so that the SIMD lanes of a vector loop over boxes of about one size (docs/performance.md).
-#define CULL_BOX_CLASSES 3
+#define CULL_COMMAND_RASTER 10 // cull_split.comp: the raster stage's dispatch (3 uint) and count (1), in commands
 #define CULL_WORKGROUP_SIZE 256 // the scan stage is one such workgroup
 #define SPEC_CULL_BACK_FACES 1 // 1: also drop triangles that face away (closed surfaces)
 #define SPEC_CULL_COLOR 2      // cull_split.comp: 1 = shade the small triangles' pixels, 0 = depth only
 #define SPEC_CULL_VERTEX_COLORS 3 // cull_split.comp: 1 = a colour per vertex, 0 = one for all
-#define SPEC_CULL_LIT_VERTICES 4  // cull_split.comp: 1 = each vertex lit once (CULL_STAGE_LIGHT), 0 = per triangle
 
 // Cull pass push constants. `buffers` is the address of the table declared in cull.glsl (CullBuffers).
 struct CullParams {

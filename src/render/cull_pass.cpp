@@ -42,7 +42,6 @@ gpu::Pipeline stagePipeline(gpu::Context& context, VkDescriptorSetLayout layout,
     if (splitting) {
         constants.push_back({SPEC_CULL_COLOR, split->shade ? 1u : 0u});
         constants.push_back({SPEC_CULL_VERTEX_COLORS, split->perVertexColors ? 1u : 0u});
-        constants.push_back({SPEC_CULL_LIT_VERTICES, split->lightVertices && split->shade ? 1u : 0u});
     }
     return gpu::createComputePipeline(context, splitting ? gpu::shaders::cullSplitCompute() : gpu::shaders::cullCompute(),
                                       layout, sizeof(shader::CullParams), constants);
@@ -85,22 +84,15 @@ CullPass::CullPass(gpu::Context& context, const gpu::Buffer& indices, std::uint3
     wordStarts_ = gpu::Buffer(context, words * 4, kStorage, gpu::MemoryUse::DeviceLocal);
     compacted_ = gpu::Buffer(context, VkDeviceSize(capacity_) * 12, kStorage | VK_BUFFER_USAGE_INDEX_BUFFER_BIT,
                              gpu::MemoryUse::DeviceLocal);
-    // The split variant adds the raster stage's dispatch, the small triangles' count and each box class's first
-    // workgroup and list slot (CULL_COMMAND_RASTER).
-    static_assert(CULL_COMMAND_RASTER * sizeof(std::uint32_t) == 2 * sizeof(VkDrawIndexedIndirectCommand));
-    commands_ = gpu::Buffer(context, (split ? CULL_COMMAND_WORDS : CULL_COMMAND_RASTER) * sizeof(std::uint32_t),
+    // The split variant adds the raster stage's dispatch and the small triangles' count (CULL_COMMAND_RASTER).
+    commands_ = gpu::Buffer(context, 2 * sizeof(VkDrawIndexedIndirectCommand) + (split ? 16 : 0),
                             kStorage | VK_BUFFER_USAGE_INDIRECT_BUFFER_BIT | VK_BUFFER_USAGE_TRANSFER_SRC_BIT,
                             gpu::MemoryUse::DeviceLocal);
     if (split) {
-        // Every triangle may be small: the lists have room for all (4 bytes each, a third of the index buffer);
-        // a mask and a start a word per box class.
-        smallMasks_ = gpu::Buffer(context, CULL_BOX_CLASSES * words * 4, kStorage, gpu::MemoryUse::DeviceLocal);
-        smallStarts_ = gpu::Buffer(context, CULL_BOX_CLASSES * words * 4, kStorage, gpu::MemoryUse::DeviceLocal);
+        // Every triangle may be small: the list has room for all (4 bytes each, a third of the index buffer).
+        smallMasks_ = gpu::Buffer(context, words * 4, kStorage, gpu::MemoryUse::DeviceLocal);
+        smallStarts_ = gpu::Buffer(context, words * 4, kStorage, gpu::MemoryUse::DeviceLocal);
         smallList_ = gpu::Buffer(context, VkDeviceSize(triangleCount) * 4, kStorage, gpu::MemoryUse::DeviceLocal);
-        // The vertices' colours (a vec4 each), or a placeholder.
-        if (split->lightVertices && split->shade) litVertices_ = std::uint32_t(morphed.size() / 32);
-        lit_ = gpu::Buffer(context, 16 * VkDeviceSize(std::max<std::uint32_t>(litVertices_, 1)), kStorage,
-                           gpu::MemoryUse::DeviceLocal);
     }
     CullBuffers table{masks_.address(),
                       wordStarts_.address(),
@@ -111,9 +103,9 @@ CullPass::CullPass(gpu::Context& context, const gpu::Buffer& indices, std::uint3
                       split ? smallStarts_.address() : 0,
                       split ? smallList_.address() : 0};
     table_ = gpu::uploadBuffer(context, &table, sizeof table, kStorage);
-    // The split variant's visibility buffer is binding 2 and the vertices' colours binding 3, storage buffers.
+    // The split variant's visibility buffer is binding 2, a storage buffer.
     std::vector<const gpu::Buffer*> storage;
-    if (split) storage = {split->visibility, &lit_};
+    if (split) storage.push_back(split->visibility);
     texels_ = gpu::TexelBufferSet(context,
                                   {{&morphed, VK_FORMAT_R32G32B32A32_SFLOAT}, {&indices, kTriangleFormat}},
                                   VK_SHADER_STAGE_COMPUTE_BIT, nullptr, storage);
@@ -121,7 +113,6 @@ CullPass::CullPass(gpu::Context& context, const gpu::Buffer& indices, std::uint3
     scan_ = stagePipeline(context, texels_.layout(), CULL_STAGE_SCAN, backFaces, split);
     compact_ = stagePipeline(context, texels_.layout(), CULL_STAGE_COMPACT, backFaces, split);
     if (split) raster_ = stagePipeline(context, texels_.layout(), CULL_STAGE_RASTER, backFaces, split);
-    if (litVertices_ > 0) light_ = stagePipeline(context, texels_.layout(), CULL_STAGE_LIGHT, backFaces, split);
 }
 
 void CullPass::record(VkCommandBuffer cmd, const glm::mat4& viewProjection, std::uint32_t width,
@@ -152,8 +143,6 @@ void CullPass::record(VkCommandBuffer cmd, const glm::mat4& viewProjection, std:
     };
     constexpr VkPipelineStageFlags2 kCompute = VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT;
     constexpr VkAccessFlags2 kReadWrite = VK_ACCESS_2_SHADER_STORAGE_READ_BIT | VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT;
-    // The vertices' colours beside the classify stage (neither reads what the other writes).
-    if (litVertices_ > 0) stage(light_, litVertices_);
     stage(classify_, (std::uint64_t(triangleCount_) + 31) / 32);
     computeBarrier(cmd, kCompute, kCompute, kReadWrite);
     stage(scan_, CULL_WORKGROUP_SIZE);
@@ -177,16 +166,6 @@ std::uint32_t CullPass::keptTriangles() const {
     VkDrawIndexedIndirectCommand draws[2];
     std::memcpy(draws, bytes.data(), sizeof draws);
     return draws[0].instanceCount ? draws[0].indexCount / 3 : draws[1].indexCount / 3;
-}
-
-std::vector<std::uint32_t> CullPass::smallTriangles() const {
-    if (raster_.handle() == VK_NULL_HANDLE) return {};
-    std::vector<std::byte> bytes = gpu::downloadBuffer(*context_, commands_);
-    std::uint32_t slots[CULL_BOX_CLASSES + 1];
-    std::memcpy(slots, bytes.data() + CULL_COMMAND_SLOTS * sizeof(std::uint32_t), sizeof slots);
-    std::vector<std::uint32_t> counts;
-    for (std::uint32_t k = 0; k < CULL_BOX_CLASSES; ++k) counts.push_back(slots[k + 1] - slots[k]);
-    return counts;
 }
 
 void CullPass::draw(VkCommandBuffer cmd) const {

@@ -6,7 +6,6 @@
 #pragma once
 
 #include <cstdint>
-#include <vector>
 
 #include <glm/mat4x4.hpp>
 #include <vulkan/vulkan.h>
@@ -28,7 +27,6 @@ struct CullSplit {
     bool perVertexColors = false;
     bool shade = true;                   // false: depth only (hidden-line)
     float smallBox = 0.0f;               // the largest screen box, in pixels, of a triangle rasterised in compute
-    bool lightVertices = false;          // each vertex lit once by a stage of its own, else per small triangle
 };
 
 // The surface's lighting, for the split variant's colours (the surface pass's RasterParams).
@@ -66,8 +64,6 @@ public:
     // The triangles drawn by the last frame recorded and finished (reads the draw commands back; for tests and the
     // benchmark).
     std::uint32_t keptTriangles() const;
-    // With the split variant: the small triangles of that frame rasterised in compute, by box class.
-    std::vector<std::uint32_t> smallTriangles() const;
 
 private:
     gpu::Context* context_ = nullptr;
@@ -77,11 +73,10 @@ private:
     float margin_ = 0.0f;
     float smallBox_ = 0.0f;
     gpu::Buffer masks_, wordStarts_, compacted_, commands_, table_;
-    gpu::Buffer smallMasks_, smallStarts_, smallList_, lit_; // the split variant's
-    std::uint32_t litVertices_ = 0;                          // with CullSplit::lightVertices
+    gpu::Buffer smallMasks_, smallStarts_, smallList_; // the split variant's
 
     gpu::TexelBufferSet texels_;
-    gpu::Pipeline classify_, scan_, compact_, raster_, light_;
+    gpu::Pipeline classify_, scan_, compact_, raster_;
 };
 
 } // namespace vkmorph

@@ -276,7 +276,7 @@ std::unique_ptr<MorphRenderer::Segment> MorphRenderer::buildSegment(gpu::Context
                                     settings.vertexColors ? segment->morph.colors() : nullptr, modes.surface, color,
                                     depth);
     std::optional<CullSplit> split;
-    if (segment->visibility) split = segment->visibility->split(segment->morph.vertexCount());
+    if (segment->visibility) split = segment->visibility->split();
     if (segment->surface &&
         (segment->visibility ||
          CullPass::wanted(context, settings.raster.computeCull, segment->morph.vertexCount(),
@@ -430,10 +430,7 @@ MorphRenderer::TriangleCounts MorphRenderer::surfaceTriangles(std::uint32_t segm
     for (const auto& slot : passes_->slots) slot->wait();
     std::uint32_t all = segment.surface->triangleCount();
     if (!segment.cull) return {.triangles = all, .kept = all, .culled = false};
-    return {.triangles = all,
-            .kept = segment.cull->keptTriangles(),
-            .culled = true,
-            .computeClasses = segment.visibility ? segment.cull->smallTriangles() : std::vector<std::uint32_t>{}};
+    return {.triangles = all, .kept = segment.cull->keptTriangles(), .culled = true};
 }
 
 void MorphRenderer::recordFrame(VkCommandBuffer cmd, std::uint32_t segment, float t, const ExternalColorTarget& target,

@@ -71,9 +71,6 @@ public:
     struct TriangleCounts {
         std::uint32_t triangles = 0, kept = 0;
         bool culled = false; // the segment has a cull pass
-        // The small triangles rasterised in compute, by box class (see kComputeTriangleMaxBox); empty where the
-        // graphics pipeline draws the whole surface.
-        std::vector<std::uint32_t> computeClasses;
     };
     TriangleCounts surfaceTriangles(std::uint32_t segment) const;
 

@@ -66,16 +66,12 @@ VisibilityPass::VisibilityPass(gpu::Context& context, std::uint32_t width, std::
                                                     });
 }
 
-CullSplit VisibilityPass::split(std::uint32_t vertices) const {
-    // A vertex of a small triangle is shared by about six of them: where most vertices can be on screen (no more
-    // than a vertex a pixel) each is lit once, by a stage of its own, instead of once for each of its triangles.
-    bool lightVertices = std::uint64_t(vertices) <= std::uint64_t(width_) * height_;
+CullSplit VisibilityPass::split() const {
     return {.visibility = &keys_,
             .colors = colors_,
             .perVertexColors = perVertexColors_,
             .shade = color_,
-            .smallBox = kComputeTriangleMaxBox,
-            .lightVertices = lightVertices};
+            .smallBox = kComputeTriangleMaxBox};
 }
 
 void VisibilityPass::recordClear(VkCommandBuffer cmd) const {

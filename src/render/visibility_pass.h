@@ -26,9 +26,8 @@ namespace vkmorph {
 namespace gpu { class Context; }
 class SurfacePass;
 
-// Triangles whose screen box is at most this many pixels across (both ways) are rasterised in compute, in
-// CULL_BOX_CLASSES lists by box size (shaders/shared.h): up to a quarter of this, up to half, up to all of it.
-constexpr float kComputeTriangleMaxBox = 6.0f;
+// Triangles whose screen box is at most this many pixels across (both ways) are rasterised in compute.
+constexpr float kComputeTriangleMaxBox = 3.0f;
 
 // Whether a segment's surface of `vertices` and `triangles` is drawn with its small triangles in compute
 // (RasterSettings::path; Auto: from half a triangle a pixel on a CPU device, never on a GPU; docs/performance.md).
@@ -44,8 +43,8 @@ public:
     VisibilityPass(gpu::Context& context, std::uint32_t width, std::uint32_t height, const SurfacePass& surface,
                    const gpu::Buffer* morphedColors, bool color, VkFormat colorFormat, VkFormat depthFormat);
 
-    // What the cull pass rasterises into, with what, for a surface of `vertices` vertices.
-    CullSplit split(std::uint32_t vertices) const;
+    // What the cull pass rasterises into, with what.
+    CullSplit split() const;
 
     // Outside a rendering scope: before the cull pass, and after it.
     void recordClear(VkCommandBuffer cmd) const;

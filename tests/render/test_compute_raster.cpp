@@ -74,9 +74,6 @@ TEST_CASE("compute-rasterised edges and markers match the graphics pipeline's", 
                 settings.vertexShape = c.shape;
                 settings.vertexSize = c.size;
                 settings.camera.projection = projection;
-                // The surface stays on the graphics pipeline (its small triangles in compute differ by a level or
-                // two: the test below), so that the edges and markers compare exactly.
-                settings.raster.computeCull = Switch::Off;
                 RgbaImage graphics = renderWith(context, settings, RasterPath::Graphics, divisions);
                 RgbaImage compute = renderWith(context, settings, RasterPath::Compute, divisions);
                 test::ImageDifference d = test::compareImages(compute, graphics, 0);
@@ -214,8 +211,8 @@ TEST_CASE("the surface's small triangles in compute match the graphics pipeline'
                           {"surface+wire", true, false},
                           {"hidden-line", true, true}};
     for (Projection projection : {Projection::Orthographic, Projection::Perspective}) {
-        // Sparse (218 vertices, triangles of about 10 pixels), and dense
-        // (9,602 vertices, 2.5 triangles a pixel: nearly all in compute).
+        // Sparse (218 vertices, triangles of about 10 pixels: both paths draw some), and dense (9,602 vertices,
+        // 2.5 triangles a pixel: nearly all in compute).
         for (std::uint32_t divisions : {6u, 40u}) {
             for (const Case& c : cases) {
                 RenderSettings settings;
@@ -245,40 +242,6 @@ TEST_CASE("the surface's small triangles in compute match the graphics pipeline'
             }
         }
     }
-    REQUIRE(validation.messages() == 0);
-}
-
-// The small triangles go to the raster stage in box classes, each rasterised by workgroups of its own: a class
-// whose triangles were lost (or rasterised with another class's list) shows the background or what is behind.
-TEST_CASE("every box class of the surface's small triangles is drawn as the graphics pipeline draws it",
-          "[gpu][render][crast]") {
-    gpu::Context& context = test::validatedContext();
-    if (!context.bufferInt64Atomics()) {
-        WARN("the device has no 64-bit buffer atomics: the graphics pipeline draws every surface");
-        return;
-    }
-    test::ValidationScope validation(context);
-    RenderSettings settings;
-    settings.width = 128;
-    settings.height = 112;
-    settings.modes = parseModes("surface");
-    settings.camera.projection = Projection::Perspective;
-    // Between the sphere and the cube, 24 divisions: some hundreds of triangles in each class (box up to 1.5,
-    // 3 and 6 pixels across).
-    MorphRenderer::TriangleCounts drawnBy;
-    RgbaImage graphics = renderWith(context, settings, RasterPath::Graphics, 24);
-    RgbaImage compute = renderWith(context, settings, RasterPath::Compute, 24, &drawnBy);
-    REQUIRE(drawnBy.computeClasses.size() == 3);
-    INFO("by class " << drawnBy.computeClasses[0] << ", " << drawnBy.computeClasses[1] << ", "
-                     << drawnBy.computeClasses[2] << "; the graphics pipeline drew " << drawnBy.kept << " of "
-                     << drawnBy.triangles);
-    for (std::uint32_t count : drawnBy.computeClasses) CHECK(count > 20);
-    test::ImageDifference d = test::compareImages(compute, graphics, 2);
-    const std::uint8_t background[3] = {31, 33, 41};
-    std::size_t drawn = test::pixelsDifferentFrom(graphics, background, 0);
-    INFO(d.failingPixels << " of " << drawn << " drawn pixels differ");
-    CHECK(drawn > 2000);
-    CHECK(d.failingPixels <= 2 + drawn / 1000);
     REQUIRE(validation.messages() == 0);
 }
 
