@@ -51,8 +51,11 @@ target_compile_definitions(vkmorph_gpu_tests PRIVATE
   ${MODEL_DIRS}
   VKMORPH_GOLDEN_DIR="${CMAKE_CURRENT_SOURCE_DIR}/golden"
   VKMORPH_TEST_OUTPUT_DIR="${CMAKE_CURRENT_BINARY_DIR}/output"
-  VKMORPH_CLI_PATH="$<TARGET_FILE:vkmorph_cli>")
-add_dependencies(vkmorph_gpu_tests vkmorph_cli)
+  VKMORPH_CLI_PATH="$<TARGET_FILE:vkmorph_cli>"
+  VKMORPH_PEAK_RSS_PATH="$<TARGET_FILE:vkmorph_peak_rss>")
+# A command's own peak memory, for the tests that bound it (tools/peak_rss.cpp says why a program of its own).
+add_executable(vkmorph_peak_rss tools/peak_rss.cpp)
+add_dependencies(vkmorph_gpu_tests vkmorph_cli vkmorph_peak_rss)
 catch_discover_tests(vkmorph_gpu_tests TEST_PREFIX "gpu: " ${TEST_SPEC}
   PROPERTIES ENVIRONMENT "VK_LOADER_DEBUG=;VKMORPH_VALIDATE=1")
 

@@ -1,4 +1,5 @@
 // `vkmorph bench`: morph throughput against vertex count, per stage, per mode (see README: Performance).
+#include <algorithm>
 #include <charconv>
 #include <cstdio>
 #include <cstdlib>
@@ -136,6 +137,7 @@ int runBench(const BenchCommand& c) {
     if (c.frames == 0) throw Error(ErrorKind::Usage, "--frames must be at least 1");
     if (!(c.seconds >= 0 && c.seconds <= 3600)) throw Error(ErrorKind::Usage, "--seconds must be in [0, 3600]");
     options.minFrames = c.frames;
+    options.maxFrames = std::max(options.maxFrames, c.frames); // --frames is at least: past the usual most too
     options.seconds = c.seconds;
     if (!(c.vertexSize > 0.0f && c.vertexSize <= 256.0f))
         throw Error(ErrorKind::Usage, "--vertex-size must be in (0, 256] pixels");

@@ -55,6 +55,17 @@ TEST_CASE("vkmorph bench measures every count and mode into CSV and JSON", "[cli
     }
 }
 
+TEST_CASE("vkmorph bench measures as many frames as --frames asks, more than it takes by time", "[cli][gpu][bench]") {
+    // A row takes frames until --seconds have passed, at most 200 of them; --frames is at least, past that too.
+    fs::path dir = test::testOutputDir("cli-bench-frames");
+    CliResult r = runCli("bench --counts 8 --modes points -s 16x16 --frames 201 --seconds 0 --no-startup --no-stream "
+                         "--csv f.csv",
+                         dir);
+    INFO(r.output);
+    REQUIRE(r.exitCode == 0);
+    CHECK_THAT(readText(dir / "f.csv"), Catch::Contains(",points,16,16,201,"));
+}
+
 TEST_CASE("vkmorph bench measures start-up cold and warm, and a model", "[cli][gpu][bench]") {
     fs::path dir = test::testOutputDir("cli-bench-startup");
     CliResult r = runCli("bench --model " VKMORPH_MODELS_DIR "/spot.obj --modes surface -s 64x48 --frames 1 "

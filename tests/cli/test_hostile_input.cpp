@@ -12,7 +12,6 @@
 #include <vector>
 
 #include <spawn.h>
-#include <sys/resource.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -30,27 +29,28 @@ namespace {
 
 const std::string kTriangle = "v 0 0 0\nv 1 0 0\nv 0 1 0\n";
 
-// A CLI run with the peak resident memory of the process (wait4), to show that nothing was allocated for what a
-// file merely declares.
+// A CLI run with the peak resident memory of the process, to show that nothing was allocated for what a file
+// merely declares. vkmorph_peak_rss starts the CLI and measures it: a process started from this one would count
+// this one's memory, as large as the tests before have made it.
 struct MeasuredRun {
     int exitCode = -1;
     std::string output;
-    long maxRssKiB = 0;
+    long maxRssKiB = 0; // KiB; 0 where it could not be measured
 };
 
 MeasuredRun runMeasured(const std::string& args, const fs::path& dir) {
-    const fs::path log = dir / "cli-output.txt";
-    const std::string command = "cd '" + dir.string() + "' && VKMORPH_VALIDATE=1 exec '" VKMORPH_CLI_PATH "' " + args +
-                                " > '" + log.string() + "' 2>&1";
+    const fs::path log = dir / "cli-output.txt", peak = dir / "cli-peak-rss.txt";
+    fs::remove(peak);
+    const std::string command = "cd '" + dir.string() + "' && VKMORPH_VALIDATE=1 exec '" VKMORPH_PEAK_RSS_PATH "' '" +
+                                peak.string() + "' '" VKMORPH_CLI_PATH "' " + args + " > '" + log.string() + "' 2>&1";
     const char* argv[] = {"/bin/sh", "-c", command.c_str(), nullptr};
     pid_t pid = 0;
     MeasuredRun run;
     if (posix_spawn(&pid, "/bin/sh", nullptr, nullptr, const_cast<char**>(argv), environ) != 0) return run;
     int status = 0;
-    rusage usage{};
-    if (wait4(pid, &status, 0, &usage) == pid && WIFEXITED(status)) run.exitCode = WEXITSTATUS(status);
-    run.maxRssKiB = usage.ru_maxrss;
+    if (waitpid(pid, &status, 0) == pid && WIFEXITED(status)) run.exitCode = WEXITSTATUS(status);
     run.output = test::readText(log);
+    run.maxRssKiB = fs::exists(peak) ? std::stol(test::readText(peak)) : 0; // 0: not measured (checked)
     return run;
 }
 
@@ -211,6 +211,7 @@ TEST_CASE("hostile input: 10^8 declared elements in a small file", "[cli][hostil
         CHECK_THAT(r.output, Contains(std::string("declared.obj:6: ") + c.message));
         CHECK_FALSE(fs::exists(dir / "never-written"));
         // 10^8 of anything would be at least 400 MB; the process, sanitizers and all, stays far below that.
+        CHECK(r.maxRssKiB > 0);
         CHECK(r.maxRssKiB < 200 * 1024);
     }
 }
@@ -237,6 +238,7 @@ TEST_CASE("hostile input: a 1 GB line", "[cli][hostile]") {
     CHECK(r.exitCode == 2);
     CHECK_THAT(r.output, Contains("long-line.obj:4: the line is longer than 16 MiB, the most an OBJ line may hold"));
     CHECK_FALSE(fs::exists(dir / "never-written"));
+    CHECK(r.maxRssKiB > 0);
     CHECK(r.maxRssKiB < 256 * 1024);
 }
 
