@@ -82,8 +82,8 @@ BlendCaps blendCaps(float reach, float t);
 // reach is at most kSpeckReach.
 void removeSpecks(const VolumeField& field, std::vector<float>& blend, std::uint32_t reach);
 
-// removeSpecks' reach at t for a field whose speckReach is `most`: 0 at the ends and next to them, so the frames
-// beside an end keep the end's own small parts, rising to `most` in the middle.
+// removeSpecks' reach at t for a field whose speckReach is `most`: 0 at the ends and within 1 / (4 most) of the
+// way from them, one more every 1 / (4 most) of the way, `most` from a quarter of the way to three quarters.
 std::uint32_t speckReach(std::uint32_t most, float t);
 
 // The volume a closed, outward-wound surface encloses (the divergence theorem over its triangles).
