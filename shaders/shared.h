@@ -125,7 +125,7 @@ struct CullParams {
 #define VOLUME_STAGE_CLASSIFY 1u // an invocation per 32 samples: a bit per cell that changes sign, quads per word
 #define VOLUME_STAGE_SCAN 2u     // one workgroup: each word's first vertex and quad, and the draw commands
 #define VOLUME_STAGE_EMIT 3u     // an invocation per 32 samples: their vertices and quads
-#define VOLUME_STAGE_SPECKS 4u   // an invocation per 32 samples: mark the samples of the specks removeSpecks takes out
+#define VOLUME_STAGE_SPECKS 4u   // over the blend's list of samples near the surface: mark the specks' samples
 #define VOLUME_STAGE_FLIP 5u     // an invocation per 32 samples: the marked samples change sign
 #define SPECK_REACH_MOST 3       // kSpeckReach: the most removeSpecks takes
 #define VOLUME_WORKGROUP_SIZE 256

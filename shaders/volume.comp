@@ -4,11 +4,12 @@
 #extension GL_EXT_buffer_reference_uvec2 : require
 #include "shared.h"
 
-// The volumetric morph's frame: blend the two fields, take out its specks (removeSpecks), find the cells whose corners change sign (one vertex each, at
-// the mean of the crossings on the cell's edges, normal from the trilinear field's gradient) and the grid edges that
-// change sign (a quad each between the four cells about it, two triangles counter-clockwise from outside). A prefix
-// sum over 32-sample words puts every vertex and quad in the slot polygonise() gives it on the CPU, so frames are
-// deterministic and the raster passes draw them with indirect draws.
+// The volumetric morph's frame: blend the two fields, take out its specks (removeSpecks), find the cells whose
+// corners change sign (one vertex each, at the mean of the crossings on the cell's edges, normal from the trilinear
+// field's gradient) and the grid edges that change sign (a quad each between the four cells about it, two
+// triangles counter-clockwise from outside). A prefix sum over 32-sample words puts every vertex and quad in the
+// slot polygonise() gives it on the CPU, so frames are deterministic and the raster passes draw them with indirect
+// draws.
 
 layout(local_size_x = VOLUME_WORKGROUP_SIZE) in;
 layout(constant_id = SPEC_VOLUME_STAGE) const uint stage = VOLUME_STAGE_BLEND;

@@ -85,10 +85,13 @@ VolumePass::VolumePass(gpu::Context& context, const VolumeField& field, const gl
     if (field.liveWords.size() != (words + 31) / 32)
         throw Error(ErrorKind::Usage, "a volume segment needs its fields' live words");
     live_ = gpu::uploadBuffer(context, field.liveWords.data(), field.liveWords.size() * 4, kVolumeStorage);
-    std::vector<std::uint32_t> keep = field.keep;
-    if (keep.empty()) keep.assign(words, 0u);
-    if (keep.size() != words) throw Error(ErrorKind::Usage, "a volume segment's kept specks do not match its grid");
-    keep_ = gpu::uploadBuffer(context, keep.data(), keep.size() * 4, kVolumeStorage);
+    // The inputs' own specks (none kept where the field names none).
+    if (!field.keep.empty() && field.keep.size() != words)
+        throw Error(ErrorKind::Usage, "a volume segment's kept specks do not match its grid");
+    keep_ = gpu::uploadBuffer(context, VkDeviceSize(words) * 4, kVolumeStorage, [&](void* to) {
+        if (field.keep.empty()) std::memset(to, 0, words * 4);
+        else std::memcpy(to, field.keep.data(), words * 4);
+    });
     // Where the frames take out specks: a count, then the samples the specks stage looks at.
     if (speckReach_ > 0)
         candidates_ = gpu::Buffer(context, 4 * (VkDeviceSize(samples) + 1),

@@ -50,7 +50,8 @@ private:
     std::uint32_t speckReach_ = 0;
     float cell_ = 0.0f;
     glm::mat4 model_{1.0f};
-    gpu::Buffer fields_, live_, keep_, candidates_, blended_, words_, vertices_, triangles_, edges_, markers_, commands_, table_;
+    gpu::Buffer fields_, live_, keep_, candidates_, blended_, words_, vertices_, triangles_, edges_, markers_,
+        commands_, table_;
     gpu::Pipeline blend_, classify_, scan_, emit_, specks_, flip_; // specks_, flip_ only where speckReach_ > 0
 };
 
