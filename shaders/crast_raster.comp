@@ -4,24 +4,25 @@
 #extension GL_EXT_buffer_reference_uvec2 : require
 #include "shared.h"
 
-// 1-pixel solid edges or vertex markers (SPEC_CRAST_KIND), one invocation each, into the colour image or the
-// coverage buffer: the pixels the graphics pipeline's lines and marker quads cover (overlay.vert, line.vert), with
-// the same depth bias, clipping and depth test (LESS_OR_EQUAL against the surface's depth). lavapipe runs the
-// graphics front end (vertex shading, primitive setup, binning) on one thread; this runs on every core
-// (docs/performance.md).
+// 1-pixel solid edges or vertex markers (SPEC_CRAST_KIND), one invocation each, into the colour image, the coverage
+// buffer or the readback buffer (SPEC_CRAST_TARGET): the pixels the graphics pipeline's lines and marker quads
+// cover (overlay.vert, line.vert), with the same depth bias, clipping and depth test (LESS_OR_EQUAL against the
+// surface's depth). lavapipe runs the graphics front end (vertex shading, primitive setup, binning) on one thread;
+// this runs on every core (docs/performance.md).
 
 layout(local_size_x = CRAST_WORKGROUP_SIZE) in;
 
 layout(constant_id = SPEC_CRAST_KIND) const uint kind = CRAST_EDGES;
 layout(constant_id = SPEC_CRAST_TEXELS) const uint texels = 1;
 layout(constant_id = SPEC_CRAST_DEPTH_TEST) const uint depthTest = 1;
-layout(constant_id = SPEC_CRAST_COVERAGE) const uint toCoverage = 0;
+layout(constant_id = SPEC_CRAST_TARGET) const uint target = CRAST_TARGET_IMAGE;
 layout(constant_id = SPEC_CRAST_UNDER_MARKERS) const uint underMarkers = 0;
 layout(constant_id = SPEC_CRAST_SKIP_SAME) const uint skipSame = 0;
 
 layout(buffer_reference, std430, buffer_reference_align = 16) readonly buffer Vertices { vec4 v[]; };
 layout(buffer_reference, std430, buffer_reference_align = 4) readonly buffer Uints { uint v[]; };
 layout(buffer_reference, std430, buffer_reference_align = 4) writeonly buffer Coverage { uint v[]; };
+layout(buffer_reference, std430, buffer_reference_align = 4) buffer Pixels { uint v[]; };
 
 PUSH_CONSTANTS(ComputeRasterParams);
 
@@ -54,12 +55,17 @@ vec2 toPixels(vec4 clip) { return snapped((clip.xy / clip.w * 0.5 + 0.5) * param
 void cover(ivec2 q, float z, uint value) {
     if (params.depthLevels > 0.0) z = round(z * params.depthLevels) / params.depthLevels;
     if (depthTest != 0u && z > texelFetch(depthImage, q, 0).r) return;
-    if (toCoverage != 0u) {
-        Coverage(params.coverage).v[uint(q.y) * uint(params.sizing.z) + uint(q.x)] = value;
+    uint at = uint(q.y) * uint(params.sizing.z) + uint(q.x);
+    if (target == CRAST_TARGET_COVERAGE) {
+        Coverage(params.target).v[at] = value;
+        return;
+    }
+    uint color = value == CRAST_COVER_POINT ? params.pointColor : params.edgeColor;
+    // lavapipe stores one SIMD lane at a time but loads a vector at once: where markers pile up, reading first
+    // saves most stores (every store of this dispatch writes the same colour, so a stale read only costs one).
+    if (target == CRAST_TARGET_BUFFER) {
+        if (skipSame == 0u || Pixels(params.target).v[at] != color) Pixels(params.target).v[at] = color;
     } else {
-        uint color = value == CRAST_COVER_POINT ? params.pointColor : params.edgeColor;
-        // lavapipe stores one SIMD lane at a time but loads a vector at once: where markers pile up, reading first
-        // saves most stores (every store of this dispatch writes the same colour, so a stale read only costs one).
         if (skipSame == 0u || imageLoad(colorImage, q).x != color) imageStore(colorImage, q, uvec4(color));
     }
 }

@@ -195,12 +195,15 @@ struct OverlayParams {
 #define SPEC_CRAST_KIND 0       // CRAST_EDGES or CRAST_POINTS
 #define SPEC_CRAST_TEXELS 1     // 1: vertices and elements read as texels (set 0, bindings 0 and 1), 0: by address
 #define SPEC_CRAST_DEPTH_TEST 2 // 1: tested against the depth image (set 0, binding 2); 0: nothing drew depth
-#define SPEC_CRAST_COVERAGE 3   // 1: into the coverage buffer (params.coverage), 0: into the colour image
+#define SPEC_CRAST_TARGET 3     // where a covered pixel goes: CRAST_TARGET_*
 #define SPEC_CRAST_UNDER_MARKERS 4 // edges, 1: every vertex's marker is drawn over them and nothing tests depth
                                    // (an edge pixel inside an endpoint's marker is left to the marker)
 #define SPEC_CRAST_SKIP_SAME 5  // 1: a pixel that already holds the colour is not stored again (dense markers)
 #define CRAST_EDGES 0
 #define CRAST_POINTS 1
+#define CRAST_TARGET_IMAGE 0    // its colour into the colour image (set 0, binding 3)
+#define CRAST_TARGET_COVERAGE 1 // CRAST_COVER_* into the coverage buffer (params.target), resolved afterwards
+#define CRAST_TARGET_BUFFER 2   // its colour into a buffer of RGBA8 pixels row by row (params.target): the readback
 #define CRAST_COVER_EDGE 1u     // coverage values; 0 is empty
 #define CRAST_COVER_POINT 2u
 
@@ -211,11 +214,11 @@ struct ComputeRasterParams {
     float depthBias;     // toward the camera (clip space, times w)
     float depthLevels;   // 2^bits - 1 of a UNORM depth image (the depth is rounded to it as the attachment stores
                          // it), 0 for a float one
-    uint edgeColor;      // RGBA8 (packUnorm4x8), written into the colour image where `coverage` is 0
+    uint edgeColor;      // RGBA8 (packUnorm4x8), written into the colour image or buffer
     uint pointColor;
     address morphed;     // MORPHED_VERTEX_FLOATS floats per vertex
     address elements;    // two vertex indices per edge, or one per marker
-    address coverage;    // width * height uint, row by row; 0: the colour image itself (set 0, binding 3)
+    address target;      // width * height uint, row by row (CRAST_TARGET_COVERAGE, _BUFFER); 0: the colour image
     uint count;          // edges or markers
     float markerBias;    // the markers' depth bias (for edges under markers: which endpoints' markers are drawn)
 };

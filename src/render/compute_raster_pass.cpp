@@ -10,6 +10,11 @@
 #include "shared.h"
 
 namespace vkmorph {
+
+static_assert(std::uint32_t(ComputeRasterTarget::Image) == CRAST_TARGET_IMAGE &&
+              std::uint32_t(ComputeRasterTarget::Coverage) == CRAST_TARGET_COVERAGE &&
+              std::uint32_t(ComputeRasterTarget::Buffer) == CRAST_TARGET_BUFFER);
+
 namespace {
 
 // Auto (docs/performance.md): on a CPU device the compute pass wins from about 1/64 edge or marker per pixel on
@@ -50,7 +55,7 @@ ComputeRasterPass::ComputeRasterPass(gpu::Context& context, const gpu::Buffer& m
                                      const std::vector<std::uint32_t>* edges, const std::vector<std::uint32_t>* points,
                                      const RenderSettings& settings, VkImageView depthView, VkFormat depthFormat,
                                      bool depthTested, bool markersOnEveryVertex, VkImageView colorStorage,
-                                     VkFormat colorFormat)
+                                     VkFormat colorFormat, ComputeRasterTarget usualTarget)
     : context_(&context), width_(settings.width), height_(settings.height), markerSize_(settings.vertexSize),
       roundMarkers_(settings.vertexShape == VertexShape::Circle), morphed_(morphed.address()) {
     depthLevels_ = depthFormat == VK_FORMAT_D16_UNORM ? 65535.0f : 0.0f;
@@ -101,15 +106,14 @@ ComputeRasterPass::ComputeRasterPass(gpu::Context& context, const gpu::Buffer& m
         k.constants = {{SPEC_CRAST_KIND, kind},
                        {SPEC_CRAST_TEXELS, texels ? 1u : 0u},
                        {SPEC_CRAST_DEPTH_TEST, depthTested ? 1u : 0u},
-                       {SPEC_CRAST_COVERAGE, 0u},
                        {SPEC_CRAST_UNDER_MARKERS, kind == CRAST_EDGES && underMarkers ? 1u : 0u},
                        {SPEC_CRAST_SKIP_SAME, kind == CRAST_POINTS && denseMarkers ? 1u : 0u}};
-        k.pipeline = gpu::createComputePipeline(context, gpu::shaders::computeRaster(), k.set.layout(),
-                                                sizeof(shader::ComputeRasterParams), k.constants);
         return k;
     };
     if (edges) edges_.emplace(makeKind(*edges, 2, CRAST_EDGES));
     if (points) points_.emplace(makeKind(*points, 1, CRAST_POINTS));
+    if (edges_) pipeline(*edges_, usualTarget);
+    if (points_) pipeline(*points_, usualTarget);
 
     resolve_ = gpu::createGraphicsPipeline(context, {
                                                         .vertexShader = gpu::shaders::coverageResolveVertex(),
@@ -122,8 +126,19 @@ ComputeRasterPass::ComputeRasterPass(gpu::Context& context, const gpu::Buffer& m
                                                     });
 }
 
+const gpu::Pipeline& ComputeRasterPass::pipeline(const Kind& kind, ComputeRasterTarget target) const {
+    std::optional<gpu::Pipeline>& made = kind.pipelines[std::size_t(target)];
+    if (!made) {
+        std::vector<gpu::SpecializationConstant> constants = kind.constants;
+        constants.push_back({SPEC_CRAST_TARGET, std::uint32_t(target)});
+        made = gpu::createComputePipeline(*context_, gpu::shaders::computeRaster(), kind.set.layout(),
+                                          sizeof(shader::ComputeRasterParams), constants);
+    }
+    return *made;
+}
+
 void ComputeRasterPass::recordKind(VkCommandBuffer cmd, const Kind& kind, const ComputeRasterFrame& frame,
-                                   bool points, bool coverage) const {
+                                   bool points, ComputeRasterTarget target, VkDeviceAddress buffer) const {
     if (kind.count == 0) return;
     shader::ComputeRasterParams params{
         .viewProjection = frame.viewProjection,
@@ -134,20 +149,13 @@ void ComputeRasterPass::recordKind(VkCommandBuffer cmd, const Kind& kind, const 
         .pointColor = glm::packUnorm4x8(frame.pointColor),
         .morphed = morphed_,
         .elements = kind.elements.address(),
-        .coverage = coverage ? coverage_.address() : 0,
+        .target = target == ComputeRasterTarget::Coverage ? coverage_.address()
+                  : target == ComputeRasterTarget::Buffer ? buffer
+                                                          : 0,
         .count = kind.count,
         .markerBias = frame.pointBias,
     };
-    // The coverage variant is made at its first use: only an application's own image needs it.
-    if (coverage && !kind.coveragePipeline) {
-        std::vector<gpu::SpecializationConstant> constants = kind.constants;
-        for (gpu::SpecializationConstant& c : constants)
-            if (c.id == SPEC_CRAST_COVERAGE) c.value = 1u;
-        kind.coveragePipeline = gpu::createComputePipeline(*context_, gpu::shaders::computeRaster(),
-                                                           kind.set.layout(), sizeof(shader::ComputeRasterParams),
-                                                           constants);
-    }
-    const gpu::Pipeline& pipeline = coverage ? *kind.coveragePipeline : kind.pipeline;
+    const gpu::Pipeline& pipeline = this->pipeline(kind, target);
     vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, pipeline.handle());
     VkDescriptorSet set = kind.set.set();
     vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, pipeline.layout(), 0, 1, &set, 0, nullptr);
@@ -155,7 +163,9 @@ void ComputeRasterPass::recordKind(VkCommandBuffer cmd, const Kind& kind, const 
     gpu::dispatchLinear(cmd, context_->limits(), kind.count, CRAST_WORKGROUP_SIZE);
 }
 
-void ComputeRasterPass::record(VkCommandBuffer cmd, const ComputeRasterFrame& frame, bool coverage) const {
+void ComputeRasterPass::record(VkCommandBuffer cmd, const ComputeRasterFrame& frame, ComputeRasterTarget target,
+                               VkDeviceAddress buffer) const {
+    bool coverage = target == ComputeRasterTarget::Coverage;
     if (coverage) {
         // The previous frame's rasterisation and resolve are done with the coverage before it is cleared.
         gpu::bufferBarrier(cmd, coverage_.handle(),
@@ -166,13 +176,13 @@ void ComputeRasterPass::record(VkCommandBuffer cmd, const ComputeRasterFrame& fr
         gpu::bufferBarrier(cmd, coverage_.handle(), VK_PIPELINE_STAGE_2_CLEAR_BIT, VK_ACCESS_2_TRANSFER_WRITE_BIT,
                            VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT, VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT);
     }
-    // Edges, then markers over them (into the colour image, or the coverage buffer).
-    if (edges_) recordKind(cmd, *edges_, frame, false, coverage);
+    // Edges, then markers over them (into the colour image, the coverage buffer or the buffer).
+    if (edges_) recordKind(cmd, *edges_, frame, false, target, buffer);
     if (edges_ && points_) // (dense markers read the pixels they store)
         gpu::memoryBarrier(cmd, VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT, VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT,
                            VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT,
                            VK_ACCESS_2_SHADER_STORAGE_READ_BIT | VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT);
-    if (points_) recordKind(cmd, *points_, frame, true, coverage);
+    if (points_) recordKind(cmd, *points_, frame, true, target, buffer);
     if (coverage)
         gpu::bufferBarrier(cmd, coverage_.handle(), VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT,
                            VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT, VK_PIPELINE_STAGE_2_FRAGMENT_SHADER_BIT,

@@ -40,6 +40,13 @@ struct ComputeRasterChoice {
 // primitive for the graphics pipeline and many for an invocation that loops over them.
 constexpr float kComputeMarkerMaxSize = 16.0f;
 
+// Where the pass writes a frame's edges and markers.
+enum class ComputeRasterTarget : std::uint32_t {
+    Image = 0,    // the target's colour image, after the surface's rendering scope
+    Coverage = 1, // the coverage buffer, then recordResolve into an application's image
+    Buffer = 2,   // a buffer of RGBA8 pixels row by row (the frame's readback), where nothing else draws
+};
+
 // Decides, for a morph of `vertices` vertices, `edges` edges and `markers` markers per segment (the largest
 // segment's) in a frame of width x height on `context`'s device, which of the two overlays the compute pass draws
 // (RasterSettings::path; Auto: by the density of what it could take, docs/performance.md). The graphics pipeline
@@ -62,15 +69,18 @@ public:
     // `edges`: two vertex indices per edge (none: the graphics pipeline draws them); `points`: one per marker.
     // `morphed` is read as texels where it fits, else by address. `depthView`, `colorStorage`: the target's depth and
     // colour (OffscreenTarget::endRenderingForCompute, colorStorageView); `depthTested` false where nothing draws
-    // depth (no surface); `markersOnEveryVertex`: `points` names every vertex (so both ends of every edge).
+    // depth (no surface); `markersOnEveryVertex`: `points` names every vertex (so both ends of every edge);
+    // `usualTarget`: where most frames go (its pipelines are made here, the others' at their first use).
     ComputeRasterPass(gpu::Context& context, const gpu::Buffer& morphed, const std::vector<std::uint32_t>* edges,
                       const std::vector<std::uint32_t>* points, const RenderSettings& settings, VkImageView depthView,
                       VkFormat depthFormat, bool depthTested, bool markersOnEveryVertex, VkImageView colorStorage,
-                      VkFormat colorFormat);
+                      VkFormat colorFormat, ComputeRasterTarget usualTarget);
 
-    // Outside a rendering scope, with the depth readable and the colour image writable by compute shaders; into
-    // the coverage buffer where `coverage` (an external colour image), then recordResolve follows.
-    void record(VkCommandBuffer cmd, const ComputeRasterFrame& frame, bool coverage) const;
+    // Outside a rendering scope, with the depth readable and the colour image writable by compute shaders. Into
+    // the coverage buffer for an external colour image, then recordResolve follows; into `buffer` (its address,
+    // width * height uint, cleared to the background and writable by compute shaders) for Buffer.
+    void record(VkCommandBuffer cmd, const ComputeRasterFrame& frame, ComputeRasterTarget target,
+                VkDeviceAddress buffer = 0) const;
     // Inside the rendering scope that follows a record into the coverage buffer (colour only).
     void recordResolve(VkCommandBuffer cmd, const ComputeRasterFrame& frame) const;
 
@@ -79,12 +89,13 @@ private:
         std::uint32_t count = 0;
         gpu::Buffer elements;
         std::vector<gpu::SpecializationConstant> constants;
-        gpu::Pipeline pipeline;                            // into the colour image
-        mutable std::optional<gpu::Pipeline> coveragePipeline; // into the coverage buffer, made at its first use
+        // One a ComputeRasterTarget: the usual one made with the pass, the others at their first use.
+        mutable std::optional<gpu::Pipeline> pipelines[3];
         gpu::TexelBufferSet set; // vertices, elements, depth
     };
+    const gpu::Pipeline& pipeline(const Kind& kind, ComputeRasterTarget target) const;
     void recordKind(VkCommandBuffer cmd, const Kind& kind, const ComputeRasterFrame& frame, bool points,
-                    bool coverage) const;
+                    ComputeRasterTarget target, VkDeviceAddress buffer) const;
 
     gpu::Context* context_ = nullptr;
     std::uint32_t width_ = 0, height_ = 0;

@@ -81,6 +81,16 @@ ComputeRasterChoice chooseRaster(gpu::Context& context, const RenderSettings& s,
     return chooseComputeRaster(context, s, edges, markers);
 }
 
+// Whether the compute raster pass draws every frame outside a volume's by itself (no surface, and the edges and
+// markers the modes ask for all in compute) on a device whose memory is host memory: then it writes the frame
+// straight into the readback buffer, without the rendering scope, its clears and the copy (docs/performance.md).
+// On a GPU the readback buffer is host memory across a bus, and the frame stays in the colour image.
+bool computeDrawsAlone(gpu::Context& context, const RenderSettings& s, const ComputeRasterChoice& compute) {
+    const RenderModes& m = s.modes;
+    return compute.any() && !m.surface && !m.hiddenLine && (!m.wire || compute.edges) &&
+           (!m.points || compute.points) && context.info().type == "cpu";
+}
+
 const Transform& modelTransform(const RenderSettings& s, std::uint32_t key) {
     static const Transform identity;
     return key < s.models.size() ? s.models[key] : identity;
@@ -199,7 +209,10 @@ MorphRenderer::MorphRenderer(gpu::Context& context, std::vector<MorphSegment> se
     ComputeRasterChoice computeRaster = chooseRaster(context, settings, segments);
     passes_.reset(new Passes{
         .target = OffscreenTarget(context, settings.width, settings.height, settings.samples, kFramesInFlight,
-                                  computeRaster.any()),
+                                  computeRaster.any(),
+                                  computeDrawsAlone(context, settings, computeRaster)
+                                      ? std::optional<glm::vec4>(toGlm(settings.background))
+                                      : std::nullopt),
         .slots = {},
         .pending = {},
         .nextSlot = 0,
@@ -301,7 +314,9 @@ std::unique_ptr<MorphRenderer::Segment> MorphRenderer::buildSegment(gpu::Context
         segment->compute.emplace(context, segment->morph.output(), computeRaster.edges ? &edges : nullptr,
                                  computeRaster.points ? &points : nullptr, settings, passes_->target.depthView(),
                                  depth, modes.surface || modes.hiddenLine, s.start.points.empty(),
-                                 passes_->target.colorStorageView(), color);
+                                 passes_->target.colorStorageView(), color,
+                                 passes_->target.computeReadback() ? ComputeRasterTarget::Buffer
+                                                                   : ComputeRasterTarget::Image);
     if (modes.wire || modes.hiddenLine || modes.points) clock.lap("edges and markers");
     return segment;
 }
@@ -332,7 +347,7 @@ void MorphRenderer::submit(std::uint32_t segment, float t, float sequenceFractio
     std::uint32_t slot = p.nextSlot;
     gpu::FrameCommands& commands = *p.slots[slot];
     VkCommandBuffer cmd = commands.begin();
-    record(cmd, segment, nullptr, t, sequenceFraction, nullptr);
+    record(cmd, segment, nullptr, t, sequenceFraction, nullptr, slot);
     p.target.endRenderingAndCopy(cmd, slot);
     commands.submit();
     p.pending.push_back(slot);
@@ -401,7 +416,7 @@ MorphRenderer::StageTimes MorphRenderer::renderFrameMeasured(std::uint32_t segme
     commands.submitAndWait();
     cmd = commands.begin();
     clock.begin(cmd, 2);
-    recordRaster(cmd, segment, sequenceFraction, nullptr, false, volume);
+    recordRaster(cmd, segment, sequenceFraction, nullptr, 0, false, volume);
     p.target.endRendering(cmd);
     clock.end(cmd, 2);
     commands.submitAndWait();
@@ -436,7 +451,7 @@ MorphRenderer::TriangleCounts MorphRenderer::surfaceTriangles(std::uint32_t segm
 
 void MorphRenderer::recordFrame(VkCommandBuffer cmd, std::uint32_t segment, float t, const ExternalColorTarget& target,
                                 float sequenceFraction) {
-    record(cmd, segment, nullptr, t, sequenceFraction, &target);
+    record(cmd, segment, nullptr, t, sequenceFraction, &target, 0);
     passes_->target.endRendering(cmd);
 }
 
@@ -446,7 +461,7 @@ void MorphRenderer::renderFrame(std::uint32_t segment, const MorphWeights& weigh
     if (!p.pending.empty())
         throw Error(ErrorKind::Usage, "renderFrame with pipelined frames pending: receive them first");
     VkCommandBuffer cmd = p.slots[0]->begin();
-    record(cmd, segment, &weights, 0.0f, sequenceFraction, nullptr);
+    record(cmd, segment, &weights, 0.0f, sequenceFraction, nullptr, 0);
     p.target.endRenderingAndCopy(cmd, 0);
     p.slots[0]->submitAndWait();
     p.target.read(into, 0);
@@ -460,16 +475,16 @@ MorphRenderer::Segment& MorphRenderer::segmentAt(std::uint32_t index) const {
 }
 
 void MorphRenderer::record(VkCommandBuffer cmd, std::uint32_t segmentIndex, const MorphWeights* weights, float t,
-                           float sequenceFraction, const ExternalColorTarget* external) {
+                           float sequenceFraction, const ExternalColorTarget* external, std::uint32_t slot) {
     Segment& segment = segmentAt(segmentIndex);
     if (volumeFrame(segment, weights, t)) {
         segment.volume->recordCompute(cmd, t);
-        recordRaster(cmd, segment, sequenceFraction, external, false, segment.volume.get());
+        recordRaster(cmd, segment, sequenceFraction, external, slot, false, segment.volume.get());
         return;
     }
     Segment& drawn = shownSegment(segment, t);
     recordMorph(cmd, drawn, weights, t);
-    recordRaster(cmd, drawn, sequenceFraction, external);
+    recordRaster(cmd, drawn, sequenceFraction, external, slot);
 }
 
 bool MorphRenderer::volumeFrame(const Segment& segment, const MorphWeights* weights, float t) {
@@ -508,11 +523,27 @@ void MorphRenderer::recordCull(VkCommandBuffer cmd, Segment& segment, const Came
 }
 
 void MorphRenderer::recordRaster(VkCommandBuffer cmd, Segment& segment, float sequenceFraction,
-                                 const ExternalColorTarget* external, bool withCull, const VolumeDraw* volume) const {
+                                 const ExternalColorTarget* external, std::uint32_t slot, bool withCull,
+                                 const VolumeDraw* volume) const {
     const RenderSettings& s = settings_;
     Passes& p = *passes_;
     std::uint32_t width = p.target.width(), height = p.target.height();
     CameraSetup camera = this->camera(sequenceFraction);
+    // Enough depth bias for an edge to win over the surface it lies on across its own width.
+    float bias = (0.5f * s.edgeWidth + 1.5f) * camera.depthPerPixel;
+    auto computeFrame = [&] {
+        return ComputeRasterFrame{.viewProjection = camera.viewProjection,
+                                  .edgeBias = bias,
+                                  .pointBias = 2.0f * bias,
+                                  .edgeColor = effectiveEdgeColor(s),
+                                  .pointColor = toGlm(s.vertexColor)};
+    };
+    if (segment.compute && !volume && !external && p.target.computeReadback()) {
+        // Nothing but the compute pass draws: straight into the readback buffer.
+        p.target.beginComputeReadback(cmd, slot);
+        segment.compute->record(cmd, computeFrame(), ComputeRasterTarget::Buffer, p.target.readbackAddress(slot));
+        return;
+    }
 
     if (withCull) recordCull(cmd, segment, camera);
     p.target.beginRendering(cmd, toGlm(s.background), external);
@@ -526,8 +557,6 @@ void MorphRenderer::recordRaster(VkCommandBuffer cmd, Segment& segment, float se
             if (segment.visibility) segment.visibility->recordResolve(cmd, params.baseColor.a);
         }
     }
-    // Enough depth bias for an edge to win over the surface it lies on across its own width.
-    float bias = (0.5f * s.edgeWidth + 1.5f) * camera.depthPerPixel;
     glm::vec4 viewport{0.0f, 0.0f, float(width), float(height)};
     if (segment.edges || volume) {
         float dash = s.edgeStyle == EdgeStyle::Dotted ? std::max(3.0f, 2.0f * s.edgeWidth) : 0.0f;
@@ -555,14 +584,10 @@ void MorphRenderer::recordRaster(VkCommandBuffer cmd, Segment& segment, float se
             segment.points->record(cmd, params, width, height);
     }
     if (segment.compute && !volume) { // a volume's frame draws its own edges and markers
-        ComputeRasterFrame frame{.viewProjection = camera.viewProjection,
-                                 .edgeBias = bias,
-                                 .pointBias = 2.0f * bias,
-                                 .edgeColor = effectiveEdgeColor(s),
-                                 .pointColor = toGlm(s.vertexColor)};
+        ComputeRasterFrame frame = computeFrame();
         // Straight into the target's colour image; an application's through the coverage buffer and a resolve.
         p.target.endRenderingForCompute(cmd, external != nullptr);
-        segment.compute->record(cmd, frame, external != nullptr);
+        segment.compute->record(cmd, frame, external ? ComputeRasterTarget::Coverage : ComputeRasterTarget::Image);
         if (external) {
             p.target.resumeColorRendering(cmd, external);
             segment.compute->recordResolve(cmd, frame);

@@ -97,8 +97,9 @@ public:
     const std::vector<StageTime>& setupStages() const { return setupStages_; }
 
 private:
+    // Into readback buffer `slot` where the compute raster pass alone draws the frame (else the caller's copy).
     void record(VkCommandBuffer cmd, std::uint32_t segment, const MorphWeights* weights, float t,
-                float sequenceFraction, const ExternalColorTarget* external);
+                float sequenceFraction, const ExternalColorTarget* external, std::uint32_t slot);
     struct Segment;
     Segment& segmentAt(std::uint32_t index) const;
     void recordMorph(VkCommandBuffer cmd, Segment& segment, const MorphWeights* weights, float t) const;
@@ -106,9 +107,9 @@ private:
     // The cull pass, where the segment has one (before the rendering scope).
     void recordCull(VkCommandBuffer cmd, Segment& segment, const CameraSetup& camera) const;
     // The rendering scope and its draws; first the cull pass unless `withCull` is false (recorded separately).
-    // With `volume`, its surface, edges and markers in place of the segment's.
+    // With `volume`, its surface, edges and markers in place of the segment's. `slot`: see record.
     void recordRaster(VkCommandBuffer cmd, Segment& segment, float sequenceFraction,
-                      const ExternalColorTarget* external, bool withCull = true,
+                      const ExternalColorTarget* external, std::uint32_t slot, bool withCull = true,
                       const VolumeDraw* volume = nullptr) const;
     // A volumetric segment (see MorphSegment::volume): whether the frame at t draws the volume, and which of its
     // ends' segments it draws otherwise.

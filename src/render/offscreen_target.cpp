@@ -30,11 +30,48 @@ void beginScope(VkCommandBuffer cmd, std::uint32_t width, std::uint32_t height,
     vkCmdBeginRendering(cmd, &info);
 }
 
+// `background` as a colour attachment's clear stores it, one RGBA8 pixel (drivers round halfway values their own
+// way: 0.7 is 178 on lavapipe, where packUnorm4x8 gives 179).
+std::uint32_t clearedPixel(gpu::Context& context, const glm::vec4& background) {
+    gpu::Image pixel(context, 1, 1, OffscreenTarget::kColorFormat,
+                     VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT | VK_IMAGE_USAGE_TRANSFER_SRC_BIT, VK_IMAGE_ASPECT_COLOR_BIT);
+    gpu::Buffer readback(context, 4, VK_BUFFER_USAGE_TRANSFER_DST_BIT, gpu::MemoryUse::Readback);
+    context.submitOnce([&](VkCommandBuffer cmd) {
+        gpu::imageBarrier(cmd, pixel.handle(), VK_IMAGE_ASPECT_COLOR_BIT, VK_IMAGE_LAYOUT_UNDEFINED,
+                          VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL, VK_PIPELINE_STAGE_2_NONE, 0,
+                          VK_PIPELINE_STAGE_2_COLOR_ATTACHMENT_OUTPUT_BIT, VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT);
+        VkRenderingAttachmentInfo color{
+            .sType = VK_STRUCTURE_TYPE_RENDERING_ATTACHMENT_INFO,
+            .imageView = pixel.view(),
+            .imageLayout = VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL,
+            .loadOp = VK_ATTACHMENT_LOAD_OP_CLEAR,
+            .storeOp = VK_ATTACHMENT_STORE_OP_STORE,
+            .clearValue = {.color = {{background.r, background.g, background.b, background.a}}},
+        };
+        beginScope(cmd, 1, 1, color, nullptr);
+        vkCmdEndRendering(cmd);
+        gpu::imageBarrier(cmd, pixel.handle(), VK_IMAGE_ASPECT_COLOR_BIT, VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL,
+                          VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL, VK_PIPELINE_STAGE_2_COLOR_ATTACHMENT_OUTPUT_BIT,
+                          VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT, VK_PIPELINE_STAGE_2_COPY_BIT,
+                          VK_ACCESS_2_TRANSFER_READ_BIT);
+        VkBufferImageCopy region{.imageSubresource = {VK_IMAGE_ASPECT_COLOR_BIT, 0, 0, 1}, .imageExtent = {1, 1, 1}};
+        vkCmdCopyImageToBuffer(cmd, pixel.handle(), VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL, readback.handle(), 1,
+                               &region);
+        gpu::bufferBarrier(cmd, readback.handle(), VK_PIPELINE_STAGE_2_COPY_BIT, VK_ACCESS_2_TRANSFER_WRITE_BIT,
+                           VK_PIPELINE_STAGE_2_HOST_BIT, VK_ACCESS_2_HOST_READ_BIT);
+    });
+    readback.invalidate();
+    std::uint32_t value = 0;
+    std::memcpy(&value, readback.mapped(), sizeof value);
+    return value;
+}
+
 } // namespace
 
 OffscreenTarget::OffscreenTarget(gpu::Context& context, std::uint32_t width, std::uint32_t height,
-                                 std::uint32_t samples, std::uint32_t readbackSlots, bool sampledDepth)
-    : sampledDepth_(sampledDepth && samples == 1) {
+                                 std::uint32_t samples, std::uint32_t readbackSlots, bool sampledDepth,
+                                 std::optional<glm::vec4> computeReadback)
+    : sampledDepth_(sampledDepth && samples == 1), computeReadback_(computeReadback && samples == 1) {
     std::string supported;
     if (!gpu::supportsSampleCount(context, samples, &supported))
         throw settingError("samples", std::to_string(samples) + " samples per pixel: " + context.info().name +
@@ -57,12 +94,18 @@ OffscreenTarget::OffscreenTarget(gpu::Context& context, std::uint32_t width, std
                             (sampledDepth_ ? VkImageUsageFlags(VK_IMAGE_USAGE_SAMPLED_BIT) : 0u),
                         depthAspect(depthFormat), samples_);
     for (std::uint32_t i = 0; i < std::max(readbackSlots, 1u); ++i)
-        readback_.emplace_back(context, VkDeviceSize(width) * height * 4, VK_BUFFER_USAGE_TRANSFER_DST_BIT,
+        readback_.emplace_back(context, VkDeviceSize(width) * height * 4,
+                               VK_BUFFER_USAGE_TRANSFER_DST_BIT |
+                                   (computeReadback_ ? VK_BUFFER_USAGE_STORAGE_BUFFER_BIT |
+                                                           VK_BUFFER_USAGE_SHADER_DEVICE_ADDRESS_BIT
+                                                     : VkBufferUsageFlags(0)),
                                gpu::MemoryUse::Readback);
+    if (computeReadback_) clearedBackground_ = clearedPixel(context, *computeReadback);
 }
 
 void OffscreenTarget::beginRendering(VkCommandBuffer cmd, const glm::vec4& background,
                                      const ExternalColorTarget* external) const {
+    wroteReadback_ = false;
     if (external) {
         // Whatever the application did with its image before must be finished and visible.
         gpu::imageBarrier(cmd, external->image, VK_IMAGE_ASPECT_COLOR_BIT, external->layout,
@@ -70,9 +113,13 @@ void OffscreenTarget::beginRendering(VkCommandBuffer cmd, const glm::vec4& backg
                           VK_ACCESS_2_MEMORY_WRITE_BIT, VK_PIPELINE_STAGE_2_COLOR_ATTACHMENT_OUTPUT_BIT,
                           VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT | VK_ACCESS_2_COLOR_ATTACHMENT_READ_BIT);
     } else {
-        // Old contents are discarded (UNDEFINED), but the previous frame's copy must have read them first.
+        // Old contents are discarded (UNDEFINED), but the previous frame's copy must have read them first (or, after
+        // a frame into a readback buffer, the compute shaders that had the image bound be done).
         gpu::imageBarrier(cmd, color_.handle(), VK_IMAGE_ASPECT_COLOR_BIT, VK_IMAGE_LAYOUT_UNDEFINED,
-                          VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL, VK_PIPELINE_STAGE_2_COPY_BIT, 0,
+                          VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL,
+                          VK_PIPELINE_STAGE_2_COPY_BIT |
+                              (computeReadback_ ? VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT : VkPipelineStageFlags2(0)),
+                          computeReadback_ ? VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT : VkAccessFlags2(0),
                           VK_PIPELINE_STAGE_2_COLOR_ATTACHMENT_OUTPUT_BIT, VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT);
     }
     VkImageView colorView = external ? external->view : color_.view();
@@ -195,8 +242,77 @@ void OffscreenTarget::resumeColorRendering(VkCommandBuffer cmd, const ExternalCo
     rendering_ = true;
 }
 
+void OffscreenTarget::beginComputeReadback(VkCommandBuffer cmd, std::uint32_t slot) const {
+    if (!computeReadback_) throw Error(ErrorKind::Usage, "beginComputeReadback: the target was made without computeReadback");
+    const gpu::Buffer& readback = readback_.at(slot);
+    // The host has read the slot's previous frame before it is submitted again (FrameCommands waits).
+    vkCmdFillBuffer(cmd, readback.handle(), 0, VK_WHOLE_SIZE, clearedBackground_);
+    // One barrier command (lavapipe flushes and waits at each): the cleared buffer for the compute shaders, and
+    // the two images, which they do not touch, put in the layouts their descriptors name (and made available to
+    // them as the descriptors allow: validation cannot tell they go unused). Their old contents go;
+    // the transitions come after the previous frames' uses and before the next frames' (a copy reads the colour,
+    // depth tests and compute shaders use the depth: the stages beginRendering waits for).
+    VkBufferMemoryBarrier2 cleared{
+        .sType = VK_STRUCTURE_TYPE_BUFFER_MEMORY_BARRIER_2,
+        .srcStageMask = VK_PIPELINE_STAGE_2_CLEAR_BIT,
+        .srcAccessMask = VK_ACCESS_2_TRANSFER_WRITE_BIT,
+        .dstStageMask = VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT,
+        .dstAccessMask = VK_ACCESS_2_SHADER_STORAGE_READ_BIT | VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT,
+        .srcQueueFamilyIndex = VK_QUEUE_FAMILY_IGNORED,
+        .dstQueueFamilyIndex = VK_QUEUE_FAMILY_IGNORED,
+        .buffer = readback.handle(),
+        .offset = 0,
+        .size = VK_WHOLE_SIZE,
+    };
+    VkImageMemoryBarrier2 images[2] = {
+        {
+            .sType = VK_STRUCTURE_TYPE_IMAGE_MEMORY_BARRIER_2,
+            .srcStageMask = VK_PIPELINE_STAGE_2_LATE_FRAGMENT_TESTS_BIT | VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT,
+            .srcAccessMask = VK_ACCESS_2_DEPTH_STENCIL_ATTACHMENT_WRITE_BIT,
+            .dstStageMask = VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT,
+            .dstAccessMask = VK_ACCESS_2_SHADER_SAMPLED_READ_BIT,
+            .oldLayout = VK_IMAGE_LAYOUT_UNDEFINED,
+            .newLayout = VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL,
+            .srcQueueFamilyIndex = VK_QUEUE_FAMILY_IGNORED,
+            .dstQueueFamilyIndex = VK_QUEUE_FAMILY_IGNORED,
+            .image = depth_.handle(),
+            .subresourceRange = {depth_.aspect(), 0, 1, 0, 1},
+        },
+        {
+            .sType = VK_STRUCTURE_TYPE_IMAGE_MEMORY_BARRIER_2,
+            .srcStageMask = VK_PIPELINE_STAGE_2_COLOR_ATTACHMENT_OUTPUT_BIT | VK_PIPELINE_STAGE_2_COPY_BIT |
+                            VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT,
+            .srcAccessMask = VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT | VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT,
+            .dstStageMask = VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT | VK_PIPELINE_STAGE_2_COPY_BIT,
+            .dstAccessMask = VK_ACCESS_2_SHADER_STORAGE_READ_BIT | VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT,
+            .oldLayout = VK_IMAGE_LAYOUT_UNDEFINED,
+            .newLayout = VK_IMAGE_LAYOUT_GENERAL,
+            .srcQueueFamilyIndex = VK_QUEUE_FAMILY_IGNORED,
+            .dstQueueFamilyIndex = VK_QUEUE_FAMILY_IGNORED,
+            .image = color_.handle(),
+            .subresourceRange = {VK_IMAGE_ASPECT_COLOR_BIT, 0, 1, 0, 1},
+        },
+    };
+    VkDependencyInfo dependency{
+        .sType = VK_STRUCTURE_TYPE_DEPENDENCY_INFO,
+        .bufferMemoryBarrierCount = 1,
+        .pBufferMemoryBarriers = &cleared,
+        .imageMemoryBarrierCount = 2,
+        .pImageMemoryBarriers = images,
+    };
+    vkCmdPipelineBarrier2(cmd, &dependency);
+    wroteReadback_ = true;
+}
+
 void OffscreenTarget::copyToReadback(VkCommandBuffer cmd, std::uint32_t slot) const {
     const gpu::Buffer& readback = readback_.at(slot);
+    if (wroteReadback_) {
+        gpu::bufferBarrier(cmd, readback.handle(), VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT,
+                           VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT, VK_PIPELINE_STAGE_2_HOST_BIT,
+                           VK_ACCESS_2_HOST_READ_BIT);
+        wroteReadback_ = false;
+        return;
+    }
     gpu::imageBarrier(cmd, color_.handle(), VK_IMAGE_ASPECT_COLOR_BIT, VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL,
                       VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL, VK_PIPELINE_STAGE_2_COLOR_ATTACHMENT_OUTPUT_BIT,
                       VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT, VK_PIPELINE_STAGE_2_COPY_BIT,

@@ -5,6 +5,7 @@
 #pragma once
 
 #include <cstdint>
+#include <optional>
 #include <vector>
 
 #include <glm/vec4.hpp>
@@ -34,8 +35,11 @@ public:
 
     // Throws a Usage Error when the device cannot render with `samples` samples per pixel. `sampledDepth`: the
     // depth is kept after rendering for compute shaders to read (see endRenderingForCompute); single-sampled only.
+    // `computeReadback`: compute shaders may also write a frame straight into a readback buffer, on this
+    // background (see beginComputeReadback); single-sampled only.
     OffscreenTarget(gpu::Context& context, std::uint32_t width, std::uint32_t height, std::uint32_t samples = 1,
-                    std::uint32_t readbackSlots = 1, bool sampledDepth = false);
+                    std::uint32_t readbackSlots = 1, bool sampledDepth = false,
+                    std::optional<glm::vec4> computeReadback = std::nullopt);
 
     // Whether the device's depth format can be read by compute shaders (sampled, one aspect).
     static bool canSampleDepth(gpu::Context& context);
@@ -60,8 +64,16 @@ public:
     // Ends the rendering scope the recorded commands have open, if any (into an external image, see
     // ExternalColorTarget, nothing more is needed).
     void endRendering(VkCommandBuffer cmd) const;
-    // Copies the rendered colour image into readback buffer `slot`.
+    // Copies the rendered colour image into readback buffer `slot`; after beginComputeReadback, copies nothing and
+    // makes what the compute shaders wrote visible to the host.
     void copyToReadback(VkCommandBuffer cmd, std::uint32_t slot = 0) const;
+    // For a frame drawn by compute shaders alone, in place of the rendering scope, the colour image and the copy:
+    // clears readback buffer `slot` to the `computeReadback` background (RGBA8, as the colour attachment's clear
+    // stores it) and makes it writable by compute shaders, at readbackAddress(slot), one uint a pixel row by row.
+    // Needs `computeReadback`; endRenderingAndCopy or copyToReadback ends the frame.
+    void beginComputeReadback(VkCommandBuffer cmd, std::uint32_t slot) const;
+    bool computeReadback() const { return computeReadback_; }
+    VkDeviceAddress readbackAddress(std::uint32_t slot) const { return readback_.at(slot).address(); }
     // The frame copied into `slot`; call after the copy's commands have been waited for.
     void read(RgbaImage& into, std::uint32_t slot = 0) const;
 
@@ -80,6 +92,10 @@ private:
     gpu::Image depth_;
     std::vector<gpu::Buffer> readback_;
     bool sampledDepth_ = false;
+    bool computeReadback_ = false;
+    std::uint32_t clearedBackground_ = 0; // with computeReadback: its background, cleared by the device
+    // Whether the commands being recorded wrote the frame into a readback buffer (beginComputeReadback).
+    mutable bool wroteReadback_ = false;
     // Whether the commands being recorded have a rendering scope open (endRenderingForCompute leaves none).
     mutable bool rendering_ = false;
 };

@@ -113,44 +113,54 @@ TEST_CASE("compute-rasterised edges are clipped at the near plane as lines are",
     REQUIRE(validation.messages() == 0);
 }
 
-// The compute pass writes the target's own colour image directly; an application's image, which need not be a
-// storage image, through its coverage buffer and a resolve draw: both give the same bytes.
+// The compute pass writes the target's own colour image directly (or, with nothing else drawn, the readback
+// buffer itself); an application's image, which need not be a storage image, through its coverage buffer and a
+// resolve draw: all give the same bytes, background included.
 TEST_CASE("compute-rasterised edges and markers draw into an application's colour image as into the target's",
           "[gpu][render][crast]") {
     gpu::Context& context = test::validatedContext();
     test::ValidationScope validation(context);
-    RenderSettings settings = smallFrame("surface+wire+points");
-    settings.raster.path = RasterPath::Compute;
-    MorphRenderer renderer(context, demoSphere(12), demoCube(12), settings);
-    RgbaImage own = renderer.renderFrame(0.5f);
+    for (const char* mode : {"surface+wire+points", "wire+points", "points"}) {
+        INFO(mode);
+        RenderSettings settings = smallFrame(mode);
+        settings.raster.path = RasterPath::Compute;
+        settings.background = Color{0.2f, 0.5f, 0.7f, 0.6f};
+        MorphRenderer renderer(context, demoSphere(12), demoCube(12), settings);
+        RgbaImage own = renderer.renderFrame(0.5f);
 
-    gpu::Image image(context, settings.width, settings.height, VK_FORMAT_R8G8B8A8_UNORM,
-                     VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT | VK_IMAGE_USAGE_TRANSFER_SRC_BIT, VK_IMAGE_ASPECT_COLOR_BIT);
-    VkDeviceSize bytes = VkDeviceSize(settings.width) * settings.height * 4;
-    gpu::Buffer readback(context, bytes, VK_BUFFER_USAGE_TRANSFER_DST_BIT, gpu::MemoryUse::Readback);
-    context.submitOnce([&](VkCommandBuffer cmd) {
-        renderer.recordFrame(cmd, 0, 0.5f, {.image = image.handle(), .view = image.view(),
-                                            .layout = VK_IMAGE_LAYOUT_UNDEFINED});
-        gpu::imageBarrier(cmd, image.handle(), VK_IMAGE_ASPECT_COLOR_BIT, VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL,
-                          VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL, VK_PIPELINE_STAGE_2_COLOR_ATTACHMENT_OUTPUT_BIT,
-                          VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT, VK_PIPELINE_STAGE_2_COPY_BIT,
-                          VK_ACCESS_2_TRANSFER_READ_BIT);
-        VkBufferImageCopy region{.imageSubresource = {VK_IMAGE_ASPECT_COLOR_BIT, 0, 0, 1},
-                                 .imageExtent = {settings.width, settings.height, 1}};
-        vkCmdCopyImageToBuffer(cmd, image.handle(), VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL, readback.handle(), 1,
-                               &region);
-        gpu::bufferBarrier(cmd, readback.handle(), VK_PIPELINE_STAGE_2_COPY_BIT, VK_ACCESS_2_TRANSFER_WRITE_BIT,
-                           VK_PIPELINE_STAGE_2_HOST_BIT, VK_ACCESS_2_HOST_READ_BIT);
-    });
-    readback.invalidate();
-    RgbaImage external{.width = settings.width, .height = settings.height, .pixels = std::vector<std::uint8_t>(bytes)};
-    std::memcpy(external.pixels.data(), readback.mapped(), bytes);
-    // And the target's own again after the external frame (its colour image was only bound meanwhile).
-    RgbaImage ownAgain = renderer.renderFrame(0.5f);
-    const std::uint8_t background[3] = {31, 33, 41};
-    CHECK(test::pixelsDifferentFrom(own, background, 0) > 1000);
-    CHECK(test::compareImages(external, own, 0).failingPixels == 0);
-    CHECK(test::compareImages(ownAgain, own, 0).failingPixels == 0);
+        gpu::Image image(context, settings.width, settings.height, VK_FORMAT_R8G8B8A8_UNORM,
+                         VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT | VK_IMAGE_USAGE_TRANSFER_SRC_BIT,
+                         VK_IMAGE_ASPECT_COLOR_BIT);
+        VkDeviceSize bytes = VkDeviceSize(settings.width) * settings.height * 4;
+        gpu::Buffer readback(context, bytes, VK_BUFFER_USAGE_TRANSFER_DST_BIT, gpu::MemoryUse::Readback);
+        context.submitOnce([&](VkCommandBuffer cmd) {
+            renderer.recordFrame(cmd, 0, 0.5f, {.image = image.handle(), .view = image.view(),
+                                                .layout = VK_IMAGE_LAYOUT_UNDEFINED});
+            gpu::imageBarrier(cmd, image.handle(), VK_IMAGE_ASPECT_COLOR_BIT,
+                              VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL, VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL,
+                              VK_PIPELINE_STAGE_2_COLOR_ATTACHMENT_OUTPUT_BIT, VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT,
+                              VK_PIPELINE_STAGE_2_COPY_BIT, VK_ACCESS_2_TRANSFER_READ_BIT);
+            VkBufferImageCopy region{.imageSubresource = {VK_IMAGE_ASPECT_COLOR_BIT, 0, 0, 1},
+                                     .imageExtent = {settings.width, settings.height, 1}};
+            vkCmdCopyImageToBuffer(cmd, image.handle(), VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL, readback.handle(), 1,
+                                   &region);
+            gpu::bufferBarrier(cmd, readback.handle(), VK_PIPELINE_STAGE_2_COPY_BIT, VK_ACCESS_2_TRANSFER_WRITE_BIT,
+                               VK_PIPELINE_STAGE_2_HOST_BIT, VK_ACCESS_2_HOST_READ_BIT);
+        });
+        readback.invalidate();
+        RgbaImage external{.width = settings.width,
+                           .height = settings.height,
+                           .pixels = std::vector<std::uint8_t>(bytes)};
+        std::memcpy(external.pixels.data(), readback.mapped(), bytes);
+        // And the target's own again after the external frame (its colour image was only bound meanwhile).
+        RgbaImage ownAgain = renderer.renderFrame(0.5f);
+        const std::uint8_t background[3] = {51, 128, 179};
+        CHECK(test::pixelsDifferentFrom(own, background, 0) > 500);
+        CHECK(test::compareImages(external, own, 0).failingPixels == 0);
+        CHECK(test::compareImages(ownAgain, own, 0).failingPixels == 0);
+        CHECK(own.pixels[3] == 153); // the background's alpha, where nothing is drawn (a corner)
+        CHECK(external.pixels[3] == 153);
+    }
     REQUIRE(validation.messages() == 0);
 }
 

@@ -108,6 +108,9 @@ TEST_CASE("A volume segment draws the inputs at its ends, the field between, in 
         RenderSettings settings;
         settings.width = settings.height = 96;
         settings.modes = parseModes(modes);
+        // Edges and markers alone in compute: the ends' frames go straight into the readback buffers, the
+        // middle's through the colour image, one after the other in the same frame slots.
+        settings.raster.path = RasterPath::Compute;
         Bounds both = merge(computeBounds(m.start), computeBounds(m.end));
         settings.fitBounds = Box{fromGlm(both.min), fromGlm(both.max)};
         MorphSegment segment{.start = m.start, .end = m.end, .startKey = 0, .endKey = 1, .volume = m.volume};
