@@ -7,6 +7,8 @@
 #include <numeric>
 #include <optional>
 
+#include <glm/geometric.hpp>
+
 #include "core/error.h"
 #include "gpu/context.h"
 #include "gpu/frame_commands.h"
@@ -46,13 +48,34 @@ void checkMesh(const RenderSettings& s, const MeshData& mesh) {
                                                     "mode; draw its points");
 }
 
+// Whether `triangles` over `positions` enclose a positive volume: wound counter-clockwise seen from outside
+// (front faces outwards), not inside out as some models come or as a mirroring transform leaves them.
+bool woundOutwards(const std::vector<glm::vec3>& positions, const std::vector<std::uint32_t>& triangles) {
+    double volume = 0.0;
+    for (std::size_t i = 0; i + 2 < triangles.size(); i += 3) {
+        if (std::max({triangles[i], triangles[i + 1], triangles[i + 2]}) >= positions.size()) return false;
+        glm::dvec3 a(positions[triangles[i]]), b(positions[triangles[i + 1]]), c(positions[triangles[i + 2]]);
+        volume += glm::dot(a, glm::cross(b, c));
+    }
+    return volume > 0.0;
+}
+
 // Back faces of a closed surface never show, so lavapipe need not set them up (half the triangles). The check
 // sorts the edges; past a few million triangles only a mesh that says it is closed (MeshData::closed) is culled.
-bool cullBackFaces(const RenderSettings& s, const MeshData& topology) {
+// Every shape of the segment (on the start's triangles) must face outwards, else its front faces would be the
+// ones culled. Needs the shapes' positions (before releaseVertices).
+bool cullBackFaces(const RenderSettings& s, const MorphSegment& segment) {
+    const MeshData& topology = segment.start;
     if (!s.raster.backFaceCulling) return false;
     constexpr std::size_t kLargestChecked = 4'000'000;
     if (!topology.closed && topology.triangleCount() > kLargestChecked) return false;
-    return isClosedSurface(topology);
+    if (!isClosedSurface(topology)) return false;
+    if (!woundOutwards(segment.start.positions, topology.triangles) ||
+        !woundOutwards(segment.end.positions, topology.triangles))
+        return false;
+    for (const MeshData& extra : segment.moreShapes)
+        if (!woundOutwards(extra.positions, topology.triangles)) return false;
+    return true;
 }
 
 // Where Vulkan lines draw what the quads would (see OverlayPass): 1-pixel solid edges. Markers stay quads:
@@ -265,12 +288,12 @@ std::unique_ptr<MorphRenderer::Segment> MorphRenderer::buildSegment(gpu::Context
                                                         .edges = std::nullopt,
                                                         .points = std::nullopt});
     clock.lap("morph pass (adjacency, upload)");
+    bool closed = (modes.surface || modes.hiddenLine) && cullBackFaces(settings, s);
+    if (modes.surface || modes.hiddenLine) clock.lap("closed-surface test");
     // The device holds its own copies from here on. Where device memory is host memory (lavapipe), keeping
     // the meshes' arrays as well would add their whole size to the peak (README: Performance, scale).
     for (MeshData* shape : {&s.start, &s.end}) releaseVertices(*shape);
     for (MeshData& extra : s.moreShapes) releaseVertices(extra);
-    bool closed = (modes.surface || modes.hiddenLine) && cullBackFaces(settings, s.start);
-    if (modes.surface || modes.hiddenLine) clock.lap("closed-surface test");
     if (order.apply(s.start)) clock.lap("vertex-cache order (the wait for its thread)");
     if (modes.surface || modes.hiddenLine)
         segment->surface.emplace(context, s.start,

@@ -92,6 +92,31 @@ TEST_CASE("the cull pass keeps the image and drops what covers no pixel centre",
     REQUIRE(validation.messages() == 0);
 }
 
+// A file's mesh does not say it is closed (MeshData::closed unset): the renderer finds out, and culls back faces
+// only where the shapes face outwards. One wound inside out would lose its front faces.
+TEST_CASE("back faces are culled for a closed mesh from a file, not for one wound inside out", "[gpu][render][cull]") {
+    gpu::Context& context = test::validatedContext();
+    test::ValidationScope validation(context);
+    RenderSettings settings = smallFrame();
+    settings.width = settings.height = 192; // most of the 4,000 triangles cover a pixel centre
+    settings.modes = parseModes("surface");
+    SpherePair pair = makeSpherePair(2'000, true);
+    pair.sphere.closed.reset();
+    pair.cube.closed.reset();
+    const std::vector<float> ts = {0.4f};
+    auto [plain, culled] = renderBoth(context, pair, settings, ts);
+    std::uint32_t all = culled.counts[0].triangles;
+    CHECK(culled.counts[0].kept < 0.6 * all); // the half facing away goes
+    CHECK(culled.images[0].pixels == plain.images[0].pixels);
+
+    for (MeshData* shape : {&pair.sphere, &pair.cube})
+        for (std::size_t i = 0; i < shape->triangles.size(); i += 3) std::swap(shape->triangles[i + 1], shape->triangles[i + 2]);
+    auto [insideOutPlain, insideOutCulled] = renderBoth(context, pair, settings, ts);
+    CHECK(insideOutCulled.counts[0].kept > 0.9 * all); // only what covers no pixel centre goes
+    CHECK(insideOutCulled.images[0].pixels == insideOutPlain.images[0].pixels);
+    REQUIRE(validation.messages() == 0);
+}
+
 TEST_CASE("the cull pass leaves triangles crossing the eye plane to the rasterizer", "[gpu][render][cull]") {
     gpu::Context& context = test::validatedContext();
     test::ValidationScope validation(context);
