@@ -156,19 +156,20 @@ bool mayCover(uint t) {
     float margin = params.viewport.z;
     if (noCentre(lo.x, hi.x, params.viewport.x, margin) || noCentre(lo.y, hi.y, params.viewport.y, margin))
         return false;
-#ifdef CULL_SPLIT
-    smallHere = smallForCompute(c, lo, hi);
-    if (smallHere) return false;
-#endif
     if (backFaces != 0u) {
         // Vulkan's signed area with y down: front faces (counter-clockwise) have a negative cross product here.
         // Snapping moves each vertex by under 1/256 pixel, which changes the cross product by less than the
-        // perimeter / 128: only a triangle beyond that is certainly back-facing.
+        // perimeter / 128: only a triangle beyond that is certainly back-facing. Before the split, so that the
+        // raster stage does not take half of a closed surface's small triangles only to drop them.
         vec2 e0 = s[1] - s[0], e1 = s[2] - s[0], e2 = s[2] - s[1];
         float cross = e0.x * e1.y - e0.y * e1.x;
         float perimeter = length(e0) + length(e1) + length(e2);
         if (cross > perimeter * (1.0 / 64.0) + 1e-3) return false;
     }
+#ifdef CULL_SPLIT
+    smallHere = smallForCompute(c, lo, hi);
+    if (smallHere) return false;
+#endif
     return true;
 }
 
