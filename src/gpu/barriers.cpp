@@ -21,20 +21,8 @@ void bufferBarrier(VkCommandBuffer cmd, std::initializer_list<VkBuffer> buffers,
                                             " buffers; one call takes at most " + std::to_string(kMost));
     VkBufferMemoryBarrier2 barriers[kMost];
     std::uint32_t count = 0;
-    for (VkBuffer buffer : buffers) {
-        barriers[count++] = {
-            .sType = VK_STRUCTURE_TYPE_BUFFER_MEMORY_BARRIER_2,
-            .srcStageMask = srcStage,
-            .srcAccessMask = srcAccess,
-            .dstStageMask = dstStage,
-            .dstAccessMask = dstAccess,
-            .srcQueueFamilyIndex = VK_QUEUE_FAMILY_IGNORED,
-            .dstQueueFamilyIndex = VK_QUEUE_FAMILY_IGNORED,
-            .buffer = buffer,
-            .offset = 0,
-            .size = VK_WHOLE_SIZE,
-        };
-    }
+    for (VkBuffer buffer : buffers)
+        barriers[count++] = bufferTransition(buffer, srcStage, srcAccess, dstStage, dstAccess);
     VkDependencyInfo dependency{
         .sType = VK_STRUCTURE_TYPE_DEPENDENCY_INFO,
         .bufferMemoryBarrierCount = count,
@@ -63,7 +51,31 @@ void memoryBarrier(VkCommandBuffer cmd, VkPipelineStageFlags2 srcStage, VkAccess
 void imageBarrier(VkCommandBuffer cmd, VkImage image, VkImageAspectFlags aspect, VkImageLayout oldLayout,
                   VkImageLayout newLayout, VkPipelineStageFlags2 srcStage, VkAccessFlags2 srcAccess,
                   VkPipelineStageFlags2 dstStage, VkAccessFlags2 dstAccess) {
-    VkImageMemoryBarrier2 barrier{
+    barriers(cmd, {},
+             {imageTransition(image, aspect, oldLayout, newLayout, srcStage, srcAccess, dstStage, dstAccess)});
+}
+
+VkBufferMemoryBarrier2 bufferTransition(VkBuffer buffer, VkPipelineStageFlags2 srcStage, VkAccessFlags2 srcAccess,
+                                        VkPipelineStageFlags2 dstStage, VkAccessFlags2 dstAccess) {
+    return {
+        .sType = VK_STRUCTURE_TYPE_BUFFER_MEMORY_BARRIER_2,
+        .srcStageMask = srcStage,
+        .srcAccessMask = srcAccess,
+        .dstStageMask = dstStage,
+        .dstAccessMask = dstAccess,
+        .srcQueueFamilyIndex = VK_QUEUE_FAMILY_IGNORED,
+        .dstQueueFamilyIndex = VK_QUEUE_FAMILY_IGNORED,
+        .buffer = buffer,
+        .offset = 0,
+        .size = VK_WHOLE_SIZE,
+    };
+}
+
+VkImageMemoryBarrier2 imageTransition(VkImage image, VkImageAspectFlags aspect, VkImageLayout oldLayout,
+                                      VkImageLayout newLayout, VkPipelineStageFlags2 srcStage,
+                                      VkAccessFlags2 srcAccess, VkPipelineStageFlags2 dstStage,
+                                      VkAccessFlags2 dstAccess) {
+    return {
         .sType = VK_STRUCTURE_TYPE_IMAGE_MEMORY_BARRIER_2,
         .srcStageMask = srcStage,
         .srcAccessMask = srcAccess,
@@ -77,10 +89,16 @@ void imageBarrier(VkCommandBuffer cmd, VkImage image, VkImageAspectFlags aspect,
         .subresourceRange = {.aspectMask = aspect, .baseMipLevel = 0, .levelCount = 1, .baseArrayLayer = 0,
                              .layerCount = 1},
     };
+}
+
+void barriers(VkCommandBuffer cmd, std::initializer_list<VkBufferMemoryBarrier2> buffers,
+              std::initializer_list<VkImageMemoryBarrier2> images) {
     VkDependencyInfo dependency{
         .sType = VK_STRUCTURE_TYPE_DEPENDENCY_INFO,
-        .imageMemoryBarrierCount = 1,
-        .pImageMemoryBarriers = &barrier,
+        .bufferMemoryBarrierCount = std::uint32_t(buffers.size()),
+        .pBufferMemoryBarriers = buffers.begin(),
+        .imageMemoryBarrierCount = std::uint32_t(images.size()),
+        .pImageMemoryBarriers = images.begin(),
     };
     vkCmdPipelineBarrier2(cmd, &dependency);
 }

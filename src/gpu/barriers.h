@@ -21,4 +21,15 @@ void imageBarrier(VkCommandBuffer cmd, VkImage image, VkImageAspectFlags aspect,
                   VkImageLayout newLayout, VkPipelineStageFlags2 srcStage, VkAccessFlags2 srcAccess,
                   VkPipelineStageFlags2 dstStage, VkAccessFlags2 dstAccess);
 
+// The same barriers as values (the whole buffer; the image's first mip level and layer), for several in one command.
+VkBufferMemoryBarrier2 bufferTransition(VkBuffer buffer, VkPipelineStageFlags2 srcStage, VkAccessFlags2 srcAccess,
+                                        VkPipelineStageFlags2 dstStage, VkAccessFlags2 dstAccess);
+VkImageMemoryBarrier2 imageTransition(VkImage image, VkImageAspectFlags aspect, VkImageLayout oldLayout,
+                                      VkImageLayout newLayout, VkPipelineStageFlags2 srcStage,
+                                      VkAccessFlags2 srcAccess, VkPipelineStageFlags2 dstStage,
+                                      VkAccessFlags2 dstAccess);
+// Records them in one barrier command (lavapipe flushes and waits at each).
+void barriers(VkCommandBuffer cmd, std::initializer_list<VkBufferMemoryBarrier2> buffers,
+              std::initializer_list<VkImageMemoryBarrier2> images);
+
 } // namespace vkmorph::gpu

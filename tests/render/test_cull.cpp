@@ -6,6 +6,7 @@
 #include <cstdlib>
 #include <optional>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "mesh/sphere_pair.h"
@@ -110,7 +111,8 @@ TEST_CASE("back faces are culled for a closed mesh from a file, not for one woun
     CHECK(culled.images[0].pixels == plain.images[0].pixels);
 
     for (MeshData* shape : {&pair.sphere, &pair.cube})
-        for (std::size_t i = 0; i < shape->triangles.size(); i += 3) std::swap(shape->triangles[i + 1], shape->triangles[i + 2]);
+        for (std::size_t i = 0; i < shape->triangles.size(); i += 3)
+            std::swap(shape->triangles[i + 1], shape->triangles[i + 2]);
     auto [insideOutPlain, insideOutCulled] = renderBoth(context, pair, settings, ts);
     CHECK(insideOutCulled.counts[0].kept > 0.9 * all); // only what covers no pixel centre goes
     CHECK(insideOutCulled.images[0].pixels == insideOutPlain.images[0].pixels);
