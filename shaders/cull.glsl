@@ -46,8 +46,8 @@ layout(constant_id = SPEC_CULL_VERTEX_COLORS) const uint perVertexColors = 0; //
 layout(set = 0, binding = 2, std430) buffer Visibility { uint64_t keys[]; };
 layout(buffer_reference, std430, buffer_reference_align = 4) readonly buffer Floats { float v[]; };
 
-// gouraud.vert's lighting of vertex v.
-vec3 vertexColor(uint v) {
+// gouraud.vert's lighting of vertex v, of a front face (side 1) or, two-sided, of a back face (side -1).
+vec3 vertexColor(uint v, float side) {
     uint at = perVertexColors != 0u ? 3u * v : 0u;
     Floats colors = Floats(CullBuffers(params.buffers).colors);
     vec3 albedo = vec3(colors.v[at], colors.v[at + 1u], colors.v[at + 2u]);
@@ -55,7 +55,7 @@ vec3 vertexColor(uint v) {
     vec4 first = texelFetch(vertices, int(2u * v)), second = texelFetch(vertices, int(2u * v + 1u));
     vec3 normal = vec3(first.w, second.xy);
     vec3 toLight = normalize(params.lightPosition.xyz - first.xyz);
-    float diffuse = max(dot(normal, toLight), 0.0);
+    float diffuse = max(side * dot(normal, toLight), 0.0);
     return min(albedo * (params.lightPosition.w + params.lightColor.a * diffuse * params.lightColor.rgb), vec3(1.0));
 }
 
@@ -91,8 +91,10 @@ void rasterise(uvec3 v, vec4 c[3], vec2 s[3]) {
     vec3 invW = 1.0 / vec3(c[0].w, c[1].w, c[2].w);
     int area = edgeFunction(p0, p1, p2);
     if (area == 0) return; // no area: no sample
-    // Front faces (counter-clockwise in Vulkan's framebuffer, y down) have a negative area here.
+    // Front faces (counter-clockwise in Vulkan's framebuffer, y down) have a negative area here. Where back faces
+    // are drawn (not a closed surface) they are lit two-sided, as gouraud.vert lights them.
     if (backFaces != 0u && area > 0) return;
+    float side = area > 0 ? -1.0 : 1.0;
     if (area < 0) { // the same triangle, wound so that the inside is on the positive side of every edge
         ivec2 q = p1;
         p1 = p2;
@@ -102,7 +104,8 @@ void rasterise(uvec3 v, vec4 c[3], vec2 s[3]) {
         v = v.xzy;
         area = -area;
     }
-    mat3 colors = shade != 0u ? mat3(vertexColor(v.x), vertexColor(v.y), vertexColor(v.z)) : mat3(0.0);
+    mat3 colors = mat3(0.0);
+    if (shade != 0u) colors = mat3(vertexColor(v.x, side), vertexColor(v.y, side), vertexColor(v.z, side));
     ivec2 boxLo = max((min(min(p0, p1), p2) + 255) >> 8, ivec2(0));
     ivec2 boxHi = min(max(max(p0, p1), p2) >> 8, ivec2(params.viewport.xy) - 1);
     ivec2 start = boxLo * 256;

@@ -165,6 +165,10 @@ struct RasterParams {
 #define SHADING_GOURAUD 0 // per vertex, colour interpolated
 #define SHADING_FLAT 1    // per face, from the triangle's own plane
 #define SHADING_PHONG 2   // per pixel, normal interpolated
+// Surface pass specialization constant: 1 where back faces are drawn (the surface is not a closed one, culled):
+// they are lit with the normal reversed, as OpenGL's two-sided lighting does, so that a face wound the other way,
+// or the inside of an open mesh, is not dark.
+#define SPEC_TWO_SIDED 1
 
 // Overlay pass (edges and vertex markers drawn as screen-space quads, the same on every driver).
 struct OverlayParams {

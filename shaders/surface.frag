@@ -3,6 +3,7 @@
 #include "shared.h"
 
 layout(constant_id = SPEC_SHADING) const uint shading = SHADING_GOURAUD;
+layout(constant_id = SPEC_TWO_SIDED) const uint twoSided = 0;
 
 layout(location = 0) in vec3 worldPosition;
 layout(location = 1) in vec3 worldNormal;
@@ -27,9 +28,11 @@ void main() {
         // model gives); the normal's sign follows the vertex normals so that the outside stays the outside.
         vec3 n = normalize(cross(dFdx(worldPosition), dFdy(worldPosition)));
         if (dot(n, worldNormal) < 0.0) n = -n;
+        if (twoSided != 0u && !gl_FrontFacing) n = -n;
         rgb = lit(n, provokingPosition);
     } else if (shading == SHADING_PHONG) {
-        rgb = lit(normalize(worldNormal), worldPosition);
+        vec3 n = normalize(worldNormal);
+        rgb = lit(twoSided != 0u && !gl_FrontFacing ? -n : n, worldPosition);
     }
     color = vec4(rgb, params.baseColor.a);
 }

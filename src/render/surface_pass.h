@@ -22,7 +22,8 @@ struct SurfacePassConfig {
     bool depthOnly = false;
     bool vertexColors = true;    // use topology.colors when there are any
     // Skip triangles that face away: only right for closed, consistently oriented meshes, whose back faces are
-    // always hidden behind front faces (see closedSurface).
+    // always hidden behind front faces (see closedSurface). Where they are drawn they are lit two-sided (their
+    // normals reversed: SPEC_TWO_SIDED).
     bool cullBackFaces = false;
     glm::vec3 baseColor{1.0f};   // otherwise every vertex has this colour
     VkFormat colorFormat = VK_FORMAT_R8G8B8A8_UNORM;

@@ -3,7 +3,9 @@
 
 #include "support/modes.h"
 
+#include <algorithm>
 #include <set>
+#include <utility>
 
 #include "mesh/demo_shapes.h"
 #include "render/morph_renderer.h"
@@ -198,6 +200,47 @@ TEST_CASE("flat, Gouraud and Phong shading differ on a coarse sphere; flat is co
     CHECK(shades(images[1]) < 80); // 3x3 quads per cube face: 108 triangles, about half of them visible
     CHECK(shades(images[0]) > 3 * shades(images[1]));
     CHECK(shades(images[2]) > 3 * shades(images[1]));
+    REQUIRE(validation.messages() == 0);
+}
+
+// An open mesh shows its back faces (the inside of a bowl, faces wound the other way): they are lit from their own
+// side, as OpenGL's two-sided lighting does, so the same bowl with every triangle wound the other way and every
+// normal reversed looks the same, in every shading and on both raster paths (the compute path rasterises the
+// small triangles itself). Lit one-sided, the faces seen from behind would be dark.
+TEST_CASE("back faces of an open mesh are lit from their own side", "[gpu][render][styles]") {
+    test::ValidationScope validation(test::validatedContext());
+    MeshData bowl = demoSphere(16);
+    std::vector<std::uint32_t> lower;
+    for (std::size_t i = 0; i < bowl.triangles.size(); i += 3) {
+        float top = std::max({bowl.positions[bowl.triangles[i]].y, bowl.positions[bowl.triangles[i + 1]].y,
+                              bowl.positions[bowl.triangles[i + 2]].y});
+        if (top < 0.3f) lower.insert(lower.end(), bowl.triangles.begin() + std::ptrdiff_t(i),
+                                     bowl.triangles.begin() + std::ptrdiff_t(i + 3));
+    }
+    bowl.triangles = lower;
+    bowl.edges.clear();
+    bowl.closed.reset();
+    MeshData reversed = bowl;
+    for (std::size_t i = 0; i < reversed.triangles.size(); i += 3)
+        std::swap(reversed.triangles[i + 1], reversed.triangles[i + 2]);
+    for (glm::vec3& n : reversed.normals) n = -n;
+    RenderSettings s;
+    s.width = s.height = 96;
+    s.camera.view = {.yawDegrees = 30.0f, .pitchDegrees = 50.0f}; // from above: the inside shows
+    for (RasterPath path : {RasterPath::Graphics, RasterPath::Compute}) {
+        for (Shading shading : {Shading::Gouraud, Shading::Flat, Shading::Phong}) {
+            if (path == RasterPath::Compute && shading != Shading::Gouraud) continue; // compute: Gouraud only
+            INFO((path == RasterPath::Compute ? "compute" : "graphics") << " path, shading " << int(shading));
+            s.raster.path = path;
+            s.shading = shading;
+            RgbaImage a = render(bowl, s), b = render(reversed, s);
+            const std::uint8_t background[3] = {31, 33, 41};
+            CHECK(test::pixelsDifferentFrom(a, background, 0) > 2000);
+            test::ImageDifference d = test::compareImages(b, a, 1);
+            INFO(d.failingPixels << " pixels differ by more than a level, at most " << d.maxChannelDifference);
+            CHECK(d.failingPixels <= 10);
+        }
+    }
     REQUIRE(validation.messages() == 0);
 }
 
