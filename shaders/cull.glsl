@@ -42,6 +42,7 @@ bool noCentre(float lo, float hi, float size, float margin) {
 #ifdef CULL_SPLIT
 layout(constant_id = SPEC_CULL_COLOR) const uint shade = 1;
 layout(constant_id = SPEC_CULL_VERTEX_COLORS) const uint perVertexColors = 0; // else one colour for all
+layout(constant_id = SPEC_CULL_TWO_SIDED) const uint twoSided = TWO_SIDED_NONE; // the surface pass's SPEC_TWO_SIDED
 // Through a descriptor: lavapipe's atomics by address go one SIMD lane at a time.
 layout(set = 0, binding = 2, std430) buffer Visibility { uint64_t keys[]; };
 layout(buffer_reference, std430, buffer_reference_align = 4) readonly buffer Floats { float v[]; };
@@ -92,9 +93,10 @@ void rasterise(uvec3 v, vec4 c[3], vec2 s[3]) {
     int area = edgeFunction(p0, p1, p2);
     if (area == 0) return; // no area: no sample
     // Front faces (counter-clockwise in Vulkan's framebuffer, y down) have a negative area here. Where back faces
-    // are drawn (not a closed surface) they are lit two-sided, as gouraud.vert lights them.
+    // are drawn (not a closed surface) the side seen is lit, as gouraud.frag chooses it.
     if (backFaces != 0u && area > 0) return;
-    float side = area > 0 ? -1.0 : 1.0;
+    bool normalSide = twoSided == TWO_SIDED_NONE || (twoSided == TWO_SIDED_FOLLOW) == (area < 0);
+    float side = normalSide ? 1.0 : -1.0;
     if (area < 0) { // the same triangle, wound so that the inside is on the positive side of every edge
         ivec2 q = p1;
         p1 = p2;

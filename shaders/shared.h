@@ -103,6 +103,7 @@ struct MorphParams {
 #define SPEC_CULL_BACK_FACES 1 // 1: also drop triangles that face away (closed surfaces)
 #define SPEC_CULL_COLOR 2      // cull_split.comp: 1 = shade the small triangles' pixels, 0 = depth only
 #define SPEC_CULL_VERTEX_COLORS 3 // cull_split.comp: 1 = a colour per vertex, 0 = one for all
+#define SPEC_CULL_TWO_SIDED 4     // cull_split.comp: the surface pass's SPEC_TWO_SIDED (TWO_SIDED_*)
 
 // Cull pass push constants. `buffers` is the address of the table declared in cull.glsl (CullBuffers).
 struct CullParams {
@@ -165,10 +166,13 @@ struct RasterParams {
 #define SHADING_GOURAUD 0 // per vertex, colour interpolated
 #define SHADING_FLAT 1    // per face, from the triangle's own plane
 #define SHADING_PHONG 2   // per pixel, normal interpolated
-// Surface pass specialization constant: 1 where back faces are drawn (the surface is not a closed one, culled):
-// they are lit with the normal reversed, as OpenGL's two-sided lighting does, so that a face wound the other way,
-// or the inside of an open mesh, is not dark.
+// Surface pass specialization constant, where back faces are drawn (the surface is not a closed one, culled): the
+// side of a face that is seen is lit with the normal turned to it, as OpenGL's two-sided lighting does, so that a
+// face wound the other way, or the inside of an open mesh, is not dark.
 #define SPEC_TWO_SIDED 1
+#define TWO_SIDED_NONE 0    // one-sided: every face lit with its normal (back faces are culled)
+#define TWO_SIDED_FOLLOW 1  // the normals point to the faces' front sides (counter-clockwise): back faces reverse them
+#define TWO_SIDED_AGAINST 2 // the normals point to the back sides (wound inside out): front faces reverse them
 
 // Overlay pass (edges and vertex markers drawn as screen-space quads, the same on every driver).
 struct OverlayParams {

@@ -3,7 +3,7 @@
 #include "shared.h"
 
 layout(constant_id = SPEC_SHADING) const uint shading = SHADING_GOURAUD;
-layout(constant_id = SPEC_TWO_SIDED) const uint twoSided = 0;
+layout(constant_id = SPEC_TWO_SIDED) const uint twoSided = TWO_SIDED_NONE;
 
 layout(location = 0) in vec3 worldPosition;
 layout(location = 1) in vec3 worldNormal;
@@ -22,17 +22,19 @@ vec3 lit(vec3 n, vec3 p) {
 }
 
 void main() {
+    // Whether the side seen is the one the normal points to.
+    bool normalSide = twoSided == TWO_SIDED_NONE || (twoSided == TWO_SIDED_FOLLOW) == gl_FrontFacing;
     vec3 rgb = gouraud;
     if (shading == SHADING_FLAT) {
         // The triangle's own plane, lit as seen from one corner, so one colour per face (as OpenGL's flat shade
         // model gives); the normal's sign follows the vertex normals so that the outside stays the outside.
         vec3 n = normalize(cross(dFdx(worldPosition), dFdy(worldPosition)));
         if (dot(n, worldNormal) < 0.0) n = -n;
-        if (twoSided != 0u && !gl_FrontFacing) n = -n;
+        if (!normalSide) n = -n;
         rgb = lit(n, provokingPosition);
     } else if (shading == SHADING_PHONG) {
         vec3 n = normalize(worldNormal);
-        rgb = lit(twoSided != 0u && !gl_FrontFacing ? -n : n, worldPosition);
+        rgb = lit(normalSide ? n : -n, worldPosition);
     }
     color = vec4(rgb, params.baseColor.a);
 }

@@ -42,6 +42,7 @@ gpu::Pipeline stagePipeline(gpu::Context& context, VkDescriptorSetLayout layout,
     if (splitting) {
         constants.push_back({SPEC_CULL_COLOR, split->shade ? 1u : 0u});
         constants.push_back({SPEC_CULL_VERTEX_COLORS, split->perVertexColors ? 1u : 0u});
+        constants.push_back({SPEC_CULL_TWO_SIDED, split->twoSided});
     }
     return gpu::createComputePipeline(context, splitting ? gpu::shaders::cullSplitCompute() : gpu::shaders::cullCompute(),
                                       layout, sizeof(shader::CullParams), constants);

@@ -27,6 +27,7 @@ struct CullSplit {
     bool perVertexColors = false;
     bool shade = true;                   // false: depth only (hidden-line)
     float smallBox = 0.0f;               // the largest screen box, in pixels, of a triangle rasterised in compute
+    std::uint32_t twoSided = 0;          // the surface pass's lighting of back faces (SPEC_TWO_SIDED)
 };
 
 // The surface's lighting, for the split variant's colours (the surface pass's RasterParams).

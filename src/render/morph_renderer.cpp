@@ -60,6 +60,25 @@ bool woundOutwards(const std::vector<glm::vec3>& positions, const std::vector<st
     return volume > 0.0;
 }
 
+// Whether the normals point to the faces' back sides nearly everywhere (each face's normal from its winding
+// against the sum of its vertex normals; more than three faces in four disagree): a file wound inside out whose
+// normals point outwards. Two-sided lighting then lights the front faces with the normals reversed. Elsewhere it
+// does as OpenGL's does (the back faces reversed), where a mesh's own normals may light some faces from behind on
+// purpose. (A mirroring transform turns the winding with the normals: applyTransform.)
+bool normalsAgainstWinding(const MeshData& mesh) {
+    if (mesh.normals.size() != mesh.positions.size()) return false;
+    std::size_t agree = 0, disagree = 0;
+    for (std::size_t i = 0; i + 2 < mesh.triangles.size(); i += 3) {
+        std::uint32_t a = mesh.triangles[i], b = mesh.triangles[i + 1], c = mesh.triangles[i + 2];
+        if (std::max({a, b, c}) >= mesh.positions.size()) return false;
+        glm::vec3 face = glm::cross(mesh.positions[b] - mesh.positions[a], mesh.positions[c] - mesh.positions[a]);
+        float d = glm::dot(face, mesh.normals[a] + mesh.normals[b] + mesh.normals[c]);
+        agree += d > 0.0f;
+        disagree += d < 0.0f;
+    }
+    return disagree > 3 * agree;
+}
+
 // Back faces of a closed surface never show, so lavapipe need not set them up (half the triangles). The check
 // sorts the edges; past a few million triangles only a mesh that says it is closed (MeshData::closed) is culled.
 // Every shape of the segment (on the start's triangles) must face outwards, else its front faces would be the
@@ -289,6 +308,9 @@ std::unique_ptr<MorphRenderer::Segment> MorphRenderer::buildSegment(gpu::Context
                                                         .points = std::nullopt});
     clock.lap("morph pass (adjacency, upload)");
     bool closed = (modes.surface || modes.hiddenLine) && cullBackFaces(settings, s);
+    // Normals the morph pass recomputes follow the winding.
+    bool againstWinding = (modes.surface || modes.hiddenLine) && !closed && !s.options.recomputeNormals &&
+                          normalsAgainstWinding(s.start);
     if (modes.surface || modes.hiddenLine) clock.lap("closed-surface test");
     // The device holds its own copies from here on. Where device memory is host memory (lavapipe), keeping
     // the meshes' arrays as well would add their whole size to the peak (README: Performance, scale).
@@ -301,6 +323,7 @@ std::unique_ptr<MorphRenderer::Segment> MorphRenderer::buildSegment(gpu::Context
                                                    .depthOnly = !modes.surface,
                                                    .vertexColors = settings.vertexColors,
                                                    .cullBackFaces = closed,
+                                                   .normalsAgainstWinding = againstWinding,
                                                    .baseColor = glm::vec3(toGlm(settings.baseColor)),
                                                    .colorFormat = color,
                                                    .depthFormat = depth,

@@ -42,6 +42,9 @@ SurfacePass::SurfacePass(gpu::Context& context, const MeshData& topology, const 
     colors_ = gpu::uploadBuffer(context, colors.data(), colors.size() * sizeof(glm::vec3),
                                 VK_BUFFER_USAGE_VERTEX_BUFFER_BIT | kReadByAddress);
 
+    twoSided_ = config.cullBackFaces           ? TWO_SIDED_NONE
+                : config.normalsAgainstWinding ? TWO_SIDED_AGAINST
+                                               : TWO_SIDED_FOLLOW;
     // Gouraud (the default) has shaders of its own with a single varying: cheaper per triangle on lavapipe.
     bool gouraud = config.shading == Shading::Gouraud;
     pipeline_ = gpu::createGraphicsPipeline(
@@ -53,8 +56,7 @@ SurfacePass::SurfacePass(gpu::Context& context, const MeshData& topology, const 
                      .attributes = {{0, 0, VK_FORMAT_R32G32B32_SFLOAT, 0},
                                     {1, 0, VK_FORMAT_R32G32B32_SFLOAT, 3 * sizeof(float)},
                                     {2, 1, VK_FORMAT_R32G32B32_SFLOAT, 0}},
-                     .constants = {{SPEC_SHADING, shadingConstant(config.shading)},
-                                   {SPEC_TWO_SIDED, config.cullBackFaces ? 0u : 1u}},
+                     .constants = {{SPEC_SHADING, shadingConstant(config.shading)}, {SPEC_TWO_SIDED, twoSided_}},
                      .cullMode = VkCullModeFlags(config.cullBackFaces ? VK_CULL_MODE_BACK_BIT : VK_CULL_MODE_NONE),
                      .colorFormat = config.colorFormat,
                      .depthFormat = config.depthFormat,

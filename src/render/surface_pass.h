@@ -22,9 +22,12 @@ struct SurfacePassConfig {
     bool depthOnly = false;
     bool vertexColors = true;    // use topology.colors when there are any
     // Skip triangles that face away: only right for closed, consistently oriented meshes, whose back faces are
-    // always hidden behind front faces (see closedSurface). Where they are drawn they are lit two-sided (their
-    // normals reversed: SPEC_TWO_SIDED).
+    // always hidden behind front faces (see closedSurface). Where they are drawn the side of a face that is seen is
+    // lit (SPEC_TWO_SIDED).
     bool cullBackFaces = false;
+    // The normals point to the faces' back sides (clockwise seen from where they point): a file wound inside out
+    // with outward normals, or the volume's surface under a mirroring transform.
+    bool normalsAgainstWinding = false;
     glm::vec3 baseColor{1.0f};   // otherwise every vertex has this colour
     VkFormat colorFormat = VK_FORMAT_R8G8B8A8_UNORM;
     VkFormat depthFormat = VK_FORMAT_D32_SFLOAT;
@@ -55,6 +58,8 @@ public:
     // The colours: 3 floats a vertex where perVertexColors(), else one for every vertex.
     const gpu::Buffer& colors() const { return colors_; }
     bool perVertexColors() const { return perVertexColors_; }
+    // How back faces are lit (TWO_SIDED_*, shaders/shared.h).
+    std::uint32_t twoSided() const { return twoSided_; }
 
 private:
     void bind(VkCommandBuffer cmd, const gpu::Buffer& vertices, const gpu::Buffer* morphedColors,
@@ -64,6 +69,7 @@ private:
     gpu::Buffer colors_;
     std::uint32_t indexCount_ = 0;
     bool perVertexColors_ = false;
+    std::uint32_t twoSided_ = 0;
     gpu::Pipeline pipeline_;
 };
 

@@ -43,7 +43,8 @@ bool chooseComputeSurface(gpu::Context& context, const RenderSettings& s, std::u
 VisibilityPass::VisibilityPass(gpu::Context& context, std::uint32_t width, std::uint32_t height,
                                const SurfacePass& surface, const gpu::Buffer* morphedColors, bool color,
                                VkFormat colorFormat, VkFormat depthFormat)
-    : width_(width), height_(height), perVertexColors_(surface.perVertexColors()), color_(color) {
+    : width_(width), height_(height), perVertexColors_(surface.perVertexColors()), twoSided_(surface.twoSided()),
+      color_(color) {
     constexpr VkBufferUsageFlags kStorage =
         VK_BUFFER_USAGE_STORAGE_BUFFER_BIT | VK_BUFFER_USAGE_SHADER_DEVICE_ADDRESS_BIT;
     keys_ = gpu::Buffer(context, VkDeviceSize(width) * height * sizeof(std::uint64_t),
@@ -71,7 +72,8 @@ CullSplit VisibilityPass::split() const {
             .colors = colors_,
             .perVertexColors = perVertexColors_,
             .shade = color_,
-            .smallBox = kComputeTriangleMaxBox};
+            .smallBox = kComputeTriangleMaxBox,
+            .twoSided = twoSided_};
 }
 
 void VisibilityPass::recordClear(VkCommandBuffer cmd) const {

@@ -56,6 +56,7 @@ private:
     std::uint32_t width_ = 0, height_ = 0;
     const gpu::Buffer* colors_ = nullptr;
     bool perVertexColors_ = false;
+    std::uint32_t twoSided_ = 0;
     bool color_ = true;
     gpu::Buffer keys_;
     gpu::TexelBufferSet keyTexels_;

@@ -25,6 +25,7 @@ VolumeDraw::VolumeDraw(gpu::Context& context, const VolumeField& field, const gl
                                            .depthOnly = !modes.surface,
                                            .vertexColors = false,
                                            .cullBackFaces = settings.raster.backFaceCulling && !mirrored,
+                                           .normalsAgainstWinding = mirrored,
                                            .baseColor = glm::vec3(toGlm(settings.baseColor)),
                                            .colorFormat = colorFormat,
                                            .depthFormat = depthFormat,

@@ -206,7 +206,9 @@ TEST_CASE("flat, Gouraud and Phong shading differ on a coarse sphere; flat is co
 // An open mesh shows its back faces (the inside of a bowl, faces wound the other way): they are lit from their own
 // side, as OpenGL's two-sided lighting does, so the same bowl with every triangle wound the other way and every
 // normal reversed looks the same, in every shading and on both raster paths (the compute path rasterises the
-// small triangles itself). Lit one-sided, the faces seen from behind would be dark.
+// small triangles itself). Lit one-sided, the faces seen from behind would be dark. Wound the other way with its
+// normals kept (as a file wound inside out may come) it looks the same too: its normals point to its faces' back
+// sides. Mirrored by a scene transform, it looks as the bowl mirrored by hand.
 TEST_CASE("back faces of an open mesh are lit from their own side", "[gpu][render][styles]") {
     test::ValidationScope validation(test::validatedContext());
     MeshData bowl = demoSphere(16);
@@ -224,6 +226,11 @@ TEST_CASE("back faces of an open mesh are lit from their own side", "[gpu][rende
     for (std::size_t i = 0; i < reversed.triangles.size(); i += 3)
         std::swap(reversed.triangles[i + 1], reversed.triangles[i + 2]);
     for (glm::vec3& n : reversed.normals) n = -n;
+    MeshData insideOut = reversed;
+    insideOut.normals = bowl.normals;
+    MeshData mirrored = reversed;
+    for (glm::vec3& p : mirrored.positions) p.x = -p.x;
+    for (glm::vec3& n : mirrored.normals) n = glm::vec3(n.x, -n.y, -n.z); // mirrored, and the reversal undone
     RenderSettings s;
     s.width = s.height = 96;
     s.camera.view = {.yawDegrees = 30.0f, .pitchDegrees = 50.0f}; // from above: the inside shows
@@ -239,6 +246,16 @@ TEST_CASE("back faces of an open mesh are lit from their own side", "[gpu][rende
             test::ImageDifference d = test::compareImages(b, a, 1);
             INFO(d.failingPixels << " pixels differ by more than a level, at most " << d.maxChannelDifference);
             CHECK(d.failingPixels <= 10);
+            test::ImageDifference w = test::compareImages(render(insideOut, s), a, 1);
+            INFO("wound inside out: " << w.failingPixels << " pixels differ by more than a level, at most "
+                                      << w.maxChannelDifference);
+            CHECK(w.failingPixels <= 10);
+            RenderSettings mirroring = s;
+            mirroring.scene.scale = Vec3{-1.0f, 1.0f, 1.0f};
+            test::ImageDifference m = test::compareImages(render(bowl, mirroring), render(mirrored, s), 1);
+            INFO("mirrored: " << m.failingPixels << " pixels differ by more than a level, at most "
+                              << m.maxChannelDifference);
+            CHECK(m.failingPixels <= 10);
         }
     }
     REQUIRE(validation.messages() == 0);
