@@ -22,14 +22,14 @@ layout(constant_id = SPEC_CRAST_SKIP_SAME) const uint skipSame = 0;
 layout(buffer_reference, std430, buffer_reference_align = 16) readonly buffer Vertices { vec4 v[]; };
 layout(buffer_reference, std430, buffer_reference_align = 4) readonly buffer Uints { uint v[]; };
 layout(buffer_reference, std430, buffer_reference_align = 4) writeonly buffer Coverage { uint v[]; };
-layout(buffer_reference, std430, buffer_reference_align = 4) buffer Pixels { uint v[]; };
 
 PUSH_CONSTANTS(ComputeRasterParams);
 
 layout(set = 0, binding = 0) uniform samplerBuffer vertexTexels;
 layout(set = 0, binding = 1) uniform usamplerBuffer elementTexels;
 layout(set = 0, binding = 2) uniform sampler2D depthImage;
-layout(set = 0, binding = 3, r32ui) uniform uimage2D colorImage; // RGBA8 packed into a uint
+layout(set = 0, binding = 3, std430) buffer Pixels { uint pixels[]; }; // CRAST_TARGET_BUFFER: RGBA8 a uint
+layout(set = 0, binding = 4, r32ui) uniform uimage2D colorImage;        // RGBA8 packed into a uint
 
 uint elementAt(uint i) {
     return texels != 0u ? texelFetch(elementTexels, int(i)).x : Uints(params.elements).v[i];
@@ -57,14 +57,14 @@ void cover(ivec2 q, float z, uint value) {
     if (depthTest != 0u && z > texelFetch(depthImage, q, 0).r) return;
     uint at = uint(q.y) * uint(params.sizing.z) + uint(q.x);
     if (target == CRAST_TARGET_COVERAGE) {
-        Coverage(params.target).v[at] = value;
+        Coverage(params.coverage).v[at] = value;
         return;
     }
     uint color = value == CRAST_COVER_POINT ? params.pointColor : params.edgeColor;
     // lavapipe stores one SIMD lane at a time but loads a vector at once: where markers pile up, reading first
     // saves most stores (every store of this dispatch writes the same colour, so a stale read only costs one).
     if (target == CRAST_TARGET_BUFFER) {
-        if (skipSame == 0u || Pixels(params.target).v[at] != color) Pixels(params.target).v[at] = color;
+        if (skipSame == 0u || pixels[at] != color) pixels[at] = color;
     } else {
         if (skipSame == 0u || imageLoad(colorImage, q).x != color) imageStore(colorImage, q, uvec4(color));
     }

@@ -92,9 +92,11 @@ VkImageMemoryBarrier2 imageTransition(VkImage image, VkImageAspectFlags aspect, 
 }
 
 void barriers(VkCommandBuffer cmd, std::initializer_list<VkBufferMemoryBarrier2> buffers,
-              std::initializer_list<VkImageMemoryBarrier2> images) {
+              std::initializer_list<VkImageMemoryBarrier2> images, const VkMemoryBarrier2* memory) {
     VkDependencyInfo dependency{
         .sType = VK_STRUCTURE_TYPE_DEPENDENCY_INFO,
+        .memoryBarrierCount = memory ? 1u : 0u,
+        .pMemoryBarriers = memory,
         .bufferMemoryBarrierCount = std::uint32_t(buffers.size()),
         .pBufferMemoryBarriers = buffers.begin(),
         .imageMemoryBarrierCount = std::uint32_t(images.size()),

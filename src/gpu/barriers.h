@@ -28,8 +28,9 @@ VkImageMemoryBarrier2 imageTransition(VkImage image, VkImageAspectFlags aspect, 
                                       VkImageLayout newLayout, VkPipelineStageFlags2 srcStage,
                                       VkAccessFlags2 srcAccess, VkPipelineStageFlags2 dstStage,
                                       VkAccessFlags2 dstAccess);
-// Records them in one barrier command (lavapipe flushes and waits at each).
+// Records them in one barrier command (lavapipe flushes and waits at each), with a global memory barrier where
+// given.
 void barriers(VkCommandBuffer cmd, std::initializer_list<VkBufferMemoryBarrier2> buffers,
-              std::initializer_list<VkImageMemoryBarrier2> images);
+              std::initializer_list<VkImageMemoryBarrier2> images, const VkMemoryBarrier2* memory = nullptr);
 
 } // namespace vkmorph::gpu

@@ -55,7 +55,8 @@ ComputeRasterPass::ComputeRasterPass(gpu::Context& context, const gpu::Buffer& m
                                      const std::vector<std::uint32_t>* edges, const std::vector<std::uint32_t>* points,
                                      const RenderSettings& settings, VkImageView depthView, VkFormat depthFormat,
                                      bool depthTested, bool markersOnEveryVertex, VkImageView colorStorage,
-                                     VkFormat colorFormat, ComputeRasterTarget usualTarget)
+                                     VkFormat colorFormat, ComputeRasterTarget usualTarget,
+                                     const std::vector<const gpu::Buffer*>& frameBuffers)
     : context_(&context), width_(settings.width), height_(settings.height), markerSize_(settings.vertexSize),
       roundMarkers_(settings.vertexShape == VertexShape::Circle), morphed_(morphed.address()) {
     depthLevels_ = depthFormat == VK_FORMAT_D16_UNORM ? 65535.0f : 0.0f;
@@ -99,10 +100,17 @@ ComputeRasterPass::ComputeRasterPass(gpu::Context& context, const gpu::Buffer& m
         std::vector<std::uint32_t> data = elements.empty() ? std::vector<std::uint32_t>{0, 0} : elements;
         k.elements = gpu::uploadBuffer(context, data.data(), data.size() * sizeof(std::uint32_t), kUsage);
         bool texels = morphed.size() / 16 <= limit && data.size() <= limit;
-        k.set = gpu::TexelBufferSet(context,
-                                    {{texels ? &morphed : &placeholder_, VK_FORMAT_R32G32B32A32_SFLOAT},
-                                     {texels ? &k.elements : &placeholder_, VK_FORMAT_R32_UINT}},
-                                    VK_SHADER_STAGE_COMPUTE_BIT, &depth, {}, colorStorage);
+        // A set per frame buffer (binding 3; lavapipe stores through a descriptor with 32-bit offsets, through
+        // an address lane by lane), or one with the coverage buffer bound there, unused, for the same layout.
+        std::vector<const gpu::Buffer*> pixelBuffers = frameBuffers;
+        if (pixelBuffers.empty()) pixelBuffers.push_back(&coverage_);
+        for (const gpu::Buffer* pixels : pixelBuffers)
+            k.sets.emplace_back(context,
+                                std::vector<gpu::TexelView>{
+                                    {texels ? &morphed : &placeholder_, VK_FORMAT_R32G32B32A32_SFLOAT},
+                                    {texels ? &k.elements : &placeholder_, VK_FORMAT_R32_UINT}},
+                                VK_SHADER_STAGE_COMPUTE_BIT, &depth, std::vector<const gpu::Buffer*>{pixels},
+                                colorStorage);
         k.constants = {{SPEC_CRAST_KIND, kind},
                        {SPEC_CRAST_TEXELS, texels ? 1u : 0u},
                        {SPEC_CRAST_DEPTH_TEST, depthTested ? 1u : 0u},
@@ -131,14 +139,14 @@ const gpu::Pipeline& ComputeRasterPass::pipeline(const Kind& kind, ComputeRaster
     if (!made) {
         std::vector<gpu::SpecializationConstant> constants = kind.constants;
         constants.push_back({SPEC_CRAST_TARGET, std::uint32_t(target)});
-        made = gpu::createComputePipeline(*context_, gpu::shaders::computeRaster(), kind.set.layout(),
+        made = gpu::createComputePipeline(*context_, gpu::shaders::computeRaster(), kind.sets.front().layout(),
                                           sizeof(shader::ComputeRasterParams), constants);
     }
     return *made;
 }
 
 void ComputeRasterPass::recordKind(VkCommandBuffer cmd, const Kind& kind, const ComputeRasterFrame& frame,
-                                   bool points, ComputeRasterTarget target, VkDeviceAddress buffer) const {
+                                   bool points, ComputeRasterTarget target, std::uint32_t slot) const {
     if (kind.count == 0) return;
     shader::ComputeRasterParams params{
         .viewProjection = frame.viewProjection,
@@ -149,40 +157,39 @@ void ComputeRasterPass::recordKind(VkCommandBuffer cmd, const Kind& kind, const 
         .pointColor = glm::packUnorm4x8(frame.pointColor),
         .morphed = morphed_,
         .elements = kind.elements.address(),
-        .target = target == ComputeRasterTarget::Coverage ? coverage_.address()
-                  : target == ComputeRasterTarget::Buffer ? buffer
-                                                          : 0,
+        .coverage = target == ComputeRasterTarget::Coverage ? coverage_.address() : 0,
         .count = kind.count,
         .markerBias = frame.pointBias,
     };
     const gpu::Pipeline& pipeline = this->pipeline(kind, target);
     vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, pipeline.handle());
-    VkDescriptorSet set = kind.set.set();
+    VkDescriptorSet set = kind.sets.at(target == ComputeRasterTarget::Buffer ? slot : 0).set();
     vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, pipeline.layout(), 0, 1, &set, 0, nullptr);
     vkCmdPushConstants(cmd, pipeline.layout(), VK_SHADER_STAGE_COMPUTE_BIT, 0, sizeof(params), &params);
     gpu::dispatchLinear(cmd, context_->limits(), kind.count, CRAST_WORKGROUP_SIZE);
 }
 
 void ComputeRasterPass::record(VkCommandBuffer cmd, const ComputeRasterFrame& frame, ComputeRasterTarget target,
-                               VkDeviceAddress buffer) const {
+                               std::uint32_t slot) const {
     bool coverage = target == ComputeRasterTarget::Coverage;
     if (coverage) {
         // The previous frame's rasterisation and resolve are done with the coverage before it is cleared.
         gpu::bufferBarrier(cmd, coverage_.handle(),
                            VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT | VK_PIPELINE_STAGE_2_FRAGMENT_SHADER_BIT,
-                           VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT, VK_PIPELINE_STAGE_2_CLEAR_BIT,
+                           VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT, VK_PIPELINE_STAGE_2_ALL_TRANSFER_BIT,
                            VK_ACCESS_2_TRANSFER_WRITE_BIT);
         vkCmdFillBuffer(cmd, coverage_.handle(), 0, VK_WHOLE_SIZE, 0);
-        gpu::bufferBarrier(cmd, coverage_.handle(), VK_PIPELINE_STAGE_2_CLEAR_BIT, VK_ACCESS_2_TRANSFER_WRITE_BIT,
-                           VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT, VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT);
+        gpu::bufferBarrier(cmd, coverage_.handle(), VK_PIPELINE_STAGE_2_ALL_TRANSFER_BIT,
+                           VK_ACCESS_2_TRANSFER_WRITE_BIT, VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT,
+                           VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT);
     }
     // Edges, then markers over them (into the colour image, the coverage buffer or the buffer).
-    if (edges_) recordKind(cmd, *edges_, frame, false, target, buffer);
+    if (edges_) recordKind(cmd, *edges_, frame, false, target, slot);
     if (edges_ && points_) // (dense markers read the pixels they store)
         gpu::memoryBarrier(cmd, VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT, VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT,
                            VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT,
                            VK_ACCESS_2_SHADER_STORAGE_READ_BIT | VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT);
-    if (points_) recordKind(cmd, *points_, frame, true, target, buffer);
+    if (points_) recordKind(cmd, *points_, frame, true, target, slot);
     if (coverage)
         gpu::bufferBarrier(cmd, coverage_.handle(), VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT,
                            VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT, VK_PIPELINE_STAGE_2_FRAGMENT_SHADER_BIT,

@@ -70,17 +70,19 @@ public:
     // `morphed` is read as texels where it fits, else by address. `depthView`, `colorStorage`: the target's depth and
     // colour (OffscreenTarget::endRenderingForCompute, colorStorageView); `depthTested` false where nothing draws
     // depth (no surface); `markersOnEveryVertex`: `points` names every vertex (so both ends of every edge);
-    // `usualTarget`: where most frames go (its pipelines are made here, the others' at their first use).
+    // `usualTarget`: where most frames go (its pipelines are made here, the others' at their first use);
+    // `frameBuffers`: the buffers of the Buffer target, one a frame slot (width * height uint, storage buffers).
     ComputeRasterPass(gpu::Context& context, const gpu::Buffer& morphed, const std::vector<std::uint32_t>* edges,
                       const std::vector<std::uint32_t>* points, const RenderSettings& settings, VkImageView depthView,
                       VkFormat depthFormat, bool depthTested, bool markersOnEveryVertex, VkImageView colorStorage,
-                      VkFormat colorFormat, ComputeRasterTarget usualTarget);
+                      VkFormat colorFormat, ComputeRasterTarget usualTarget,
+                      const std::vector<const gpu::Buffer*>& frameBuffers = {});
 
     // Outside a rendering scope, with the depth readable and the colour image writable by compute shaders. Into
-    // the coverage buffer for an external colour image, then recordResolve follows; into `buffer` (its address,
-    // width * height uint, cleared to the background and writable by compute shaders) for Buffer.
+    // the coverage buffer for an external colour image, then recordResolve follows; into frame buffer `slot`
+    // (cleared to the background and writable by compute shaders) for Buffer.
     void record(VkCommandBuffer cmd, const ComputeRasterFrame& frame, ComputeRasterTarget target,
-                VkDeviceAddress buffer = 0) const;
+                std::uint32_t slot = 0) const;
     // Inside the rendering scope that follows a record into the coverage buffer (colour only).
     void recordResolve(VkCommandBuffer cmd, const ComputeRasterFrame& frame) const;
 
@@ -91,11 +93,11 @@ private:
         std::vector<gpu::SpecializationConstant> constants;
         // One a ComputeRasterTarget: the usual one made with the pass, the others at their first use.
         mutable std::optional<gpu::Pipeline> pipelines[3];
-        gpu::TexelBufferSet set; // vertices, elements, depth
+        std::vector<gpu::TexelBufferSet> sets; // vertices, elements, depth, frame buffer, colour: one a frame buffer
     };
     const gpu::Pipeline& pipeline(const Kind& kind, ComputeRasterTarget target) const;
     void recordKind(VkCommandBuffer cmd, const Kind& kind, const ComputeRasterFrame& frame, bool points,
-                    ComputeRasterTarget target, VkDeviceAddress buffer) const;
+                    ComputeRasterTarget target, std::uint32_t slot) const;
 
     gpu::Context* context_ = nullptr;
     std::uint32_t width_ = 0, height_ = 0;

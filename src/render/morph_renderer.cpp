@@ -362,7 +362,8 @@ std::unique_ptr<MorphRenderer::Segment> MorphRenderer::buildSegment(gpu::Context
                                  depth, modes.surface || modes.hiddenLine, s.start.points.empty(),
                                  passes_->target.colorStorageView(), color,
                                  passes_->target.computeReadback() ? ComputeRasterTarget::Buffer
-                                                                   : ComputeRasterTarget::Image);
+                                                                   : ComputeRasterTarget::Image,
+                                 passes_->target.readbackBuffers());
     if (modes.wire || modes.hiddenLine || modes.points) clock.lap("edges and markers");
     return segment;
 }
@@ -587,7 +588,7 @@ void MorphRenderer::recordRaster(VkCommandBuffer cmd, Segment& segment, float se
     if (segment.compute && !volume && !external && p.target.computeReadback()) {
         // Nothing but the compute pass draws: straight into the readback buffer.
         p.target.beginComputeReadback(cmd, slot);
-        segment.compute->record(cmd, computeFrame(), ComputeRasterTarget::Buffer, p.target.readbackAddress(slot));
+        segment.compute->record(cmd, computeFrame(), ComputeRasterTarget::Buffer, slot);
         return;
     }
 

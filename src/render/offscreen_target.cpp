@@ -93,13 +93,10 @@ OffscreenTarget::OffscreenTarget(gpu::Context& context, std::uint32_t width, std
                         VK_IMAGE_USAGE_DEPTH_STENCIL_ATTACHMENT_BIT |
                             (sampledDepth_ ? VkImageUsageFlags(VK_IMAGE_USAGE_SAMPLED_BIT) : 0u),
                         depthAspect(depthFormat), samples_);
+    VkBufferUsageFlags readbackUsage = VK_BUFFER_USAGE_TRANSFER_DST_BIT;
+    if (computeReadback_) readbackUsage |= VK_BUFFER_USAGE_STORAGE_BUFFER_BIT;
     for (std::uint32_t i = 0; i < std::max(readbackSlots, 1u); ++i)
-        readback_.emplace_back(context, VkDeviceSize(width) * height * 4,
-                               VK_BUFFER_USAGE_TRANSFER_DST_BIT |
-                                   (computeReadback_ ? VK_BUFFER_USAGE_STORAGE_BUFFER_BIT |
-                                                           VK_BUFFER_USAGE_SHADER_DEVICE_ADDRESS_BIT
-                                                     : VkBufferUsageFlags(0)),
-                               gpu::MemoryUse::Readback);
+        readback_.emplace_back(context, VkDeviceSize(width) * height * 4, readbackUsage, gpu::MemoryUse::Readback);
     if (computeReadback_) clearedBackground_ = clearedPixel(context, *computeReadback);
 }
 
@@ -173,7 +170,15 @@ bool OffscreenTarget::canSampleDepth(gpu::Context& context) {
 void OffscreenTarget::endRenderingForCompute(VkCommandBuffer cmd, bool external) const {
     if (!sampledDepth_) throw Error(ErrorKind::Usage, "the target's depth is not kept for compute shaders");
     endRendering(cmd);
-    // One barrier command for both images: lavapipe flushes and waits at each.
+    // One barrier command for both images: lavapipe flushes and waits at each. And for the storage buffers the
+    // compute shaders bind (another frame in flight wrote them, or has them bound).
+    VkMemoryBarrier2 storage{
+        .sType = VK_STRUCTURE_TYPE_MEMORY_BARRIER_2,
+        .srcStageMask = VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT,
+        .srcAccessMask = VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT,
+        .dstStageMask = VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT,
+        .dstAccessMask = VK_ACCESS_2_SHADER_STORAGE_READ_BIT | VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT,
+    };
     gpu::barriers(
         cmd, {},
         {gpu::imageTransition(depth_.handle(), depth_.aspect(), VK_IMAGE_LAYOUT_DEPTH_ATTACHMENT_OPTIMAL,
@@ -189,7 +194,8 @@ void OffscreenTarget::endRenderingForCompute(VkCommandBuffer cmd, bool external)
                               VK_IMAGE_LAYOUT_GENERAL,
                               VK_PIPELINE_STAGE_2_COLOR_ATTACHMENT_OUTPUT_BIT | VK_PIPELINE_STAGE_2_COPY_BIT,
                               VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT, VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT,
-                              VK_ACCESS_2_SHADER_STORAGE_READ_BIT | VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT)});
+                              VK_ACCESS_2_SHADER_STORAGE_READ_BIT | VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT)},
+        &storage);
 }
 
 void OffscreenTarget::endComputeColor(VkCommandBuffer cmd) const {
@@ -236,7 +242,7 @@ void OffscreenTarget::beginComputeReadback(VkCommandBuffer cmd, std::uint32_t sl
     constexpr VkAccessFlags2 kStorage = VK_ACCESS_2_SHADER_STORAGE_READ_BIT | VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT;
     gpu::barriers(
         cmd,
-        {gpu::bufferTransition(readback.handle(), VK_PIPELINE_STAGE_2_CLEAR_BIT, VK_ACCESS_2_TRANSFER_WRITE_BIT,
+        {gpu::bufferTransition(readback.handle(), VK_PIPELINE_STAGE_2_ALL_TRANSFER_BIT, VK_ACCESS_2_TRANSFER_WRITE_BIT,
                                VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT, kStorage)},
         {gpu::imageTransition(depth_.handle(), depth_.aspect(), VK_IMAGE_LAYOUT_UNDEFINED,
                               VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL,
@@ -250,6 +256,13 @@ void OffscreenTarget::beginComputeReadback(VkCommandBuffer cmd, std::uint32_t sl
                               VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT | VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT,
                               VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT | VK_PIPELINE_STAGE_2_COPY_BIT, kStorage)});
     wroteReadback_ = true;
+}
+
+std::vector<const gpu::Buffer*> OffscreenTarget::readbackBuffers() const {
+    std::vector<const gpu::Buffer*> buffers;
+    if (computeReadback_)
+        for (const gpu::Buffer& b : readback_) buffers.push_back(&b);
+    return buffers;
 }
 
 void OffscreenTarget::copyToReadback(VkCommandBuffer cmd, std::uint32_t slot) const {

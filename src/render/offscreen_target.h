@@ -69,11 +69,12 @@ public:
     void copyToReadback(VkCommandBuffer cmd, std::uint32_t slot = 0) const;
     // For a frame drawn by compute shaders alone, in place of the rendering scope, the colour image and the copy:
     // clears readback buffer `slot` to the `computeReadback` background (RGBA8, as the colour attachment's clear
-    // stores it) and makes it writable by compute shaders, at readbackAddress(slot), one uint a pixel row by row.
+    // stores it) and makes it writable by compute shaders (readbackBuffers), one uint a pixel row by row.
     // Needs `computeReadback`; endRenderingAndCopy or copyToReadback ends the frame.
     void beginComputeReadback(VkCommandBuffer cmd, std::uint32_t slot) const;
     bool computeReadback() const { return computeReadback_; }
-    VkDeviceAddress readbackAddress(std::uint32_t slot) const { return readback_.at(slot).address(); }
+    // With `computeReadback`: the readback buffers, one a slot (storage buffers).
+    std::vector<const gpu::Buffer*> readbackBuffers() const;
     // The frame copied into `slot`; call after the copy's commands have been waited for.
     void read(RgbaImage& into, std::uint32_t slot = 0) const;
 
