@@ -32,13 +32,13 @@ int info(const RenderJob& job) {
         Fidelity fidelity = morph.fidelity(0);
         if (r.method == CorrespondenceMethod::Volume) {
             // The ends are the inputs; what can differ is the fields' surface in the frames next to them.
-            std::printf("%s -> %s (%s alignment)\n  correspondence  %s\n"
+            std::printf("%s -> %s (%s alignment)\n  correspondence  %s\n  grid            %s\n"
                         "  fidelity        the fields' surface at t=0: %.3f %%, t=1: %.3f %% of the bounding-box "
                         "diagonal (symmetric Hausdorff; the ends themselves are exact)\n"
                         "  blend           t=0.5 encloses %.1f %% of the mean volume of the fields' ends\n"
                         "  preprocessing   %.0f ms\n",
                         a.source().c_str(), b.source().c_str(), job.align.c_str(), r.description.c_str(),
-                        100.0 * fidelity.start, 100.0 * fidelity.end, 100.0 * fidelity.middleVolume,
+                        r.volumeGridReason.c_str(), 100.0 * fidelity.start, 100.0 * fidelity.end, 100.0 * fidelity.middleVolume,
                         r.seconds * 1000.0);
             continue;
         }

@@ -2,14 +2,15 @@
 
 #include <CLI/CLI.hpp>
 
+#include "cli/option_values.h"
+
 namespace vkmorph::cli {
 
 void addMorphOptions(CLI::App& command, RenderJob& job) {
     command.add_option("--align", job.align, "none, center, bounds or principal")->capture_default_str();
     command.add_option("--correspondence", job.correspondence, "auto, vertex, sphere, volume, two-way, project or index")
         ->capture_default_str();
-    command.add_option("--grid", job.grid, "The volume correspondence's grid: samples along the longest axis, 16..512")
-        ->capture_default_str();
+    command.add_option("--grid", job.grid, kGridHelp)->capture_default_str();
     command.add_option("--normals", job.normals, "auto, recompute or lerp")->capture_default_str();
     command.add_option("--sweep", job.sweep, "none, x, y, z, -x, -y or -z")->capture_default_str();
     command.add_option("--sweep-softness", job.sweepSoftness, "Width of the sweep's front")->capture_default_str();

@@ -203,6 +203,20 @@ std::string describe(const Error& error) {
     return flagFor(error.setting()) + ": " + error.problem();
 }
 
+std::optional<std::uint32_t> gridValue(const std::string& text) {
+    if (text == "auto") return 0u;
+    if (text.empty() || text.size() > 3 || text.find_first_not_of("0123456789") != std::string::npos) return {};
+    const std::uint32_t samples = std::uint32_t(std::stoul(text));
+    if (samples < 16 || samples > 512) return {};
+    return samples;
+}
+
+std::uint32_t parseGrid(const std::string& option, const std::string& text) {
+    const std::optional<std::uint32_t> samples = gridValue(text);
+    if (!samples) bad(option, text, kGridExpected);
+    return *samples;
+}
+
 std::size_t parseChoice(const std::string& option, const std::string& text, const std::vector<std::string>& choices) {
     for (std::size_t i = 0; i < choices.size(); ++i)
         if (choices[i] == text) return i;

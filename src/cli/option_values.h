@@ -3,6 +3,7 @@
 #pragma once
 
 #include <cstdint>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -24,6 +25,15 @@ void parseIndexedVec3(const std::string& option, const std::string& text, std::u
 
 // The index of `text` in `choices`, or a Usage Error listing them.
 std::size_t parseChoice(const std::string& option, const std::string& text, const std::vector<std::string>& choices);
+
+// The volume's grid: "auto" (0, MorphSettings::grid's automatic grid) or a whole number of samples in 16..512;
+// nullopt for anything else. parseGrid: the same, a Usage Error naming the option for anything else.
+std::optional<std::uint32_t> gridValue(const std::string& text);
+std::uint32_t parseGrid(const std::string& option, const std::string& text);
+inline constexpr const char* kGridExpected = "auto or a whole number of samples in 16..512";
+inline constexpr const char* kGridHelp =
+    "The volume correspondence's grid: samples along the longest axis, 16..512, or auto (128; 192, then 256, where "
+    "the fields' surface misses a closed mesh by over 0.5 % of its diagonal)";
 
 // A number as people write it: 1.5, 0.3, 1e+20 (not 1.500000).
 std::string formatNumber(double value);

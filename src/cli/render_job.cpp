@@ -175,6 +175,23 @@ Field flag(std::string key, std::string names, bool RenderJob::*member, std::str
     });
 }
 
+// --grid: "auto" or a number. A job file holds either, a number as a number, checked where it is read.
+Field gridOption() {
+    Field grid = option("grid", "--grid", &RenderJob::grid, kGridHelp);
+    grid.read = [](const json& v, RenderJob& job, const std::string& file) {
+        std::string text = v.is_string() ? stringValue(v, file, "grid")
+                           : v.is_number_unsigned() && v.get<std::uint64_t>() <= 512 ? std::to_string(v.get<std::uint64_t>())
+                                                                                       : "";
+        if (!gridValue(text)) wrongType(file, "grid", v, kGridExpected);
+        job.grid = std::move(text);
+    };
+    grid.write = [](const RenderJob& job) {
+        const std::optional<std::uint32_t> samples = gridValue(job.grid);
+        return samples && *samples != 0 ? json(*samples) : json(job.grid);
+    };
+    return grid;
+}
+
 std::vector<Field> makeFields() {
     std::vector<Field> f;
     f.push_back(field<std::vector<std::string>>("meshes", &RenderJob::meshes, [](CLI::App& app, auto& value) {
@@ -196,8 +213,7 @@ std::vector<Field> makeFields() {
                        "auto (vertex by vertex for the same topology, else sphere for two closed genus-0 meshes, "
                        "else volume), vertex, sphere, volume, two-way, project, or index "
                        "(the original program's pad/truncate)"));
-    f.push_back(option("grid", "--grid", &RenderJob::grid,
-                       "The volume correspondence's grid: samples along the longest axis, 16..512"));
+    f.push_back(gridOption());
     f.push_back(option("normals", "--normals", &RenderJob::normals,
                        "auto, recompute (from the morphed geometry, on the GPU, each frame) or lerp; auto recomputes "
                        "unless a mesh brings its own normals"));
@@ -542,7 +558,7 @@ MorphSettings toMorphSettings(const RenderJob& job) {
     settings.normals = NormalMode(parseChoice("normals", job.normals, kNormalNames));
     settings.sweep = SweepAxis(parseChoice("sweep", job.sweep, kSweepNames));
     settings.sweepSoftness = job.sweepSoftness;
-    settings.grid = job.grid;
+    settings.grid = parseGrid("grid", job.grid);
     settings.easing = Easing(parseChoice("easing", job.easing, kEasingNames));
     settings.loop = job.loop;
     if (!job.weightMap.empty()) {

@@ -30,7 +30,7 @@ struct RenderJob {
     std::string easing = "linear";
     std::string align = "bounds";
     std::string correspondence = "auto";
-    std::uint32_t grid = 128;            // the volume correspondence's samples along the longest axis
+    std::string grid = "auto";           // the volume correspondence's samples along the longest axis, or auto
     std::string normals = "auto";
     std::string sweep = "none";
     float sweepSoftness = 0.3f;

@@ -6,6 +6,7 @@
 #include <cstddef>
 #include <cstdint>
 #include <functional>
+#include <optional>
 #include <string>
 
 #include "core/settings.h"
@@ -23,6 +24,16 @@ struct CorrespondenceReport {
     double seconds = 0;           // how long building it took
     // A volume's grid: samples along x, y and z (the lattice MorphSettings::grid made); 0 for the other methods.
     std::uint32_t volumeGridX = 0, volumeGridY = 0, volumeGridZ = 0;
+    // A volume's samples along the longest axis: MorphSettings::grid as given, or the one the automatic grid chose
+    // (MorphSettings::grid 0; docs/morphing.md, "the grid").
+    std::uint32_t volumeGrid = 0;
+    bool volumeGridAutomatic = false; // chosen by the automatic rule
+    bool volumeGridSteppedUp = false; // finer than the rule's start: a closed keyframe's fields missed the goal there
+    // What the automatic rule measured at the grid it chose: the fields' surface at t = 0 against the start keyframe
+    // and at t = 1 against the end one, as Fidelity::start and Fidelity::end (which reuse it), for each keyframe
+    // that is a closed surface; unset for an open one, an explicit grid and the other methods.
+    std::optional<double> volumeFieldStart, volumeFieldEnd;
+    std::string volumeGridReason; // the grid and why, in words (empty for the other methods)
 };
 
 // Where building a morph has got to, for a status line: segment `segment` (from 0) of `segments`, at `stage` (e.g.

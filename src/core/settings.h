@@ -76,9 +76,10 @@ enum class Easing { Linear, Smoothstep, QuadInOut, CubicInOut, SineInOut };
 struct MorphSettings {
     Alignment align = Alignment::Bounds;
     CorrespondenceMethod correspondence = CorrespondenceMethod::Auto;
-    // The volumetric morph's grid: samples along the longest axis of the pair's bounds, 16..512 (memory and
-    // build time grow as its cube).
-    std::uint32_t grid = 128;
+    // The volumetric morph's grid: samples along the longest axis of the pair's bounds, 16..512 (memory, build
+    // time and each frame's work grow as its cube), or 0: automatic, 128 unless the fields' surface there misses
+    // 0.5 % of the diagonal of a closed keyframe, then 192 or 256 (CorrespondenceReport::volumeGridReason says why).
+    std::uint32_t grid = 0;
     NormalMode normals = NormalMode::Auto;
     SweepAxis sweep = SweepAxis::None;
     float sweepSoftness = 0.3f;    // width of the sweep's front, a fraction of the morph, in (0, 10]

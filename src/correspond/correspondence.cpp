@@ -6,6 +6,7 @@
 
 #include "core/error.h"
 #include "correspond/projection.h"
+#include "correspond/volume_grid.h"
 
 namespace vkmorph {
 
@@ -35,10 +36,28 @@ MorphTopology byIndex(const MeshData& a, const MeshData& b) {
     return out;
 }
 
-// Both meshes as they are at the ends, the fields' surface between them.
-MorphTopology volumeMorph(const MeshData& a, const MeshData& b, std::uint32_t grid, const std::string& whyNotSphere) {
+// Both meshes as they are at the ends, the fields' surface between them, on `grid` or (kAutoVolumeGrid) the grid
+// chooseVolumeGrid chooses.
+MorphTopology volumeMorph(const MeshData& a, const MeshData& b, std::uint32_t grid, const std::string& whyNotSphere,
+                          const std::function<void(std::string_view)>& stage) {
     MorphTopology out;
-    auto field = std::make_shared<VolumeField>(buildVolumeField(a, b, grid));
+    std::shared_ptr<VolumeField> field;
+    if (grid == kAutoVolumeGrid) {
+        VolumeGridChoice choice = chooseVolumeGrid(a, b, {}, [&stage](std::uint32_t g) {
+            if (g != kDefaultVolumeGrid) stage("volume: a finer grid, " + std::to_string(g));
+        });
+        field = std::make_shared<VolumeField>(std::move(choice.field));
+        out.grid = choice.grid;
+        out.gridAutomatic = true;
+        out.gridSteppedUp = choice.grid != kDefaultVolumeGrid;
+        out.fieldStart = choice.start;
+        out.fieldEnd = choice.end;
+        out.gridReason = std::move(choice.reason);
+    } else {
+        field = std::make_shared<VolumeField>(buildVolumeField(a, b, grid));
+        out.grid = grid;
+        out.gridReason = std::to_string(grid) + ", as asked";
+    }
     out.description = "volume: signed distance fields on a " + std::to_string(field->nx) + " x " +
                       std::to_string(field->ny) + " x " + std::to_string(field->nz) +
                       " grid, blended and polygonised per frame; the inputs themselves at the ends";
@@ -77,7 +96,13 @@ CorrespondenceReport MorphTopology::report() const {
             .seconds = seconds,
             .volumeGridX = volume ? volume->nx : 0,
             .volumeGridY = volume ? volume->ny : 0,
-            .volumeGridZ = volume ? volume->nz : 0};
+            .volumeGridZ = volume ? volume->nz : 0,
+            .volumeGrid = grid,
+            .volumeGridAutomatic = gridAutomatic,
+            .volumeGridSteppedUp = gridSteppedUp,
+            .volumeFieldStart = fieldStart,
+            .volumeFieldEnd = fieldEnd,
+            .volumeGridReason = gridReason};
 }
 
 MorphTopology buildCorrespondence(const MeshData& a, const MeshData& b, CorrespondenceMethod method,
@@ -108,7 +133,7 @@ MorphTopology buildCorrespondence(const MeshData& a, const MeshData& b, Correspo
         out = byIndex(a, b);
     } else if (method == CorrespondenceMethod::Volume) {
         reached("volume", 0.0);
-        out = volumeMorph(a, b, grid, "");
+        out = volumeMorph(a, b, grid, "", [&reached](std::string_view what) { reached(what, 0.0); });
     } else if (method == CorrespondenceMethod::Auto || method == CorrespondenceMethod::Sphere) {
         for (const MeshData* mesh : {&a, &b})
             if (mesh->triangles.empty())
@@ -135,7 +160,7 @@ MorphTopology buildCorrespondence(const MeshData& a, const MeshData& b, Correspo
             throw Error(ErrorKind::Input, a.source + " -> " + b.source + ": the sphere map cannot be used (" +
                                               whyNot + "); the auto method would use the volume");
         reached("volume", 0.1);
-        out = volumeMorph(a, b, grid, whyNot);
+        out = volumeMorph(a, b, grid, whyNot, [&reached](std::string_view what) { reached(what, 0.1); });
     } else {
         ProjectionOptions options;
         options.twoWay = method != CorrespondenceMethod::Project;

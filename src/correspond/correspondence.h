@@ -39,6 +39,11 @@ struct MorphTopology {
     std::size_t tornEdges = 0;    // edges cut open at one end where the map or projection jumps
     std::size_t edgesLeftOff = 0; // edges left off the surface at the refinement limit
     double seconds = 0; // how long building it took
+    // Volume only: the grid along the longest axis and how it came (see CorrespondenceReport::volumeGrid).
+    std::uint32_t grid = 0;
+    bool gridAutomatic = false, gridSteppedUp = false;
+    std::optional<double> fieldStart, fieldEnd; // what the automatic grid measured (closed inputs)
+    std::string gridReason;
 
     CorrespondenceReport report() const;
 };
@@ -53,9 +58,10 @@ struct MorphTopology {
 // when both meshes can be made closed genus-0 manifolds (a continuous map: no cracks between the ends), else
 // Volume (closed in every frame whatever the topologies), whose sphereRefusal then says why not
 // ("teapot.obj: 4 pieces"). Sphere or VertexByVertex asked for by name and impossible is an Input Error with the
-// reason. `grid`: the volume's samples along its longest axis (see MorphSettings::grid).
+// reason. `grid`: the volume's samples along its longest axis (see MorphSettings::grid), 0 (kAutoVolumeGrid) for
+// the one chooseVolumeGrid chooses by its default rule.
 MorphTopology buildCorrespondence(const MeshData& a, const MeshData& b, CorrespondenceMethod method = CorrespondenceMethod::Auto,
-                                  std::uint32_t grid = kDefaultVolumeGrid, const CorrespondenceStage& stage = {});
+                                  std::uint32_t grid = kAutoVolumeGrid, const CorrespondenceStage& stage = {});
 
 // The morph's shape at t, on the CPU: the straight blend of start and end, or for a volume the input at an end and
 // the fields' surface (polygonise) between them.

@@ -137,11 +137,15 @@ double hausdorff(const MeshData& x, const MeshData& y, double spacing) {
     return std::max(xy.worst(), yx.worst());
 }
 
+double relativeHausdorff(const MeshData& surface, const MeshData& input, double spacing) {
+    const double diagonal = computeBounds(input).diagonal();
+    const double distance = hausdorff(surface, input, spacing * diagonal);
+    return diagonal > 0.0 ? distance / diagonal : distance;
+}
+
 Fidelity measureFidelity(const MeshData& start, const MeshData& end, const MeshData& a, const MeshData& b,
                          double spacing) {
-    const double da = computeBounds(a).diagonal(), db = computeBounds(b).diagonal();
-    auto relative = [](double distance, double diagonal) { return diagonal > 0.0 ? distance / diagonal : distance; };
-    return {relative(hausdorff(start, a, spacing * da), da), relative(hausdorff(end, b, spacing * db), db)};
+    return {relativeHausdorff(start, a, spacing), relativeHausdorff(end, b, spacing)};
 }
 
 Fidelity measureFidelity(const MorphTopology& topology, const MeshData& a, const MeshData& b, double spacing) {

@@ -14,6 +14,10 @@ namespace vkmorph {
 // spacing / sqrt(3) (see directedHausdorff), 0.06 % of the diagonal, and never above it.
 inline constexpr double fidelitySpacing = 0.001;
 
+// hausdorff(surface, input) as a fraction of input's bounding-box diagonal, sampled at `spacing` x that diagonal:
+// one end of a Fidelity.
+double relativeHausdorff(const MeshData& surface, const MeshData& input, double spacing = fidelitySpacing);
+
 // The morph's ends against the inputs, with a spacing of `spacing` x that input's diagonal.
 Fidelity measureFidelity(const MorphTopology& topology, const MeshData& a, const MeshData& b, double spacing = fidelitySpacing);
 // The same for a segment's two shapes.

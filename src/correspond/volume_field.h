@@ -13,7 +13,9 @@
 
 namespace vkmorph {
 
-// Samples along the longest axis of the grid when none is asked for (see MorphSettings::grid).
+// MorphSettings::grid's value for a grid chosen by chooseVolumeGrid (volume_grid.h), buildCorrespondence's default.
+inline constexpr std::uint32_t kAutoVolumeGrid = 0;
+// Samples along the longest axis of the grid that the automatic grid starts from.
 inline constexpr std::uint32_t kDefaultVolumeGrid = 128;
 // blendCaps' reach, in cells. At least sqrt(3): every corner of a cell the surface passes through is within that of
 // it, so the caps leave the fields' surface at t = 0 and t = 1 (positions and normals) as it is.

@@ -40,7 +40,8 @@ PreparedMorph buildMorph(std::vector<MeshData> keyframes, const MorphSettings& s
         if (!(settings.weightMap[v] >= 0.0f && settings.weightMap[v] <= 1.0f))
             throw settingError("weightMap", "value " + std::to_string(v) + " is not in 0..1");
 
-    if (settings.grid < 16 || settings.grid > 512) throw settingError("grid", "must be in 16..512 samples");
+    if (settings.grid != kAutoVolumeGrid && (settings.grid < 16 || settings.grid > 512))
+        throw settingError("grid", "must be in 16..512 samples, or 0 for automatic");
 
     PreparedMorph morph;
     morph.easing = settings.easing;

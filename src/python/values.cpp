@@ -256,7 +256,9 @@ void bindSettings(py::module_& m) {
         .field("sweep", &MorphSettings::sweep, "The morph travels across the model along an axis.")
         .field("sweepSoftness", &MorphSettings::sweepSoftness,
                "Width of the sweep's front, a fraction of the morph, in (0, 10].")
-        .field("grid", &MorphSettings::grid, "The volume correspondence's samples along the longest axis, 16..512.")
+        .field("grid", &MorphSettings::grid,
+               "The volume correspondence's samples along the longest axis, 16..512, or 0 (the default): automatic, "
+               "128, or 192 or 256 where the fields miss 0.5 % of a closed keyframe's diagonal.")
         .field("weightMap", &MorphSettings::weightMap,
                "When each vertex morphs: one value in 0..1 per vertex of every segment's shared mesh (0 first, 1 "
                "last); empty: every vertex at once. Not together with a sweep.")
@@ -369,7 +371,17 @@ void bindResults(py::module_& m) {
         .result("volumeGridX", &CorrespondenceReport::volumeGridX,
                 "A volume's grid: samples along x (0 for the other methods).")
         .result("volumeGridY", &CorrespondenceReport::volumeGridY, "Along y.")
-        .result("volumeGridZ", &CorrespondenceReport::volumeGridZ, "Along z.");
+        .result("volumeGridZ", &CorrespondenceReport::volumeGridZ, "Along z.")
+        .result("volumeGrid", &CorrespondenceReport::volumeGrid,
+                "A volume's samples along the longest axis, as asked or as the automatic grid chose.")
+        .result("volumeGridAutomatic", &CorrespondenceReport::volumeGridAutomatic, "Chosen by the automatic rule.")
+        .result("volumeGridSteppedUp", &CorrespondenceReport::volumeGridSteppedUp,
+                "Finer than 128: a closed keyframe's fields missed the goal there.")
+        .result("volumeFieldStart", &CorrespondenceReport::volumeFieldStart,
+                "What the automatic grid measured: the fields' surface at t = 0 against a closed start keyframe, as "
+                "Fidelity.start; None otherwise.")
+        .result("volumeFieldEnd", &CorrespondenceReport::volumeFieldEnd, "The same at t = 1 against the end keyframe.")
+        .result("volumeGridReason", &CorrespondenceReport::volumeGridReason, "The grid and why, in words.");
     report.finish();
 
     Struct<Fidelity> fidelity(m, "Fidelity",

@@ -431,7 +431,12 @@ Fidelity Morph::fidelity(std::size_t segment) const {
     if (s.endKey >= keys.size()) throw settingError("segment", "the morph keeps no keyframes to compare with");
     if (s.volume) { // the ends draw the inputs: the fields' surface next to them is what can differ
         MeshData start = polygonise(*s.volume, 0.0f), end = polygonise(*s.volume, 1.0f);
-        Fidelity f = measureFidelity(start, end, keys[s.startKey], keys[s.endKey]);
+        // The automatic grid measured the closed ends already, as this does.
+        const CorrespondenceReport* built =
+            segment < impl_->prepared.reports.size() ? &impl_->prepared.reports[segment] : nullptr;
+        Fidelity f;
+        f.start = built && built->volumeFieldStart ? *built->volumeFieldStart : relativeHausdorff(start, keys[s.startKey]);
+        f.end = built && built->volumeFieldEnd ? *built->volumeFieldEnd : relativeHausdorff(end, keys[s.endKey]);
         double ends = (enclosedVolume(start) + enclosedVolume(end)) / 2.0;
         f.middleVolume = ends > 0.0 ? enclosedVolume(polygonise(*s.volume, 0.5f)) / ends : 0.0;
         return f;
@@ -515,10 +520,7 @@ GltfMorphReport saveGltf(const std::filesystem::path& path, const Morph& morph, 
             MeshData shape;
             shape.positions = shapes[s].positions;
             shape.triangles = prepared.segments[0].start.triangles;
-            const MeshData& key = prepared.keyframes.at(segment.endKey);
-            const double diagonal = computeBounds(key).diagonal();
-            const double distance = hausdorff(shape, key, fidelitySpacing * diagonal);
-            target.fidelity = diagonal > 0.0 ? distance / diagonal : distance;
+            target.fidelity = relativeHausdorff(shape, prepared.keyframes.at(segment.endKey));
         }
         out.targetNames.push_back(target.name);
         report.targets.push_back(std::move(target));

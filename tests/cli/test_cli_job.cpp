@@ -56,6 +56,19 @@ TEST_CASE("options given on the command line override the job file", "[cli][job]
                              Catch::Contains("\"size\": \"20x10\""));
 }
 
+TEST_CASE("the volume's grid in job files: auto or a number, printed as given", "[cli][job]") {
+    fs::path dir = test::testOutputDir("cli-job-grid");
+    CliResult automatic = runCli("render --print-job", dir);
+    CHECK_THAT(automatic.output, Catch::Contains("\"grid\": \"auto\""));
+    CliResult given = runCli("render --grid 192 --print-job", dir);
+    CHECK_THAT(given.output, Catch::Contains("\"grid\": 192,"));
+    writeText(dir / "job.json", R"({"grid": 256})");
+    CHECK_THAT(runCli("render --job job.json --print-job", dir).output, Catch::Contains("\"grid\": 256,"));
+    writeText(dir / "job.json", R"({"grid": "auto"})");
+    CHECK_THAT(runCli("render --job job.json --grid 64 --print-job", dir).output, Catch::Contains("\"grid\": 64,"));
+    CHECK_THAT(runCli("render --job job.json --print-job", dir).output, Catch::Contains("\"grid\": \"auto\""));
+}
+
 TEST_CASE("bad job files are input errors naming the file and the key", "[cli][job]") {
     fs::path dir = test::testOutputDir("cli-job-errors");
     struct Case {
@@ -71,6 +84,10 @@ TEST_CASE("bad job files are input errors naming the file and the key", "[cli][j
         {"{\"frames\": 3,\n  \"mode\": wire}", "bad.json:2:"},
         {R"([1, 2])", "one JSON object"},
         {R"({"mode": "surface+wires"})", "unknown mode 'wires'"},
+        {R"({"grid": "fine"})", "bad.json: 'grid' must be auto or a whole number of samples in 16..512"},
+        {R"({"grid": 8})", "'grid' must be auto or a whole number of samples in 16..512, not 8"},
+        {R"({"grid": 192.5})", "'grid' must be auto"},
+        {R"({"grid": -128})", "'grid' must be auto"},
     };
     for (const Case& c : cases) {
         writeText(dir / "bad.json", c.json);
@@ -100,6 +117,9 @@ TEST_CASE("bad style options are usage errors naming the option", "[cli]") {
         {"--t 1.5", "--t"},
         {"--fov 0", "--fov"},
         {"--mode wire --edge-width 0", "--edge-width"},
+        {"--grid fine", "--grid fine: expected auto or a whole number of samples in 16..512"},
+        {"--grid 0", "--grid 0: expected auto"},
+        {"--grid 600", "--grid 600: expected auto"},
     };
     for (const auto& [args, message] : cases) {
         CliResult r = runCli(std::string("render ") + args + " --out never-written", dir);

@@ -128,7 +128,8 @@ TEST_CASE("the volume through the CLI: suzanne morphs into spot, the grid checke
     INFO(principal.output);
     CHECK(principal.exitCode == 0);
     CHECK_THAT(principal.output, Catch::Contains("(principal alignment)") &&
-                                     Catch::Contains("% of the mean volume of the fields' ends"));
+                                     Catch::Contains("% of the mean volume of the fields' ends") &&
+                                     Catch::Contains("grid            16, as asked"));
 }
 
 TEST_CASE("finite but extreme coordinates: far from the origin renders like near it, too large or small is exit 2",

@@ -14,6 +14,18 @@ def test_defaults_and_fields_are_the_cpp_ones():
     assert s.modes.surface and not s.modes.wire and s.edgeColor is None and s.fitBounds is None
     assert vkmorph.MorphSettings().align == vkmorph.Alignment.Bounds
     assert vkmorph.OutputSettings().format == "auto"
+    assert vkmorph.MorphSettings().grid == 0  # the automatic grid
+
+
+def test_the_volume_grid_as_given_is_reported_so():
+    morph = vkmorph.Morph([vkmorph.Mesh.demoSphere(), vkmorph.Mesh.demoCube()],
+                          vkmorph.MorphSettings(correspondence="Volume", grid=16))
+    r = morph.report(0)
+    assert (r.volumeGrid, r.volumeGridAutomatic, r.volumeGridSteppedUp) == (16, False, False)
+    assert r.volumeFieldStart is None and r.volumeFieldEnd is None and r.volumeGridReason == "16, as asked"
+    with pytest.raises(vkmorph.Error) as raised:
+        vkmorph.Morph([vkmorph.Mesh.demoSphere(), vkmorph.Mesh.demoCube()], vkmorph.MorphSettings(grid=8))
+    assert raised.value.setting == "grid" and "0 for automatic" in raised.value.problem
 
 
 def test_keywords_dicts_sequences_and_enum_names():

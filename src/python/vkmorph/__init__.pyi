@@ -215,6 +215,12 @@ class CorrespondenceReport:
     volumeGridX: int
     volumeGridY: int
     volumeGridZ: int
+    volumeGrid: int
+    volumeGridAutomatic: bool
+    volumeGridSteppedUp: bool
+    volumeFieldStart: Optional[float]
+    volumeFieldEnd: Optional[float]
+    volumeGridReason: str
 
 class Fidelity:
     start: float
