@@ -29,9 +29,11 @@ struct CorrespondenceReport {
     std::uint32_t volumeGrid = 0;
     bool volumeGridAutomatic = false; // chosen by the automatic rule
     bool volumeGridSteppedUp = false; // finer than the rule's start: a closed keyframe's fields missed the goal there
+    bool volumeGridMet = false;       // the automatic grid's fields within the goal of every closed keyframe
     // What the automatic rule measured at the grid it chose: the fields' surface at t = 0 against the start keyframe
-    // and at t = 1 against the end one, as Fidelity::start and Fidelity::end (which reuse it), for each keyframe
-    // that is a closed surface; unset for an open one, an explicit grid and the other methods.
+    // and at t = 1 against the end one, as Fidelity::start and Fidelity::end (which reuse it), for a closed keyframe
+    // whose fields missed the goal; unset where they met it (proven, not measured further), for an open keyframe,
+    // an explicit grid and the other methods.
     std::optional<double> volumeFieldStart, volumeFieldEnd;
     std::string volumeGridReason; // the grid and why, in words (empty for the other methods)
 };

@@ -50,6 +50,7 @@ MorphTopology volumeMorph(const MeshData& a, const MeshData& b, std::uint32_t gr
         out.grid = choice.grid;
         out.gridAutomatic = true;
         out.gridSteppedUp = choice.grid != kDefaultVolumeGrid;
+        out.gridMet = choice.met;
         out.fieldStart = choice.start;
         out.fieldEnd = choice.end;
         out.gridReason = std::move(choice.reason);
@@ -100,6 +101,7 @@ CorrespondenceReport MorphTopology::report() const {
             .volumeGrid = grid,
             .volumeGridAutomatic = gridAutomatic,
             .volumeGridSteppedUp = gridSteppedUp,
+            .volumeGridMet = gridMet,
             .volumeFieldStart = fieldStart,
             .volumeFieldEnd = fieldEnd,
             .volumeGridReason = gridReason};

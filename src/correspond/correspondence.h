@@ -41,8 +41,8 @@ struct MorphTopology {
     double seconds = 0; // how long building it took
     // Volume only: the grid along the longest axis and how it came (see CorrespondenceReport::volumeGrid).
     std::uint32_t grid = 0;
-    bool gridAutomatic = false, gridSteppedUp = false;
-    std::optional<double> fieldStart, fieldEnd; // what the automatic grid measured (closed inputs)
+    bool gridAutomatic = false, gridSteppedUp = false, gridMet = false;
+    std::optional<double> fieldStart, fieldEnd; // what the automatic grid measured (closed inputs that missed)
     std::string gridReason;
 
     CorrespondenceReport report() const;

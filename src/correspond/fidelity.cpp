@@ -125,22 +125,37 @@ double directedHausdorff(const MeshData& from, const MeshData& to, double spacin
     return sweep.worst();
 }
 
-double hausdorff(const MeshData& x, const MeshData& y, double spacing) {
-    if (x.positions.empty() && y.positions.empty()) return 0.0;
+double hausdorff(const MeshData& x, const MeshData& y, double spacing) { return hausdorff(x, y, spacing, 0.0); }
+
+double hausdorff(const MeshData& x, const MeshData& y, double spacing, double floor) {
+    if (x.positions.empty() && y.positions.empty()) return std::max(0.0, floor);
     if (x.positions.empty() || y.positions.empty()) return std::numeric_limits<double>::infinity();
-    // Both directions' vertices first: whichever direction has the larger distance then prunes the other.
+    // Both directions' vertices first: whichever direction has the larger distance then prunes the other. A floor
+    // prunes both as a distance found would: below it, nothing needs to be known closer than the spacing.
     FarthestPoint xy(x, y, spacing / std::sqrt(3.0)), yx(y, x, spacing / std::sqrt(3.0));
     xy.vertices();
     yx.vertices();
-    xy.triangles(yx.worst());
-    yx.triangles(xy.worst());
-    return std::max(xy.worst(), yx.worst());
+    const float least = static_cast<float>(floor);
+    xy.triangles(std::max(yx.worst(), least));
+    yx.triangles(std::max(xy.worst(), least));
+    return std::max({double(xy.worst()), double(yx.worst()), floor});
 }
 
 double relativeHausdorff(const MeshData& surface, const MeshData& input, double spacing) {
     const double diagonal = computeBounds(input).diagonal();
     const double distance = hausdorff(surface, input, spacing * diagonal);
     return diagonal > 0.0 ? distance / diagonal : distance;
+}
+
+std::optional<double> relativeHausdorffAbove(const MeshData& surface, const MeshData& input, double goal,
+                                             double spacing) {
+    const double diagonal = computeBounds(input).diagonal();
+    if (!(diagonal > 0.0)) return relativeHausdorff(surface, input, spacing);
+    // The floor as the sweep holds it (a float); a distance found above it is one above the goal.
+    const double floor = double(static_cast<float>(goal * diagonal));
+    const double distance = hausdorff(surface, input, spacing * diagonal, floor);
+    if (!(distance > floor)) return std::nullopt;
+    return distance / diagonal;
 }
 
 Fidelity measureFidelity(const MeshData& start, const MeshData& end, const MeshData& a, const MeshData& b,

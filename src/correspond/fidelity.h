@@ -3,6 +3,8 @@
 // the other surface's concavities, exactly the error projection makes).
 #pragma once
 
+#include <optional>
+
 #include "core/report.h"
 #include "correspond/correspondence.h"
 #include "mesh/mesh.h"
@@ -17,6 +19,12 @@ inline constexpr double fidelitySpacing = 0.001;
 // hausdorff(surface, input) as a fraction of input's bounding-box diagonal, sampled at `spacing` x that diagonal:
 // one end of a Fidelity.
 double relativeHausdorff(const MeshData& surface, const MeshData& input, double spacing = fidelitySpacing);
+
+// The same where it is above `goal` (a fraction of the diagonal), with the same guarantee; nullopt where it is not
+// (the distance is then at most goal + spacing / sqrt(3) of the diagonal). Deciding that takes far fewer samples
+// than measuring it where the surfaces are near: a piece is settled once its bound is within the goal.
+std::optional<double> relativeHausdorffAbove(const MeshData& surface, const MeshData& input, double goal,
+                                             double spacing = fidelitySpacing);
 
 // The morph's ends against the inputs, with a spacing of `spacing` x that input's diagonal.
 Fidelity measureFidelity(const MorphTopology& topology, const MeshData& a, const MeshData& b, double spacing = fidelitySpacing);
@@ -38,5 +46,7 @@ double directedHausdorff(const MeshData& from, const MeshData& to, double spacin
 // max(directedHausdorff(x, y), directedHausdorff(y, x)), with the same guarantee; faster than the two apart,
 // since whichever direction is larger prunes the other.
 double hausdorff(const MeshData& x, const MeshData& y, double spacing);
+// hausdorff(x, y, spacing) where it is above `floor` (a distance), else `floor`.
+double hausdorff(const MeshData& x, const MeshData& y, double spacing, double floor);
 
 } // namespace vkmorph

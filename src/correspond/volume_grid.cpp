@@ -22,12 +22,12 @@ std::string gridMeshName(const MeshData& mesh, const char* fallback) {
     return name.empty() ? fallback : name;
 }
 
-// The larger of the measured ends (0 when neither is).
+// The larger of the ends that missed (0 when neither did).
 double worstEnd(const VolumeGridChoice& c) { return std::max(c.start.value_or(0.0), c.end.value_or(0.0)); }
 
 // The ends that miss the goal: "horse_quad.obj 0.531 %", "a.obj 0.6 %, b.obj 0.7 %", "a.obj 0.6 % and 0.7 %".
-std::string missedText(const VolumeGridChoice& c, const MeshData& a, const MeshData& b, double goal) {
-    const bool startMissed = c.start && *c.start > goal, endMissed = c.end && *c.end > goal;
+std::string missedText(const VolumeGridChoice& c, const MeshData& a, const MeshData& b) {
+    const bool startMissed = c.start.has_value(), endMissed = c.end.has_value();
     const std::string nameA = gridMeshName(a, "the start mesh"), nameB = gridMeshName(b, "the end mesh");
     if (startMissed && endMissed)
         return nameA + " " + gridPercent(*c.start) + (nameA == nameB ? " and " : ", " + nameB + " ") +
@@ -65,18 +65,18 @@ VolumeGridChoice chooseVolumeGrid(const MeshData& a, const MeshData& b, const Vo
                                               "design), so there is nothing to measure against";
             return c;
         }
-        if (closedA) c.start = relativeHausdorff(polygonise(c.field, 0.0f), a, rule.spacing);
-        if (closedB) c.end = relativeHausdorff(polygonise(c.field, 1.0f), b, rule.spacing);
+        if (closedA) c.start = relativeHausdorffAbove(polygonise(c.field, 0.0f), a, rule.goal, rule.spacing);
+        if (closedB) c.end = relativeHausdorffAbove(polygonise(c.field, 1.0f), b, rule.goal, rule.spacing);
         const double worst = worstEnd(c);
-        if (worst <= rule.goal) {
+        if (!c.start && !c.end) {
             c.tried = tried;
             c.reason = std::to_string(grid) + ", automatic: the fields' surface within " + goal + " of the closed " +
-                       (closedA && closedB ? "meshes" : "mesh") + " (" + gridPercent(worst) + " at most)";
+                       (closedA && closedB ? "meshes" : "mesh");
             if (i > 0) c.reason += "; " + history;
             return c;
         }
         history += std::string(history.empty() ? "" : "; ") + "at " + std::to_string(grid) + ": " +
-                   missedText(c, a, b, rule.goal);
+                   missedText(c, a, b);
         if (!best || worst < worstEnd(*best) - resolution) best = std::move(c);
         if (i > 0 && i + 1 < grids.size()) {
             // Were the distance the cells', it would shrink with them; a step that gains less than half of that

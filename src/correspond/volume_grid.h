@@ -14,8 +14,9 @@
 
 namespace vkmorph {
 
-// Build on `start`; while the fields' surface at t = 0 is farther than `goal` (a fraction of the input's diagonal)
-// from a closed a, or that at t = 1 from a closed b, build on the next of `steps` (ascending), unless the last step
+// Build on `start`; while the fields' surface at t = 0 is farther than `goal` (a fraction of the input's diagonal,
+// as measureFidelity measures it) from a closed a, or that at t = 1 from a closed b, build on the next of `steps`
+// (ascending), unless the last step
 // gained under half of what it would have if the distance shrank with the cell (the rest is not the grid's: the
 // cow's faces inside its own volume). Open inputs are not measured: their fields close them by design.
 struct VolumeGridRule {
@@ -30,7 +31,8 @@ struct VolumeGridChoice {
     std::uint32_t grid = 0;            // the one chosen (field's)
     std::vector<std::uint32_t> tried;  // the grids built, in order
     // The chosen fields' surface at t = 0 against a and at t = 1 against b (fractions of each diagonal), for each
-    // input that is closed.
+    // input that is closed and missed the goal there; one within it is proven so and not measured further
+    // (relativeHausdorffAbove), nor is an open one.
     std::optional<double> start, end;
     bool met = true;                   // every closed input within the goal (also when none is closed)
     std::string reason;                // the choice in words

@@ -377,9 +377,11 @@ void bindResults(py::module_& m) {
         .result("volumeGridAutomatic", &CorrespondenceReport::volumeGridAutomatic, "Chosen by the automatic rule.")
         .result("volumeGridSteppedUp", &CorrespondenceReport::volumeGridSteppedUp,
                 "Finer than 128: a closed keyframe's fields missed the goal there.")
+        .result("volumeGridMet", &CorrespondenceReport::volumeGridMet,
+                "The automatic grid's fields within the goal of every closed keyframe.")
         .result("volumeFieldStart", &CorrespondenceReport::volumeFieldStart,
-                "What the automatic grid measured: the fields' surface at t = 0 against a closed start keyframe, as "
-                "Fidelity.start; None otherwise.")
+                "What the automatic grid measured: the fields' surface at t = 0 against a closed start keyframe it "
+                "missed the goal of, as Fidelity.start; None otherwise (met: proven, not measured further).")
         .result("volumeFieldEnd", &CorrespondenceReport::volumeFieldEnd, "The same at t = 1 against the end keyframe.")
         .result("volumeGridReason", &CorrespondenceReport::volumeGridReason, "The grid and why, in words.");
     report.finish();

@@ -247,19 +247,20 @@ TEST_CASE("a stream is refused on a terminal, and an odd size is warned of", "[c
 
 TEST_CASE("a status line on a terminal says what stage the morph's build is at", "[cli][gpu]") {
     const fs::path dir = test::testOutputDir("cli-usage-status");
+    // The pair falls back to the volume (regr01 has 275 pieces): a small grid keeps it quick.
     if (std::system("command -v script >/dev/null 2>&1 && script -qec true /dev/null >/dev/null 2>&1") != 0) {
         WARN("no script(1) or no pseudo-terminal here: the status line is not tested");
         return;
     }
     const CliResult r = test::runScript("script -qec \"'$VKMORPH' render " + boxArg() + " " +
-                                            test::quotedTestData("obj/regr01.obj") + " -n 1 -s 16x16 -o f.png\" /dev/null",
+                                            test::quotedTestData("obj/regr01.obj") + " --grid 32 -n 1 -s 16x16 -o f.png\" /dev/null",
                                         dir);
     INFO(r.output);
     CHECK(r.exitCode == 0);
     CHECK_THAT(r.output, Contains("building the morph of 2 meshes: sphere map (0 %)"));
     // Not on a pipe: the output of a script stays clean.
     const CliResult piped = runCli("render " + boxArg() + " " + test::quotedTestData("obj/regr01.obj") +
-                                       " -n 1 -s 16x16 -o g.png", dir);
+                                       " --grid 32 -n 1 -s 16x16 -o g.png", dir);
     CHECK_THAT(piped.output, !Contains("building"));
 }
 

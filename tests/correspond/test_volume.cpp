@@ -143,13 +143,13 @@ TEST_CASE("Shared pairs morph through the volume with no open edges, exact ends 
         CHECK(vkmorph::shapeAt(m, 1.0f).positions == b.positions);
         for (float t : {0.25f, 0.5f, 0.75f}) CHECK(openEdges(vkmorph::shapeAt(m, t)) == 0);
         const vkmorph::Fidelity f = vkmorph::measureFidelity(m, a, b);
-        // The default grid is the automatic one: it measured the closed ends as measureFidelity does.
+        // The default grid is the automatic one: met at its start (3holes, bumpy), or nothing closed to measure.
         const vkmorph::CorrespondenceReport report = m.report();
         CHECK(report.volumeGridAutomatic);
-        CHECK(report.volumeGrid == vkmorph::kDefaultVolumeGrid); // met at the start grid, or nothing to measure
-        if (report.volumeFieldStart) CHECK(*report.volumeFieldStart == Approx(f.start));
-        if (report.volumeFieldEnd) CHECK(*report.volumeFieldEnd == Approx(f.end));
-        CHECK(report.volumeFieldStart.has_value() == vkmorph::isClosedSurface(a));
+        CHECK(report.volumeGrid == vkmorph::kDefaultVolumeGrid);
+        CHECK(report.volumeGridMet);
+        CHECK_FALSE(report.volumeFieldStart); // within the goal: proven, not measured further
+        CHECK_FALSE(report.volumeFieldEnd);
         std::printf("%s -> %s: fields built in %.2f s, their surface at the ends %.3f %% / %.3f %% of the diagonal\n",
                     pair.from, pair.to, m.volume->seconds, 100 * f.start, 100 * f.end);
         CHECK(f.start <= pair.fieldLimit);

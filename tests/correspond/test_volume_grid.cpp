@@ -18,9 +18,10 @@ namespace {
 // A torus with a tube about a cell thick at grid 24: its fields' surface nears it as the grid gets finer.
 MeshData thinTorus() { return volumetest::torus(32, 8, 1.0f, 0.1f); }
 
-// The fields' surface against a closed `a` on one grid alone (a goal nothing misses).
+// The fields' surface against a closed `a` on one grid alone (a goal of 0, which every surface misses, and so is
+// measured as measureFidelity measures it).
 double fieldsAt(const MeshData& a, const MeshData& b, std::uint32_t grid) {
-    const vkmorph::VolumeGridChoice c = vkmorph::chooseVolumeGrid(a, b, VolumeGridRule{.start = grid, .steps = {}, .goal = 1.0});
+    const vkmorph::VolumeGridChoice c = vkmorph::chooseVolumeGrid(a, b, VolumeGridRule{.start = grid, .steps = {}, .goal = 0.0});
     REQUIRE(c.start);
     return *c.start;
 }
@@ -33,14 +34,16 @@ TEST_CASE("The automatic grid steps up where a closed mesh misses the goal and n
     INFO("the fields' surface at 24: " << at24 << ", at 32: " << at32);
     REQUIRE(at32 < at24 - 0.002); // finer is nearer, by more than the measure's resolution
 
-    // Missed at 24, met at 32: 32, with the distance measured there.
+    CHECK(at24 == Approx(vkmorph::measureFidelity(vkmorph::buildCorrespondence(a, b, CorrespondenceMethod::Volume, 24), a, b).start));
+
+    // Missed at 24, met at 32: 32, proven within the goal there (not measured further).
     vkmorph::VolumeGridChoice stepped =
         vkmorph::chooseVolumeGrid(a, b, {.start = 24, .steps = {32, 40}, .goal = (at24 + at32) / 2});
     CHECK(stepped.grid == 32);
     CHECK(stepped.tried == std::vector<std::uint32_t>{24, 32});
     CHECK(stepped.met);
-    REQUIRE(stepped.start);
-    CHECK(*stepped.start == Approx(at32));
+    CHECK_FALSE(stepped.start);
+    CHECK_FALSE(stepped.end);
     CHECK(stepped.field.nx == vkmorph::buildVolumeField(a, b, 32).nx);
     CHECK_THAT(stepped.reason, Catch::StartsWith("32, automatic") && Catch::Contains("at 24: torus"));
 
@@ -50,10 +53,12 @@ TEST_CASE("The automatic grid steps up where a closed mesh misses the goal and n
     CHECK(kept.tried == std::vector<std::uint32_t>{24});
     CHECK(kept.met);
 
-    // Missed everywhere: the nearest kept, here the finest.
+    // Missed everywhere: the nearest kept, here the finest, with its distance measured.
     vkmorph::VolumeGridChoice missed = vkmorph::chooseVolumeGrid(a, b, {.start = 24, .steps = {32}, .goal = 1e-6});
     CHECK(missed.grid == 32);
     CHECK_FALSE(missed.met);
+    REQUIRE(missed.start);
+    CHECK(*missed.start == Approx(at32));
     CHECK_THAT(missed.reason, Catch::Contains("no grid tried came within"));
 }
 

@@ -99,7 +99,8 @@ int main(int argc, char** argv) {
             if ((cracks || surface || frames) && (an == bn || (start && an != start))) continue;
             MeshData a = ma, b = mb;
             align(a, b);
-            const MorphTopology m = buildCorrespondence(a, b, method);
+            // Grid 128, the automatic grid's start, as the tables in docs/morphing.md were measured.
+            const MorphTopology m = buildCorrespondence(a, b, method, kDefaultVolumeGrid);
             if (frames) {
                 const float step = 1.0f / float(frameCount - 1);
                 std::vector<MeshData> shapes;

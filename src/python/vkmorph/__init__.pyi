@@ -218,6 +218,7 @@ class CorrespondenceReport:
     volumeGrid: int
     volumeGridAutomatic: bool
     volumeGridSteppedUp: bool
+    volumeGridMet: bool
     volumeFieldStart: Optional[float]
     volumeFieldEnd: Optional[float]
     volumeGridReason: str
