@@ -41,8 +41,9 @@ TEST_CASE("spot morphs into the bunny through the CLI", "[cli][gpu][correspond]"
 TEST_CASE("keyframe sequences with --loop and --hold have the frames they should", "[cli][gpu][keyframes]") {
     fs::path dir = test::testOutputDir("cli-keyframes");
     std::string cube = test::testData("obj/box.obj"), suzanne = model("suzanne.obj");
+    // The segments are volumes (suzanne has 3 pieces): a coarse grid keeps them cheap.
     CliResult r = runCli("render '" + cube + "' '" + suzanne + "' '" + cube + "' --loop --hold 2 -n 14 -s 32x32 "
-                         "--easing smoothstep -o seq -q",
+                         "--easing smoothstep --grid 32 -o seq -q",
                          dir);
     INFO(r.output);
     REQUIRE(r.exitCode == 0);
@@ -55,10 +56,12 @@ TEST_CASE("keyframe sequences with --loop and --hold have the frames they should
     CHECK_THAT(tooFew.output, Catch::Contains("too few"));
 }
 
-TEST_CASE("export writes the morph at t as OBJ; with --align none the ends are the inputs", "[cli][gpu][export]") {
+TEST_CASE("export writes the morph at t as OBJ, and with --align none the ends are the inputs", "[cli][gpu][export]") {
     fs::path dir = test::testOutputDir("cli-export");
     std::string spot = model("spot.obj"), suzanne = model("suzanne.obj");
-    CliResult r = runCli("export '" + suzanne + "' '" + spot + "' --t 1 --align none -o end.obj", dir);
+    // A volume (suzanne has 3 pieces) whose end is spot itself whatever the grid: a coarse one keeps it cheap (the
+    // automatic grid would step up to 256 for spot, small beside suzanne unaligned).
+    CliResult r = runCli("export '" + suzanne + "' '" + spot + "' --t 1 --align none --grid 32 -o end.obj", dir);
     INFO(r.output);
     REQUIRE(r.exitCode == 0);
     MeshData end = loadObj(dir / "end.obj"), real = loadObj(spot);

@@ -49,7 +49,7 @@ TEST_CASE("writeObj: a morph at t exported and read back", "[correspond]") {
     CHECK(back.triangles == mid.triangles);
 }
 
-TEST_CASE("writeObj: colours, loose edges and points survive; the locale does not matter", "[correspond]") {
+TEST_CASE("writeObj: colours, loose edges and points survive, and the locale does not matter", "[correspond]") {
     MeshData m;
     m.positions = {{0.5f, -1.25f, 3e-8f}, {1, 0, 0}, {0, 1, 0}, {2, 2, 2}, {3, 3, 3}};
     m.normals.assign(5, glm::vec3(0, 0, 1));

@@ -77,7 +77,7 @@ TEST_CASE("The automatic grid stops stepping where a finer grid does not help, a
     CHECK_THAT(c.reason, Catch::Contains("gained too little"));
 }
 
-TEST_CASE("Open meshes do not move the automatic grid; a closed one beside an open one is measured alone",
+TEST_CASE("Open meshes do not move the automatic grid: a closed one beside an open one is measured alone",
           "[volume]") {
     const MeshData open = correspondtest::grid(6, -1.0f, 1.0f, -1.0f, 1.0f), torus = thinTorus();
     const VolumeGridRule strict{.start = 24, .steps = {32}, .goal = 1e-6}; // every closed input misses it

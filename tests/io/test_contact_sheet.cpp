@@ -92,7 +92,7 @@ TEST_CASE("a sheet of three frames: 2 x 2 tiles, frames in order, gaps in the fi
     CHECK(sink.describe() == "contact sheet " + (dir / "sheet.png").string() + " (3 of 3 frames)");
 }
 
-TEST_CASE("large frames are scaled down to 256 px tiles; twelve of thirty frames, 4 x 3", "[io][sheet]") {
+TEST_CASE("large frames are scaled down to 256 px tiles, twelve of thirty frames in 4 x 3", "[io][sheet]") {
     ScratchDir dir("sheet-large");
     const std::uint32_t n = 30, w = 1024, h = 512;
     ContactSheetSink sink(dir / "sheet.png", n, w, h);
@@ -117,7 +117,7 @@ TEST_CASE("large frames are scaled down to 256 px tiles; twelve of thirty frames
     CHECK(sink.describe() == "contact sheet " + (dir / "sheet.png").string() + " (12 of 30 frames)");
 }
 
-TEST_CASE("tall frames fit the tile by their height; small frames are not scaled up", "[io][sheet]") {
+TEST_CASE("tall frames fit the tile by their height, and small frames are not scaled up", "[io][sheet]") {
     ContactSheetSink tall("unused.png", 4, 300, 1200);
     CHECK(tall.tileWidth() == 64);
     CHECK(tall.tileHeight() == 256);

@@ -38,7 +38,7 @@ GltfBuilder triangleScene(const std::string& primitiveExtra = "") {
 
 } // namespace
 
-TEST_CASE("glTF: a node hierarchy places every primitive; u8, u16, u32 and no indices", "[gltf]") {
+TEST_CASE("glTF: a node hierarchy places every primitive, with u8, u16, u32 and no indices", "[gltf]") {
     GltfBuilder b;
     const int p = b.data(kGltfTriangle, kFloat, "VEC3");
     const int i8 = b.data(std::vector<std::uint8_t>{0, 1, 2}, kUByte, "SCALAR");

@@ -174,7 +174,7 @@ TEST_CASE("per-vertex colours are used when the mesh has them, and can be turned
     REQUIRE(validation.messages() == 0);
 }
 
-TEST_CASE("flat, Gouraud and Phong shading differ on a coarse sphere; flat is constant per face", "[gpu][render][styles]") {
+TEST_CASE("flat, Gouraud and Phong shading differ on a coarse sphere, and flat is constant per face", "[gpu][render][styles]") {
     test::ValidationScope validation(test::validatedContext());
     RenderSettings s;
     s.width = s.height = 96;
