@@ -49,7 +49,7 @@ VolumeGridChoice chooseVolumeGrid(const MeshData& a, const MeshData& b, const Vo
 
     std::optional<VolumeGridChoice> best;
     std::vector<std::uint32_t> tried;
-    std::string history; // "0.531 % at 128, ..." for the reason
+    std::string history; // "at 128: horse_quad.obj 0.531 %; ..." for the reason
     std::string stopped; // why the steps ended before the last, when they did
     double lastWorst = 0; // the previous grid's farther end
     for (std::size_t i = 0; i < grids.size(); ++i) {
