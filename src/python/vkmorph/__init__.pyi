@@ -215,6 +215,13 @@ class CorrespondenceReport:
     volumeGridX: int
     volumeGridY: int
     volumeGridZ: int
+    volumeGrid: int
+    volumeGridAutomatic: bool
+    volumeGridSteppedUp: bool
+    volumeGridMet: bool
+    volumeFieldStart: Optional[float]
+    volumeFieldEnd: Optional[float]
+    volumeGridReason: str
 
 class Fidelity:
     start: float
