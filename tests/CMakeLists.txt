@@ -19,6 +19,18 @@ else()
 endif()
 set(MODEL_DIRS VKMORPH_MODELS_DIR="${CMAKE_SOURCE_DIR}/data/models" VKMORPH_SHARED_MODELS_DIR="${SHARED_MODELS_DIR}")
 
+# Test names ctest cannot register as they are: a ';' splits a name in two (each half then matches no test, and
+# passes without running one), a leading '-' reads as an option. Refused when the build is configured.
+file(GLOB_RECURSE VKMORPH_TEST_CASE_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
+foreach(source IN LISTS VKMORPH_TEST_CASE_SOURCES)
+  file(STRINGS ${source} unregistrable REGEX "TEST_CASE\\(\"(-|[^\"]*;)")
+  if(unregistrable)
+    string(REPLACE ";" "\n" unregistrable "${unregistrable}")
+    message(FATAL_ERROR "vkmorph: ${source}: a test name with a ';' or a leading '-', which ctest cannot run:\n"
+                        "${unregistrable}")
+  endif()
+endforeach()
+
 # Mesh tests: no Vulkan needed.
 file(GLOB MESH_TEST_SOURCES CONFIGURE_DEPENDS mesh/*.cpp correspond/*.cpp)
 add_executable(vkmorph_mesh_tests ${MESH_TEST_SOURCES})
