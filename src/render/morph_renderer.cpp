@@ -49,7 +49,7 @@ void checkMesh(const RenderSettings& s, const MeshData& mesh) {
 }
 
 // Whether `triangles` over `positions` enclose a positive volume: wound counter-clockwise seen from outside
-// (front faces outwards), not inside out as some models come or as a mirroring transform leaves them.
+// (front faces outwards), not inside out as some models come (a mirroring transform turns the winding itself).
 bool woundOutwards(const std::vector<glm::vec3>& positions, const std::vector<std::uint32_t>& triangles) {
     double volume = 0.0;
     for (std::size_t i = 0; i + 2 < triangles.size(); i += 3) {
