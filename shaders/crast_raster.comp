@@ -21,14 +21,15 @@ layout(constant_id = SPEC_CRAST_SKIP_SAME) const uint skipSame = 0;
 
 layout(buffer_reference, std430, buffer_reference_align = 16) readonly buffer Vertices { vec4 v[]; };
 layout(buffer_reference, std430, buffer_reference_align = 4) readonly buffer Uints { uint v[]; };
-layout(buffer_reference, std430, buffer_reference_align = 4) writeonly buffer Coverage { uint v[]; };
 
 PUSH_CONSTANTS(ComputeRasterParams);
 
 layout(set = 0, binding = 0) uniform samplerBuffer vertexTexels;
 layout(set = 0, binding = 1) uniform usamplerBuffer elementTexels;
 layout(set = 0, binding = 2) uniform sampler2D depthImage;
-layout(set = 0, binding = 3, std430) buffer Pixels { uint pixels[]; }; // CRAST_TARGET_BUFFER: RGBA8 a uint
+// The coverage buffer (CRAST_TARGET_COVERAGE: CRAST_COVER_* values) or a frame slot's readback buffer
+// (CRAST_TARGET_BUFFER: RGBA8 a uint), one uint a pixel row by row.
+layout(set = 0, binding = 3, std430) buffer Pixels { uint pixels[]; };
 layout(set = 0, binding = 4, r32ui) uniform uimage2D colorImage;        // RGBA8 packed into a uint
 
 uint elementAt(uint i) {
@@ -57,7 +58,7 @@ void cover(ivec2 q, float z, uint value) {
     if (depthTest != 0u && z > texelFetch(depthImage, q, 0).r) return;
     uint at = uint(q.y) * uint(params.sizing.z) + uint(q.x);
     if (target == CRAST_TARGET_COVERAGE) {
-        Coverage(params.coverage).v[at] = value;
+        pixels[at] = value;
         return;
     }
     uint color = value == CRAST_COVER_POINT ? params.pointColor : params.edgeColor;

@@ -210,12 +210,12 @@ struct OverlayParams {
 #define CRAST_EDGES 0
 #define CRAST_POINTS 1
 #define CRAST_TARGET_IMAGE 0    // its colour into the colour image (set 0, binding 4)
-#define CRAST_TARGET_COVERAGE 1 // CRAST_COVER_* into the coverage buffer (params.coverage), resolved afterwards
+#define CRAST_TARGET_COVERAGE 1 // CRAST_COVER_* into the coverage buffer (binding 3), resolved afterwards
 #define CRAST_TARGET_BUFFER 2   // its colour into a buffer of RGBA8 pixels row by row (binding 3): the readback
 #define CRAST_COVER_EDGE 1u     // coverage values; 0 is empty
 #define CRAST_COVER_POINT 2u
 
-// Compute raster push constants (124 bytes).
+// Compute raster push constants (120 bytes).
 struct ComputeRasterParams {
     mat4 viewProjection;
     vec4 sizing;         // x = marker size in pixels, y = 1 for round markers, zw = target width and height
@@ -226,7 +226,6 @@ struct ComputeRasterParams {
     uint pointColor;
     address morphed;     // MORPHED_VERTEX_FLOATS floats per vertex
     address elements;    // two vertex indices per edge, or one per marker
-    address coverage;    // CRAST_TARGET_COVERAGE: width * height uint, row by row
     uint count;          // edges or markers
     float markerBias;    // the markers' depth bias (for edges under markers: which endpoints' markers are drawn)
 };

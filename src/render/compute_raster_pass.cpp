@@ -100,10 +100,11 @@ ComputeRasterPass::ComputeRasterPass(gpu::Context& context, const gpu::Buffer& m
         std::vector<std::uint32_t> data = elements.empty() ? std::vector<std::uint32_t>{0, 0} : elements;
         k.elements = gpu::uploadBuffer(context, data.data(), data.size() * sizeof(std::uint32_t), kUsage);
         bool texels = morphed.size() / 16 <= limit && data.size() <= limit;
-        // A set per frame buffer (binding 3; lavapipe stores through a descriptor with 32-bit offsets, through
-        // an address lane by lane), or one with the coverage buffer bound there, unused, for the same layout.
-        std::vector<const gpu::Buffer*> pixelBuffers = frameBuffers;
-        if (pixelBuffers.empty()) pixelBuffers.push_back(&coverage_);
+        // Binding 3 is the buffer the Coverage and Buffer targets store into (lavapipe stores through a
+        // descriptor with 32-bit offsets, through an address lane by lane): set 0 binds the coverage buffer, then
+        // a set per frame buffer.
+        std::vector<const gpu::Buffer*> pixelBuffers = {&coverage_};
+        pixelBuffers.insert(pixelBuffers.end(), frameBuffers.begin(), frameBuffers.end());
         for (const gpu::Buffer* pixels : pixelBuffers)
             k.sets.emplace_back(context,
                                 std::vector<gpu::TexelView>{
@@ -157,13 +158,12 @@ void ComputeRasterPass::recordKind(VkCommandBuffer cmd, const Kind& kind, const 
         .pointColor = glm::packUnorm4x8(frame.pointColor),
         .morphed = morphed_,
         .elements = kind.elements.address(),
-        .coverage = target == ComputeRasterTarget::Coverage ? coverage_.address() : 0,
         .count = kind.count,
         .markerBias = frame.pointBias,
     };
     const gpu::Pipeline& pipeline = this->pipeline(kind, target);
     vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, pipeline.handle());
-    VkDescriptorSet set = kind.sets.at(target == ComputeRasterTarget::Buffer ? slot : 0).set();
+    VkDescriptorSet set = kind.sets.at(target == ComputeRasterTarget::Buffer ? 1 + slot : 0).set();
     vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, pipeline.layout(), 0, 1, &set, 0, nullptr);
     vkCmdPushConstants(cmd, pipeline.layout(), VK_SHADER_STAGE_COMPUTE_BIT, 0, sizeof(params), &params);
     gpu::dispatchLinear(cmd, context_->limits(), kind.count, CRAST_WORKGROUP_SIZE);

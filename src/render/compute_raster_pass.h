@@ -93,7 +93,8 @@ private:
         std::vector<gpu::SpecializationConstant> constants;
         // One a ComputeRasterTarget: the usual one made with the pass, the others at their first use.
         mutable std::optional<gpu::Pipeline> pipelines[3];
-        std::vector<gpu::TexelBufferSet> sets; // vertices, elements, depth, frame buffer, colour: one a frame buffer
+        // Vertices, elements, depth, the buffer stored into, colour: the coverage buffer's, then one a frame buffer.
+        std::vector<gpu::TexelBufferSet> sets;
     };
     const gpu::Pipeline& pipeline(const Kind& kind, ComputeRasterTarget target) const;
     void recordKind(VkCommandBuffer cmd, const Kind& kind, const ComputeRasterFrame& frame, bool points,
