@@ -1,5 +1,8 @@
 #include "mesh/obj_scan.h"
 
+#include <algorithm>
+#include <charconv>
+
 #include "core/error.h"
 #include "mesh/text_lines.h"
 #include "mesh/obj_numbers.h"
@@ -70,6 +73,40 @@ Keyword keywordOf(std::string_view word) {
     if (word == "l") return Keyword::Line;
     if (word == "p") return Keyword::Point;
     return Keyword::Other;
+}
+
+// tinyobjloader computes a number as its digits' value times 5^e times 2^e, in doubles: a zero with an exponent
+// past about 440 (`0e500`) comes out NaN and a mantissa of over 300 digits infinite, where the number is 0 or an
+// ordinary float. Such a token (an exponent of three digits or more, or a token of over 300 characters: a
+// generous margin, since rewriting a number it would have read right changes nothing) is rewritten in the text
+// tinyobjloader reads, as the double it is.
+bool misreadByTinyobj(std::string_view token) {
+    if (token.size() > 300) return true;
+    const std::size_t e = token.find_first_of("eE");
+    if (e == std::string_view::npos) return false;
+    std::string_view exponent = token.substr(e + 1);
+    if (!exponent.empty() && (exponent[0] == '+' || exponent[0] == '-')) exponent.remove_prefix(1);
+    const std::size_t first = exponent.find_first_not_of('0');
+    return first != std::string_view::npos && exponent.size() - first > 2;
+}
+
+// The `v`, `vt` or `vn` line (its keyword and numbers, already checked) with each token tinyobjloader would misread
+// written as the double it is.
+std::string rewriteMisreadNumbers(std::string_view keyword, std::string_view numbers) {
+    std::string line(keyword);
+    for (std::string_view token = nextToken(numbers); !token.empty(); token = nextToken(numbers)) {
+        line.push_back(' ');
+        if (!misreadByTinyobj(token)) {
+            line.append(token);
+            continue;
+        }
+        double value = 0.0;
+        parseObjDouble(token, value);
+        char text[32];
+        const auto written = std::to_chars(text, text + sizeof text, value);
+        line.append(text, written.ptr);
+    }
+    return line;
 }
 
 std::string count(std::size_t n, const char* one, const char* many) {
@@ -155,6 +192,7 @@ private:
                 fail(std::string(component) + " '" + std::string(token) + "' is not a valid number");
             if (status == NumberStatus::NotFinite)
                 fail(std::string(component) + " '" + std::string(token) + "' is not a finite number");
+            if (misreadByTinyobj(token)) scan_.needsCleanText = true;
         }
         if (n < least)
             fail(std::string(what) + " needs at least " + std::to_string(least) + " coordinate" +
@@ -257,7 +295,20 @@ std::string cleanObjText(std::string_view text) {
     clean.reserve(text.size());
     forEachLine(text, [&](std::string_view line, std::size_t) {
         std::string_view rest = line;
-        if (keywordOf(nextToken(rest)) != Keyword::Other) line = line.substr(0, line.find('#'));
+        const std::string_view word = nextToken(rest);
+        const Keyword keyword = keywordOf(word);
+        if (keyword != Keyword::Other) line = line.substr(0, line.find('#'));
+        if (keyword == Keyword::Position || keyword == Keyword::Texcoord || keyword == Keyword::Normal) {
+            rest = line.substr(std::min(line.size(), static_cast<std::size_t>(rest.data() - line.data())));
+            std::string_view tokens = rest;
+            bool misread = false;
+            for (std::string_view token = nextToken(tokens); !token.empty(); token = nextToken(tokens))
+                misread = misread || misreadByTinyobj(token);
+            if (misread) {
+                clean.append(rewriteMisreadNumbers(word, rest)).push_back('\n');
+                return;
+            }
+        }
         clean.append(line).push_back('\n');
     });
     return clean;

@@ -30,7 +30,7 @@ struct ObjScan {
     std::vector<std::uint32_t> pointVertices;
 
     // tinyobjloader must be given cleanObjText(): the text has `\` line continuations or comments at the end of
-    // element lines, which it does not understand.
+    // element lines, which it does not understand, or numbers it computes wrongly (`0e500`).
     bool needsCleanText = false;
 };
 
@@ -38,7 +38,8 @@ struct ObjScan {
 // file without a `v` line.
 ObjScan scanObj(std::string_view text, const std::string& sourceName);
 
-// The text with continuations joined and comments after element lines removed.
+// The text with continuations joined, comments after element lines removed and the numbers tinyobjloader would
+// compute wrongly written as the doubles they are.
 std::string cleanObjText(std::string_view text);
 
 } // namespace vkmorph

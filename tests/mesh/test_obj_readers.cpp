@@ -193,3 +193,29 @@ TEST_CASE("OBJ readers: what the fast reader leaves to the careful one, it leave
         CHECK_FALSE(fast.mesh);
     }
 }
+
+// tinyobjloader computes mantissa · 5^e · 2^e: zero with a large exponent came out NaN (a fuzzer's find), and a
+// mantissa of hundreds of digits infinite. The careful reader has such numbers rewritten before tinyobjloader sees
+// them, so both readers give the numbers themselves.
+TEST_CASE("OBJ readers: numbers tinyobjloader would compute wrongly are read as what they are", "[obj][readers]") {
+    const std::string one = "1" + std::string(399, '0') + "e-399";   // 1
+    const std::string half = "0." + std::string(330, '0') + "5e330"; // 0.5
+    const std::string text = "v -0E770155 0 0\nv 1 0e500 0 # a comment\nv 0 " + one + " " + half + "\nvt 0e999 " +
+                             one + "\nvn 0E+0777 0 1\nf 1/1/1 2/1/1 3/1/1\n";
+    const Outcome careful = read(text, ObjReader::Careful);
+    const Outcome fast = read(text, ObjReader::Fast);
+    INFO(careful.error);
+    REQUIRE(careful.mesh);
+    REQUIRE(fast.mesh);
+    meshtest::checkWellFormed(*careful.mesh);
+    checkSame(*fast.mesh, *careful.mesh);
+    const MeshData& m = *careful.mesh;
+    REQUIRE(m.positions.size() == 3);
+    CHECK(m.positions[0] == glm::vec3(0, 0, 0));
+    CHECK(std::signbit(m.positions[0].x));
+    CHECK(m.positions[1] == glm::vec3(1, 0, 0));
+    CHECK(m.positions[2] == glm::vec3(0, 1, 0.5f));
+    CHECK(m.normals[0] == glm::vec3(0, 0, 1));
+    REQUIRE(m.texcoords.size() == 3);
+    CHECK(m.texcoords[0] == glm::vec2(0, 1));
+}
