@@ -77,6 +77,10 @@ if(NOT VKMORPH_SANITIZE)
   add_test(NAME "package: install, find_package(vkmorph) and pkg-config from a separate project"
            COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/package/check.sh ${CMAKE_SOURCE_DIR} ${CMAKE_BINARY_DIR}
                    ${CMAKE_BINARY_DIR}/package-check ${VKMORPH_PYTHON_EXECUTABLE})
+  # The longest test by far (it builds the library again): started first, so that the others run beside it rather
+  # than it alone at the end (ctest orders by COST where it has no timings of its own yet, as on a fresh clone).
+  set_tests_properties("package: install, find_package(vkmorph) and pkg-config from a separate project"
+                       PROPERTIES COST 10000)
 endif()
 
 # The Python module (-DVKMORPH_PYTHON=ON), through pytest.

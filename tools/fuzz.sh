@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # Builds the libFuzzer targets (tools/fuzz/: clang, AddressSanitizer + UndefinedBehaviorSanitizer) into build-fuzz/
-# (or $FUZZ_BUILD_DIR) and runs each, one after the other, for SECONDS (default 30), or only the targets named:
+# (or $FUZZ_BUILD_DIR) and runs each for SECONDS (default 30), as many at a time as there are cores (each fuzzer
+# is one process on one core), or only the targets named:
 #
 #   tools/fuzz.sh [SECONDS] [obj] [ply] [gltf] [job] [weight-map]
 #
@@ -29,14 +30,16 @@ cmake -S "$root" -B "$build" -DCMAKE_CXX_COMPILER=clang++ -DCMAKE_BUILD_TYPE=Rel
 names=("${targets[@]//-/_}")
 cmake --build "$build" -j "$(nproc)" --target "${names[@]/#/vkmorph_fuzz_}"
 
-for target in "${targets[@]}"; do
+# One target: seeds copied into its corpus, the fuzzer run, its summary printed; the exit status says whether it
+# found something.
+fuzz_one() {
+  local target=$1 seeds corpus artifacts log seed status done_line runs
   case $target in
     obj) seeds=("$root/tests/data/obj" "$root/data/models/suzanne.obj") ;;
     ply) seeds=("$root/tools/fuzz/corpus/ply") ;;
     gltf) seeds=("$root/tools/fuzz/corpus/gltf") ;;
     job) seeds=("$root/tools/fuzz/corpus/job") ;;
     weight-map) seeds=("$root/tools/fuzz/corpus/weight-map") ;;
-    *) echo "fuzz: unknown target '$target' (obj, ply, gltf, job, weight-map)" >&2; exit 2 ;;
   esac
   corpus=$build/corpus/$target
   artifacts=$build/artifacts/$target
@@ -51,8 +54,8 @@ for target in "${targets[@]}"; do
       cp -f "$seed" "$corpus/"
     fi
   done
-  fuzz_args=(-max_total_time="$seconds" -timeout=10 -rss_limit_mb=2048 -max_len=65536
-             -dict="$root/tools/fuzz/$target.dict" -artifact_prefix="$artifacts/" -print_final_stats=1)
+  local fuzz_args=(-max_total_time="$seconds" -timeout=10 -rss_limit_mb=2048 -max_len=65536
+                   -dict="$root/tools/fuzz/$target.dict" -artifact_prefix="$artifacts/" -print_final_stats=1)
   [ "$jobs" -le 1 ] || fuzz_args+=(-fork="$jobs")
   echo "fuzz: $target for ${seconds}s ($log)" >&2
   status=0
@@ -64,6 +67,30 @@ for target in "${targets[@]}"; do
   if [ "$status" -ne 0 ]; then
     tail -60 "$log" >&2
     echo "fuzz: $target FAILED (exit $status); inputs in $artifacts/" >&2
-    exit 1
+    return 1
   fi
+}
+
+for target in "${targets[@]}"; do
+  case $target in
+    obj | ply | gltf | job | weight-map) ;;
+    *) echo "fuzz: unknown target '$target' (obj, ply, gltf, job, weight-map)" >&2; exit 2 ;;
+  esac
 done
+# As many targets at a time as there are cores (fewer with FUZZ_JOBS processes each); every one runs to its end,
+# and the script fails if any found something.
+slots=$(( $(nproc) / jobs ))
+[ "$slots" -ge 1 ] || slots=1
+for target in "${targets[@]}"; do
+  while [ "$(jobs -rp | wc -l)" -ge "$slots" ]; do
+    wait -n || true
+  done
+  rm -f "$build/fuzz-$target.status"
+  { if fuzz_one "$target"; then outcome=ok; else outcome=failed; fi; echo "$outcome" >"$build/fuzz-$target.status"; } &
+done
+wait
+failed=()
+for target in "${targets[@]}"; do
+  [ "$(cat "$build/fuzz-$target.status" 2>/dev/null)" = ok ] || failed+=("$target")
+done
+[ ${#failed[@]} -eq 0 ] || { echo "fuzz: FAILED: ${failed[*]}" >&2; exit 1; }

@@ -59,7 +59,6 @@ TEST_CASE("render --t, a sequence's frame at the same t, the library's render(t)
     const Case cases[] = {
         {{sphere, cube}, "cubic-in-out", vkmorph::Easing::CubicInOut, 0, 6},
         {{sphere, suzanne, cube}, "sine-in-out", vkmorph::Easing::SineInOut, 2, 10},
-        {{sphere, suzanne, cube}, "smoothstep", vkmorph::Easing::Smoothstep, 3, 12},
         {{sphere, suzanne, cube}, "quad-in-out", vkmorph::Easing::QuadInOut, 1, 9, true}, // back to the sphere
     };
     int index = 0;

@@ -2,8 +2,9 @@
 // stdin, one mesh, and outputs that must not clash or be broken by what a past run left.
 #include <catch2/catch.hpp>
 
-#include <filesystem>
+#include <algorithm>
 #include <cstdlib>
+#include <filesystem>
 #include <fstream>
 #include <regex>
 #include <sstream>
@@ -159,7 +160,8 @@ std::string replaceAll(std::string text, const std::regex& pattern, const std::s
 }
 
 // The README's usage examples ("    vkmorph ..." after "Examples:"), each made small: a.obj, b.obj, c.obj are test
-// meshes, frames are 16x16 and few, data/ is the project's.
+// meshes, frames are 16x16 and few, a volume's grid is coarse (the test meshes' pairs go through the volume, whose
+// fields are most of such a run's time at the default grid), data/ is the project's.
 std::vector<std::string> readmeExamples() {
     const std::string root = test::testData("../..");
     std::istringstream readme(test::readText(root + "/README.md"));
@@ -185,6 +187,11 @@ std::vector<std::string> readmeExamples() {
             const bool still = std::regex_search(command, std::regex(R"(^vkmorph render [^ -][^ ]*\.obj( -[^-]| --[^o]|$))"));
             if (!still && !std::regex_search(command, std::regex(R"((-n|--frames|--t) )"))) extra += " -n 4";
             command.insert(std::string("vkmorph render").size(), extra);
+        }
+        if ((command.starts_with("vkmorph render") || command.starts_with("vkmorph info")) &&
+            command.find("--job") == std::string::npos && command.find("--grid") == std::string::npos) {
+            const std::size_t end = std::min(command.find(" >"), command.find(" |"));
+            command.insert(std::min(end, command.size()), " --grid 32");
         }
         examples.push_back("\"$VKMORPH\"" + command.substr(std::string("vkmorph").size()));
     }

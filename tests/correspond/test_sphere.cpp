@@ -264,9 +264,12 @@ TEST_CASE("the sphere map on small closed meshes: a tetrahedron, a cube, the dem
     tetra.normals = vkmorph::computeNormals(tetra.positions, tetra.triangles);
     const std::vector<MeshData> shapes = {tetra, correspondtest::cube(glm::vec3(-0.5f)), vkmorph::demoSphere(6),
                                       vkmorph::demoCube(3)};
-    for (std::size_t i = 0; i < shapes.size(); ++i)
-        for (std::size_t j = 0; j < shapes.size(); ++j) {
-            if (i == j) continue;
+    // Each pair once, half of them the other way round (every shape is a start and an end): the map of each shape
+    // onto the sphere is the same in both directions, and each pair costs a second under the sanitizers.
+    for (std::size_t first = 0; first < shapes.size(); ++first)
+        for (std::size_t second = first + 1; second < shapes.size(); ++second) {
+            const bool reversed = (first + second) % 2 == 1;
+            const std::size_t i = reversed ? second : first, j = reversed ? first : second;
             INFO(i << " -> " << j);
             MeshData a = shapes[i], b = shapes[j];
             vkmorph::align(a, b);

@@ -56,8 +56,12 @@ g++ -std=c++20 "$here/consumer/main.cpp" -o "$work/pkg-consumer" $(pkg-config --
 "$work/pkg-consumer" "$work/pkg-config.png"
 cmp "$work/cli.png" "$work/pkg-config.png"
 
-# CMake, shared: the library alone, built again with BUILD_SHARED_LIBS.
-cmake -S "$source" -B "$work/shared-build" -DBUILD_SHARED_LIBS=ON -DVKMORPH_BUILD_TESTS=OFF >/dev/null
+# CMake, shared: the library alone, built again with BUILD_SHARED_LIBS. Unoptimised and without debug information
+# (-O0, no -g): what is checked is the library's shape (SONAME, exported symbols, a consumer linking it), and the
+# optimiser is most of a build's time. The frame still equals the optimised CLI's byte for byte: the CPU side rounds
+# the same either way (SSE2 arithmetic, no FMA contraction without -march), and the device renders it.
+cmake -S "$source" -B "$work/shared-build" -DBUILD_SHARED_LIBS=ON -DVKMORPH_BUILD_TESTS=OFF \
+  -DCMAKE_BUILD_TYPE=Debug -DCMAKE_CXX_FLAGS_DEBUG=-O0 -DCMAKE_C_FLAGS_DEBUG=-O0 >/dev/null
 cmake --build "$work/shared-build" --target vkmorph vkmorph_cli -j "$(nproc)" >/dev/null
 cmake --install "$work/shared-build" --prefix "$work/shared" >/dev/null
 check_headers "$work/shared"
