@@ -2,14 +2,14 @@
 #extension GL_GOOGLE_include_directive : require
 #include "shared.h"
 
-layout(constant_id = SPEC_SHADING) const uint shading = SHADING_GOURAUD;
+// Flat and Phong shading (SPEC_SHADING); Gouraud has its own shaders (gouraud.frag).
+layout(constant_id = SPEC_SHADING) const uint shading = SHADING_PHONG;
 layout(constant_id = SPEC_TWO_SIDED) const uint twoSided = TWO_SIDED_NONE;
 
 layout(location = 0) in vec3 worldPosition;
 layout(location = 1) in vec3 worldNormal;
 layout(location = 2) in vec3 vertexAlbedo;
-layout(location = 3) in vec3 gouraud;
-layout(location = 4) flat in vec3 provokingPosition;
+layout(location = 3) flat in vec3 provokingPosition;
 
 layout(push_constant) uniform Push { RasterParams params; };
 
@@ -24,7 +24,7 @@ vec3 lit(vec3 n, vec3 p) {
 void main() {
     // Whether the side seen is the one the normal points to.
     bool normalSide = twoSided == TWO_SIDED_NONE || (twoSided == TWO_SIDED_FOLLOW) == gl_FrontFacing;
-    vec3 rgb = gouraud;
+    vec3 rgb;
     if (shading == SHADING_FLAT) {
         // The triangle's own plane, lit as seen from one corner, so one colour per face (as OpenGL's flat shade
         // model gives); the normal's sign follows the vertex normals so that the outside stays the outside.
@@ -32,7 +32,7 @@ void main() {
         if (dot(n, worldNormal) < 0.0) n = -n;
         if (!normalSide) n = -n;
         rgb = lit(n, provokingPosition);
-    } else if (shading == SHADING_PHONG) {
+    } else {
         vec3 n = normalize(worldNormal);
         rgb = lit(normalSide ? n : -n, worldPosition);
     }
