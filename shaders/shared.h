@@ -118,7 +118,7 @@ struct CullParams {
     vec4 lightColor;    // rgb; a = diffuse intensity
 };
 
-// The volume pass (shaders/volume.comp, src/render/volume_pass.h): four dispatches of one shader, picked by
+// The volume pass (shaders/volume.comp, src/render/volume_pass.h): dispatches of one shader, picked by
 // SPEC_VOLUME_STAGE, blend two signed distance fields at t and make their zero set into triangles (surface nets),
 // in the same order as polygonise() on the CPU (src/correspond/volume_field.h), with the indirect draws of them.
 #define SPEC_VOLUME_STAGE 0
@@ -128,6 +128,16 @@ struct CullParams {
 #define VOLUME_STAGE_EMIT 3u     // an invocation per 32 samples: their vertices and quads
 #define VOLUME_STAGE_SPECKS 4u   // over the blend's list of samples near the surface: mark the specks' samples
 #define VOLUME_STAGE_FLIP 5u     // an invocation per 32 samples: the marked samples change sign
+// removeFragments, where the frame takes them out: the pieces of the blend's inside by union-find (each sample's
+// label ends at the lowest sample of its piece), each input part's deepest sample in the blend, the pieces that
+// hold one, and the rest's change of sign.
+#define VOLUME_STAGE_LABEL 6u    // an invocation per sample: an inside sample is its own piece
+#define VOLUME_STAGE_UNITE 7u    // an invocation per sample: joined to its inside neighbours of higher index
+#define VOLUME_STAGE_DEPTH 8u    // an invocation per sample: its label to its piece's; its parts' deepest value
+#define VOLUME_STAGE_DEEPEST 9u  // an invocation per sample: the lowest sample of each part's deepest value
+#define VOLUME_STAGE_KEEP 10u    // an invocation per part: the piece of its deepest sample is kept
+#define VOLUME_STAGE_CUT 11u     // an invocation per sample: inside samples of pieces not kept change sign
+#define VOLUME_NO_OWNER 0xffffffffu // kNoOwner: VolumeField::owner outside a field, a part with no sample inside
 #define SPECK_REACH_MOST 3       // kSpeckReach: the most removeSpecks takes
 #define VOLUME_WORKGROUP_SIZE 256
 // The commands buffer, in uints: the surface (VkDrawIndexedIndirectCommand), the edges as lines (the same), the
@@ -150,6 +160,7 @@ struct VolumeParams {
     float capA, capB;   // the outside distances of a and b at this t are read as at most these (blendCaps)
     uint speckReach;    // removeSpecks' reach at this t (speckReach); 0: the specks stages do not run
     float cell;         // the grid's spacing in world units (VolumeField::cell)
+    uint parts;         // VolumeField::ownerCount where the frame takes out fragments (removeFragments); else 0
 };
 
 // Surface pass push constants (std430, 128 bytes: the most every device offers).

@@ -4,7 +4,8 @@
 #extension GL_EXT_buffer_reference_uvec2 : require
 #include "shared.h"
 
-// The volumetric morph's frame: blend the two fields, take out its specks (removeSpecks), find the cells whose
+// The volumetric morph's frame: blend the two fields, take out its specks and fragments (removeSpecks,
+// removeFragments), find the cells whose
 // corners change sign (one vertex each, at the mean of the crossings on the cell's edges, normal from the trilinear
 // field's gradient) and the grid edges that change sign (a quad each between the four cells about it, two
 // triangles counter-clockwise from outside). A prefix sum over 32-sample words puts every vertex and quad in the
@@ -32,7 +33,14 @@ layout(buffer_reference, std430, buffer_reference_align = 8) readonly buffer Vol
     address keep;       // a bit per sample of the inputs' own specks, which stay (VolumeField::keep)
     address speckMasks; // two masks of a bit per sample (removeSpecks): inside ones, then outside ones, to change sign
     address candidates; // a count, then the samples within speckReach cells of 0, for the specks stage
+    address owner;      // VolumeField::owner: the part of each sample inside a, then inside b
+    address labels;     // a uint per sample: its piece's lowest sample once labelled (VOLUME_NO_OWNER outside)
+    address partDepth;  // a uint per part: the bits of its deepest (most negative) value in the blend
+    address partSample; // a uint per part: its lowest sample of that value
+    address keptPieces; // a bit per sample: set at the label of a piece that stays
 };
+
+layout(buffer_reference, std430, buffer_reference_align = 4) coherent buffer Labels { uint v[]; };
 
 PUSH_CONSTANTS(VolumeParams);
 
@@ -193,6 +201,110 @@ void flip() {
             g.v[s] = v > 0.0 ? -v : -FLT_MIN_NORMAL;
         }
     }
+}
+
+// removeFragments. Union-find over the inside's samples (Playne & Hawick 2018): a link always goes from a root to a
+// lower sample, so each piece's root is its lowest sample, whatever the order the invocations run in.
+uint findRoot(Labels labels, uint s) {
+    uint parent = labels.v[s];
+    while (parent != s) {
+        s = parent;
+        parent = labels.v[s];
+    }
+    return s;
+}
+
+void label() {
+    uint s = LINEAR_INVOCATION_INDEX;
+    if (s >= sampleCount()) return;
+    VolumeBuffers buffers = VolumeBuffers(params.buffers);
+    Labels(buffers.labels).v[s] = Floats(buffers.blended).v[s] < 0.0 ? s : VOLUME_NO_OWNER;
+}
+
+void unite() {
+    uint s = LINEAR_INVOCATION_INDEX;
+    if (s >= sampleCount()) return;
+    VolumeBuffers buffers = VolumeBuffers(params.buffers);
+    Floats g = Floats(buffers.blended);
+    if (!(g.v[s] < 0.0)) return;
+    Labels labels = Labels(buffers.labels);
+    ivec3 p = ivec3(position(s)), n = ivec3(params.nx, params.ny, params.nz);
+    // The 13 of the 26 neighbours that come after s.
+    for (int q = 14; q < 27; ++q) {
+        ivec3 o = p + ivec3(q % 3, (q / 3) % 3, q / 9) - 1;
+        if (any(lessThan(o, ivec3(0))) || any(greaterThanEqual(o, n))) continue;
+        uint d = at(uvec3(o));
+        if (!(g.v[d] < 0.0)) continue;
+        uint x = s, y = d;
+        for (;;) {
+            x = findRoot(labels, x);
+            y = findRoot(labels, y);
+            if (x == y) break;
+            if (x > y) {
+                uint swap = x;
+                x = y;
+                y = swap;
+            }
+            uint old = atomicMin(labels.v[y], x);
+            if (old == y) break;
+            y = old;
+        }
+    }
+}
+
+void depth() {
+    uint s = LINEAR_INVOCATION_INDEX;
+    uint n = sampleCount();
+    if (s >= n) return;
+    VolumeBuffers buffers = VolumeBuffers(params.buffers);
+    float value = Floats(buffers.blended).v[s];
+    if (!(value < 0.0)) return;
+    Labels labels = Labels(buffers.labels);
+    labels.v[s] = findRoot(labels, s);
+    // A negative float's bits are larger the larger its magnitude.
+    Uints owner = Uints(buffers.owner), partDepth = Uints(buffers.partDepth);
+    uint bits = floatBitsToUint(value);
+    for (uint side = 0u; side < 2u; ++side) {
+        uint part = owner.v[side * n + s];
+        if (part != VOLUME_NO_OWNER) atomicMax(partDepth.v[part], bits);
+    }
+}
+
+void deepest() {
+    uint s = LINEAR_INVOCATION_INDEX;
+    uint n = sampleCount();
+    if (s >= n) return;
+    VolumeBuffers buffers = VolumeBuffers(params.buffers);
+    float value = Floats(buffers.blended).v[s];
+    if (!(value < 0.0)) return;
+    Uints owner = Uints(buffers.owner), partDepth = Uints(buffers.partDepth);
+    Uints partSample = Uints(buffers.partSample);
+    uint bits = floatBitsToUint(value);
+    for (uint side = 0u; side < 2u; ++side) {
+        uint part = owner.v[side * n + s];
+        if (part != VOLUME_NO_OWNER && partDepth.v[part] == bits) atomicMin(partSample.v[part], s);
+    }
+}
+
+void keep() {
+    uint part = LINEAR_INVOCATION_INDEX;
+    if (part >= params.parts) return;
+    VolumeBuffers buffers = VolumeBuffers(params.buffers);
+    uint s = Uints(buffers.partSample).v[part];
+    if (s == VOLUME_NO_OWNER) return;
+    uint piece = Labels(buffers.labels).v[s];
+    atomicOr(Uints(buffers.keptPieces).v[piece / 32u], 1u << (piece % 32u));
+}
+
+void cut() {
+    uint s = LINEAR_INVOCATION_INDEX;
+    if (s >= sampleCount()) return;
+    VolumeBuffers buffers = VolumeBuffers(params.buffers);
+    Floats g = Floats(buffers.blended);
+    float value = g.v[s];
+    if (!(value < 0.0)) return;
+    uint piece = Labels(buffers.labels).v[s];
+    if ((Uints(buffers.keptPieces).v[piece / 32u] & (1u << (piece % 32u))) == 0u) g.v[s] = -value;
 }
 
 void classify() {
@@ -366,5 +478,11 @@ void main() {
     else if (stage == VOLUME_STAGE_FLIP) flip();
     else if (stage == VOLUME_STAGE_CLASSIFY) classify();
     else if (stage == VOLUME_STAGE_SCAN) scan();
+    else if (stage == VOLUME_STAGE_LABEL) label();
+    else if (stage == VOLUME_STAGE_UNITE) unite();
+    else if (stage == VOLUME_STAGE_DEPTH) depth();
+    else if (stage == VOLUME_STAGE_DEEPEST) deepest();
+    else if (stage == VOLUME_STAGE_KEEP) keep();
+    else if (stage == VOLUME_STAGE_CUT) cut();
     else emit();
 }

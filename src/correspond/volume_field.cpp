@@ -6,6 +6,7 @@
 #include <cmath>
 #include <limits>
 #include <thread>
+#include <tuple>
 #include <utility>
 
 #include <glm/geometric.hpp>
@@ -55,10 +56,49 @@ void forEachInChunks(std::size_t count, const Body& body) {
     });
 }
 
+// The triangles of `mesh` that bound its inside: all but those inside it on both sides (a face of one piece
+// within another, as where the teapot's handle goes into its body, or of a part that passes through another, as
+// the cow's tail through its rump). The inside's distance is to these: a face within the inside would put a
+// valley of values near 0 through it, along which a blend that wears the shape away cuts it into pieces. A
+// triangle is within where both sides of its centroid and of each corner (a twentieth of a cell along its normal)
+// are inside, so one that the inside's surface crosses stays.
+std::vector<std::uint32_t> boundingTriangles(const MeshData& mesh, const WindingNumber& winding, float off) {
+    const std::size_t count = mesh.triangleCount();
+    std::vector<std::uint8_t> within(count, 0);
+    forEachInChunks(count, [&](std::size_t t) {
+        const glm::vec3 corner[3] = {mesh.positions[mesh.triangles[3 * t]], mesh.positions[mesh.triangles[3 * t + 1]],
+                                     mesh.positions[mesh.triangles[3 * t + 2]]};
+        const glm::vec3 cross = glm::cross(corner[1] - corner[0], corner[2] - corner[0]);
+        const float length = glm::length(cross);
+        if (!(length > 0.0f)) return;
+        const glm::vec3 n = cross / length;
+        const glm::vec3 points[4] = {(corner[0] + corner[1] + corner[2]) / 3.0f, corner[0], corner[1], corner[2]};
+        bool inside = true;
+        for (int k = 0; k < 1 && inside; ++k)
+            for (float side : {-1.0f, 1.0f})
+                inside = inside && std::abs(winding.at(points[k] + side * off * n, kWindingAccuracy)) > 0.5;
+        within[t] = inside;
+    });
+    std::vector<std::uint32_t> kept;
+    for (std::size_t t = 0; t < count; ++t)
+        if (!within[t]) kept.insert(kept.end(), mesh.triangles.begin() + 3 * t, mesh.triangles.begin() + 3 * t + 3);
+    return kept;
+}
+
 struct MeshQueries {
-    TriangleBvh bvh;
     WindingNumber winding;
-    MeshQueries(const MeshData& mesh) : bvh(mesh.positions, mesh.triangles), winding(mesh.positions, mesh.triangles) {}
+    MeshData surface; // the mesh's positions, its boundingTriangles
+    TriangleBvh bvh;  // over surface's triangles
+    MeshQueries(const MeshData& mesh, float cell)
+        : winding(mesh.positions, mesh.triangles), surface(bounding(mesh, winding, cell)),
+          bvh(surface.positions, surface.triangles) {}
+    static MeshData bounding(const MeshData& mesh, const WindingNumber& winding, float cell) {
+        MeshData out;
+        out.positions = mesh.positions;
+        out.triangles = boundingTriangles(mesh, winding, 0.05f * cell);
+        if (out.triangles.empty()) out.triangles = mesh.triangles;
+        return out;
+    }
     float distance(const glm::vec3& p) const { return std::sqrt(bvh.closest(p).distanceSquared); }
     // The factor that signs the distance d: 1 - 2 |w| stretched by 1.25 and clamped to [-1, 1], so d itself where
     // |w| is within 0.1 of 0 or 1 (off a closed surface, and the hierarchy's error of a few hundredths does not
@@ -403,6 +443,96 @@ std::vector<std::uint8_t> findSpecks(const VolumeField& f, const std::vector<flo
     return speck;
 }
 
+// The piece of `mesh` each triangle is on: triangles joined through shared corners, corners at the same position
+// being one (a file often repeats a position for each normal or texture coordinate). Pieces are numbered in the
+// order of their first triangles.
+std::vector<std::uint32_t> meshPieces(const MeshData& mesh) {
+    std::vector<std::uint32_t> corner(mesh.positions.size());
+    {
+        std::vector<std::uint32_t> order(mesh.positions.size());
+        for (std::uint32_t v = 0; v < order.size(); ++v) order[v] = v;
+        auto key = [&](std::uint32_t v) {
+            const glm::vec3& p = mesh.positions[v];
+            return std::tuple(std::bit_cast<std::uint32_t>(p.x), std::bit_cast<std::uint32_t>(p.y),
+                              std::bit_cast<std::uint32_t>(p.z), v);
+        };
+        std::sort(order.begin(), order.end(), [&](std::uint32_t x, std::uint32_t y) { return key(x) < key(y); });
+        for (std::size_t n = 0; n < order.size(); ++n)
+            corner[order[n]] = n > 0 && mesh.positions[order[n]] == mesh.positions[order[n - 1]] ? corner[order[n - 1]]
+                                                                                                  : order[n];
+    }
+    std::vector<std::uint32_t> parent(mesh.positions.size());
+    for (std::uint32_t v = 0; v < parent.size(); ++v) parent[v] = v;
+    auto find = [&](std::uint32_t x) {
+        while (parent[x] != x) x = parent[x] = parent[parent[x]];
+        return x;
+    };
+    const std::size_t count = mesh.triangleCount();
+    for (std::size_t t = 0; t < count; ++t) {
+        const std::uint32_t x = find(corner[mesh.triangles[3 * t]]);
+        for (int c = 1; c < 3; ++c) {
+            const std::uint32_t y = find(corner[mesh.triangles[3 * t + c]]);
+            if (x != y) parent[std::max(x, y)] = std::min(x, y);
+        }
+        parent[x] = find(x);
+    }
+    std::vector<std::uint32_t> pieceOfRoot(mesh.positions.size(), kNoOwner), piece(count);
+    std::uint32_t pieces = 0;
+    for (std::size_t t = 0; t < count; ++t) {
+        std::uint32_t& p = pieceOfRoot[find(corner[mesh.triangles[3 * t]])];
+        if (p == kNoOwner) p = pieces++;
+        piece[t] = p;
+    }
+    return piece;
+}
+
+// See VolumeField::owner: the parts of one field's inside, numbered from `first` in the order of their first
+// samples, written to owner[0 .. sampleCount()); returns how many. A sample's mesh piece is its nearest bounding
+// triangle's (boundingTriangles: a face within another piece would give that piece's inside to it).
+std::uint32_t ownParts(const VolumeField& f, const MeshQueries& queries, const std::vector<float>& field,
+                       std::uint32_t first, std::uint32_t* owner) {
+    const std::vector<std::uint32_t> triangles = meshPieces(queries.surface);
+    const bool several = std::any_of(triangles.begin(), triangles.end(), [](std::uint32_t p) { return p != 0; });
+    std::vector<std::size_t> inside;
+    for (std::size_t s = 0; s < field.size(); ++s)
+        if (field[s] < 0.0f) inside.push_back(s);
+    std::vector<std::uint32_t> piece(f.sampleCount(), kNoOwner);
+    forEachInChunks(inside.size(), [&](std::size_t n) {
+        const std::size_t s = inside[n];
+        if (!several) {
+            piece[s] = 0;
+            return;
+        }
+        const glm::vec3 p(float(s % f.nx), float(s / f.nx % f.ny), float(s / (std::size_t(f.nx) * f.ny)));
+        const SurfaceHit hit = queries.bvh.closest(f.origin + f.cell * p);
+        piece[s] = hit.found() ? triangles[hit.triangle] : 0;
+    });
+    const std::int64_t n[3] = {f.nx, f.ny, f.nz};
+    std::uint32_t parts = 0;
+    std::vector<std::size_t> stack;
+    for (std::size_t s : inside) {
+        if (owner[s] != kNoOwner) continue;
+        const std::uint32_t part = first + parts++;
+        owner[s] = part;
+        stack.assign(1, s);
+        while (!stack.empty()) {
+            const std::size_t c = stack.back();
+            stack.pop_back();
+            const std::int64_t i = std::int64_t(c % f.nx), j = std::int64_t(c / f.nx % f.ny),
+                               k = std::int64_t(c / (std::size_t(f.nx) * f.ny));
+            for (int q = 0; q < 27; ++q) {
+                const std::int64_t x = i + q % 3 - 1, y = j + q / 3 % 3 - 1, z = k + q / 9 - 1;
+                if (x < 0 || y < 0 || z < 0 || x >= n[0] || y >= n[1] || z >= n[2]) continue;
+                const std::size_t d = std::size_t(x + n[0] * (y + n[1] * z));
+                if (owner[d] != kNoOwner || piece[d] != piece[c]) continue;
+                owner[d] = part;
+                stack.push_back(d);
+            }
+        }
+    }
+    return parts;
+}
+
 } // namespace
 
 VolumeField buildVolumeField(const MeshData& a, const MeshData& b, std::uint32_t grid) {
@@ -425,10 +555,13 @@ VolumeField buildVolumeField(const MeshData& a, const MeshData& b, std::uint32_t
     f.nz = samples(extent.z);
     f.origin = bounds.center() - 0.5f * f.cell * glm::vec3(float(f.nx - 1), float(f.ny - 1), float(f.nz - 1));
 
-    MeshQueries qa(a), qb(b);
-    fillField(f, a, qa, coarseLattice(f, qa), f.a);
-    fillField(f, b, qb, coarseLattice(f, qb), f.b);
+    MeshQueries qa(a, f.cell), qb(b, f.cell);
+    fillField(f, qa.surface, qa, coarseLattice(f, qa), f.a);
+    fillField(f, qb.surface, qb, coarseLattice(f, qb), f.b);
     f.liveWords = liveWords(f); // the caps keep every sign, so the same words are live
+    f.owner.assign(2 * f.sampleCount(), kNoOwner);
+    f.ownerCount = ownParts(f, qa, f.a, 0, f.owner.data());
+    f.ownerCount += ownParts(f, qb, f.b, f.ownerCount, f.owner.data() + f.sampleCount());
     f.reach = kBlendReach * f.cell;
     f.speckReach = kSpeckReach;
     // The inputs' own specks are theirs: a frame's piece with a sample of one stays.
@@ -468,6 +601,47 @@ void removeSpecks(const VolumeField& f, std::vector<float>& g, std::uint32_t rea
     }
 }
 
+void removeFragments(const VolumeField& f, std::vector<float>& g) {
+    if (f.owner.empty()) return;
+    const std::size_t count = g.size();
+    const std::int64_t n[3] = {f.nx, f.ny, f.nz};
+    // The pieces of the inside, each named by its first sample.
+    std::vector<std::uint32_t> piece(count, kNoOwner);
+    std::vector<std::size_t> stack;
+    for (std::size_t s = 0; s < count; ++s) {
+        if (!(g[s] < 0.0f) || piece[s] != kNoOwner) continue;
+        piece[s] = std::uint32_t(s);
+        stack.assign(1, s);
+        while (!stack.empty()) {
+            const std::size_t c = stack.back();
+            stack.pop_back();
+            const std::int64_t i = std::int64_t(c % f.nx), j = std::int64_t(c / f.nx % f.ny),
+                               k = std::int64_t(c / (std::size_t(f.nx) * f.ny));
+            for (int q = 0; q < 27; ++q) {
+                const std::int64_t x = i + q % 3 - 1, y = j + q / 3 % 3 - 1, z = k + q / 9 - 1;
+                if (x < 0 || y < 0 || z < 0 || x >= n[0] || y >= n[1] || z >= n[2]) continue;
+                const std::size_t d = std::size_t(x + n[0] * (y + n[1] * z));
+                if (!(g[d] < 0.0f) || piece[d] != kNoOwner) continue;
+                piece[d] = std::uint32_t(s);
+                stack.push_back(d);
+            }
+        }
+    }
+    // Each part's deepest sample in the blend: the largest bits of a negative float are its largest magnitude.
+    std::vector<std::uint32_t> depth(f.ownerCount, 0), deepest(f.ownerCount, kNoOwner);
+    for (std::size_t s = 0; s < count; ++s) {
+        if (!(g[s] < 0.0f)) continue;
+        const std::uint32_t bits = std::bit_cast<std::uint32_t>(g[s]);
+        for (std::uint32_t part : {f.owner[s], f.owner[count + s]})
+            if (part != kNoOwner && bits > depth[part]) depth[part] = bits, deepest[part] = std::uint32_t(s);
+    }
+    std::vector<std::uint8_t> kept(count, 0);
+    for (std::uint32_t s : deepest)
+        if (s != kNoOwner) kept[piece[s]] = 1;
+    for (std::size_t s = 0; s < count; ++s)
+        if (g[s] < 0.0f && !kept[piece[s]]) g[s] = -g[s];
+}
+
 std::uint32_t speckReach(std::uint32_t most, float t) {
     // A quarter of the way in reaches the most; before, in steps of 1 / (4 most) of the way.
     const float d = std::min(t, 1.0f - t);
@@ -487,6 +661,7 @@ std::vector<float> blendField(const VolumeField& f, float t) {
         g[s] = x + y;
     }
     removeSpecks(f, g, speckReach(f.speckReach, t));
+    if (t > 0.0f && t < 1.0f) removeFragments(f, g);
     return g;
 }
 

@@ -22,6 +22,8 @@ inline constexpr std::uint32_t kDefaultVolumeGrid = 128;
 inline constexpr float kBlendReach = 2.0f;
 // removeSpecks' reach in the middle of a morph, in samples (see speckReach), and the most it takes.
 inline constexpr std::uint32_t kSpeckReach = 3; // SPECK_REACH_MOST in shaders/shared.h
+// VolumeField::owner where a sample is outside the field.
+inline constexpr std::uint32_t kNoOwner = 0xffffffffu; // VOLUME_NO_OWNER in shaders/shared.h
 
 struct VolumeField {
     std::uint32_t nx = 0, ny = 0, nz = 0; // samples per axis; sample (i, j, k) is at origin + cell * (i, j, k)
@@ -41,6 +43,13 @@ struct VolumeField {
     // A bit per sample (as liveWords, a word per 32 samples): the samples of each field's own specks (removeSpecks
     // on a and on b at kSpeckReach), which removeSpecks keeps. Empty: none.
     std::vector<std::uint32_t> keep;
+    // The inputs' own parts, which removeFragments keeps whole: a sample inside a belongs to a part of a's inside
+    // (owner[s]), one inside b to a part of b's (owner[sampleCount() + s]); kNoOwner elsewhere. A part is the
+    // samples of one piece of the mesh (the triangles joined through shared corners; the one nearest the sample)
+    // joined through cells, so a mesh's separate pieces are separate parts even where their insides touch. Parts
+    // are numbered 0 .. ownerCount - 1 over both fields. Empty: fragments are kept.
+    std::vector<std::uint32_t> owner;
+    std::uint32_t ownerCount = 0;
 
     std::size_t sampleCount() const { return std::size_t(nx) * ny * nz; }
 };
@@ -54,7 +63,8 @@ struct VolumeField {
 // triangles.
 VolumeField buildVolumeField(const MeshData& a, const MeshData& b, std::uint32_t grid = kDefaultVolumeGrid);
 
-// The closed surface where (1 - t) a + t b = 0 (a and b capped as blendCaps says), by surface nets: a vertex in
+// The closed surface where (1 - t) a + t b = 0 (a and b capped as blendCaps says; between the ends with its specks
+// and fragments taken out: removeSpecks, removeFragments), by surface nets: a vertex in
 // each cell whose corners change sign, at the mean of the crossings on its edges, with the normal of the
 // trilinear field there; a quad (two triangles, counter-clockwise from outside) across each grid edge that
 // changes sign. Vertices in the order of their cells, quads in the order of their edges' lower samples (x, y,
@@ -83,6 +93,17 @@ BlendCaps blendCaps(float reach, float t);
 // largest piece that goes is 2 reach - 1 samples across (up to 2 reach cells of surface). 0 changes nothing; the
 // reach is at most kSpeckReach.
 void removeSpecks(const VolumeField& field, std::vector<float>& blend, std::uint32_t reach);
+
+// A frame's fragments: where a part of an input wears away (or grows in) unevenly, the blend's inside can break
+// into pieces that are no input's piece, like a thin leg's lower half, pinched off at its thinnest where the blend
+// erodes it by the same depth all along. Every part of each input (VolumeField::owner) keeps the piece of the
+// blend's inside (its samples joined through cells, as removeSpecks joins them) that holds its deepest sample in the
+// blend (the most negative value among the part's samples inside it; of equal ones, the lowest index); every other
+// piece changes sign (the blend negated). So each piece of a frame is the continuation of some part of an input
+// (a separate piece of the mesh, like the truck's wheels, stays as long as the blend has it), and the surface stays
+// closed (the piece's neighbours are all outside). Nothing changes at t = 0 or 1, where every piece of the blend is
+// a field's own; nothing where field.owner is empty.
+void removeFragments(const VolumeField& field, std::vector<float>& blend);
 
 // removeSpecks' reach at t for a field whose speckReach is `most`: 0 at the ends and within 1 / (4 most) of the
 // way from them, one more every 1 / (4 most) of the way, `most` from a quarter of the way to three quarters.

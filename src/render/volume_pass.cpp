@@ -15,13 +15,14 @@
 namespace vkmorph {
 namespace {
 
-// The table of addresses volume.comp reads (its VolumeBuffers block: fourteen uvec2).
+// The table of addresses volume.comp reads (its VolumeBuffers block: nineteen uvec2).
 struct VolumeBuffers {
     shader::address fields, blended, cellMasks, quadCounts, cellStarts, quadStarts, vertices, triangles, edges,
-        commands, liveWords, keep, speckMasks, candidates;
+        commands, liveWords, keep, speckMasks, candidates, owner, labels, partDepth, partSample, keptPieces;
 };
 static_assert(sizeof(shader::VolumeParams) <= 128, "push constants: 128 bytes on every device");
 static_assert(kSpeckReach == SPECK_REACH_MOST, "the specks stage's window holds the most reach");
+static_assert(kNoOwner == VOLUME_NO_OWNER);
 
 constexpr VkBufferUsageFlags kVolumeStorage =
     VK_BUFFER_USAGE_STORAGE_BUFFER_BIT | VK_BUFFER_USAGE_SHADER_DEVICE_ADDRESS_BIT;
@@ -96,11 +97,24 @@ VolumePass::VolumePass(gpu::Context& context, const VolumeField& field, const gl
     if (speckReach_ > 0)
         candidates_ = gpu::Buffer(context, 4 * (VkDeviceSize(samples) + 1),
                                   kVolumeStorage | VK_BUFFER_USAGE_TRANSFER_DST_BIT, gpu::MemoryUse::DeviceLocal);
-    VkDeviceAddress w = words_.address();
+    // Where the frames take out fragments: the inputs' parts, a label per sample, each part's deepest value and
+    // sample, and a bit per sample for the pieces kept.
+    if (!field.owner.empty()) {
+        if (field.owner.size() != 2 * samples || field.ownerCount == 0)
+            throw Error(ErrorKind::Usage, "a volume segment's parts do not match its grid");
+        parts_ = field.ownerCount;
+        owner_ = gpu::uploadBuffer(context, field.owner.data(), field.owner.size() * 4, kVolumeStorage);
+        labels_ = gpu::Buffer(context, VkDeviceSize(samples) * 4, kVolumeStorage, gpu::MemoryUse::DeviceLocal);
+        pieces_ = gpu::Buffer(context, (2 * VkDeviceSize(parts_) + words) * 4,
+                              kVolumeStorage | VK_BUFFER_USAGE_TRANSFER_DST_BIT, gpu::MemoryUse::DeviceLocal);
+    }
+    VkDeviceAddress w = words_.address(), p = parts_ > 0 ? pieces_.address() : 0;
     VolumeBuffers table{fields_.address(), blended_.address(), w,        w + 4 * words,      w + 8 * words,
                         w + 12 * words,    vertices_.address(), triangles_.address(), edges_.address(),
                         commands_.address(), live_.address(), keep_.address(), w + 16 * words,
-                        speckReach_ > 0 ? candidates_.address() : 0};
+                        speckReach_ > 0 ? candidates_.address() : 0,
+                        parts_ > 0 ? owner_.address() : 0, parts_ > 0 ? labels_.address() : 0,
+                        p, p ? p + 4 * VkDeviceSize(parts_) : 0, p ? p + 8 * VkDeviceSize(parts_) : 0};
     table_ = gpu::uploadBuffer(context, &table, sizeof table, kVolumeStorage);
     auto stage = [&](std::uint32_t which) {
         return gpu::createComputePipeline(context, gpu::shaders::volumeCompute(), VK_NULL_HANDLE,
@@ -113,6 +127,14 @@ VolumePass::VolumePass(gpu::Context& context, const VolumeField& field, const gl
     if (speckReach_ > 0) {
         specks_ = stage(VOLUME_STAGE_SPECKS);
         flip_ = stage(VOLUME_STAGE_FLIP);
+    }
+    if (parts_ > 0) {
+        label_ = stage(VOLUME_STAGE_LABEL);
+        unite_ = stage(VOLUME_STAGE_UNITE);
+        depth_ = stage(VOLUME_STAGE_DEPTH);
+        deepest_ = stage(VOLUME_STAGE_DEEPEST);
+        keepPieces_ = stage(VOLUME_STAGE_KEEP);
+        cut_ = stage(VOLUME_STAGE_CUT);
     }
 }
 
@@ -133,17 +155,24 @@ void VolumePass::record(VkCommandBuffer cmd, float t) const {
         .capB = caps.b,
         .speckReach = speckReach(speckReach_, t),
         .cell = cell_,
+        .parts = t > 0.0f && t < 1.0f ? parts_ : 0u,
     };
     // The previous frame's draws and passes are done with the buffers this one overwrites; where the frame takes
-    // out specks, its list of candidates starts empty (a fill is a transfer: see VisibilityPass::recordClear).
+    // out specks, its list of candidates starts empty, and where it takes out fragments, each part's deepest value
+    // at 0, its sample at none and no piece kept (a fill is a transfer: see VisibilityPass::recordClear).
     volumeBarrier(cmd, kDrawStages | kCompute, VK_ACCESS_2_NONE, kCompute | VK_PIPELINE_STAGE_2_ALL_TRANSFER_BIT,
                   kReadWrite | VK_ACCESS_2_TRANSFER_WRITE_BIT);
-    if (params.speckReach > 0) {
-        vkCmdFillBuffer(cmd, candidates_.handle(), 0, 4, 0);
-        volumeBarrier(cmd, VK_PIPELINE_STAGE_2_ALL_TRANSFER_BIT, VK_ACCESS_2_TRANSFER_WRITE_BIT, kCompute, kReadWrite);
-    }
     const VkPhysicalDeviceLimits& limits = context_->limits();
     std::uint64_t samples = std::uint64_t(nx_) * ny_ * nz_, words = (samples + 31) / 32;
+    if (params.speckReach > 0) vkCmdFillBuffer(cmd, candidates_.handle(), 0, 4, 0);
+    if (params.parts > 0) {
+        const VkDeviceSize parts = 4 * VkDeviceSize(parts_);
+        vkCmdFillBuffer(cmd, pieces_.handle(), 0, parts, 0);
+        vkCmdFillBuffer(cmd, pieces_.handle(), parts, parts, VOLUME_NO_OWNER);
+        vkCmdFillBuffer(cmd, pieces_.handle(), 2 * parts, 4 * words, 0);
+    }
+    if (params.speckReach > 0 || params.parts > 0)
+        volumeBarrier(cmd, VK_PIPELINE_STAGE_2_ALL_TRANSFER_BIT, VK_ACCESS_2_TRANSFER_WRITE_BIT, kCompute, kReadWrite);
     auto dispatch = [&](const gpu::Pipeline& pipeline, std::uint64_t invocations) {
         vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, pipeline.handle());
         vkCmdPushConstants(cmd, pipeline.layout(), VK_SHADER_STAGE_COMPUTE_BIT, 0, sizeof params, &params);
@@ -156,6 +185,12 @@ void VolumePass::record(VkCommandBuffer cmd, float t) const {
         volumeBarrier(cmd, kCompute, VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT, kCompute, kReadWrite);
         dispatch(flip_, words);
         volumeBarrier(cmd, kCompute, VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT, kCompute, kReadWrite);
+    }
+    if (params.parts > 0) {
+        for (const gpu::Pipeline* pipeline : {&label_, &unite_, &depth_, &deepest_, &keepPieces_, &cut_}) {
+            dispatch(*pipeline, pipeline == &keepPieces_ ? std::uint64_t(parts_) : samples);
+            volumeBarrier(cmd, kCompute, VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT, kCompute, kReadWrite);
+        }
     }
     dispatch(classify_, words);
     volumeBarrier(cmd, kCompute, VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT, kCompute, kReadWrite);

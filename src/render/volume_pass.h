@@ -22,8 +22,9 @@ public:
     // frame draws them (the scene transform).
     VolumePass(gpu::Context& context, const VolumeField& field, const glm::mat4& model);
 
-    // Outside a rendering scope: the four dispatches (six where the frame takes out specks: removeSpecks) and their
-    // barriers, after waiting for earlier draws that read the output buffers.
+    // Outside a rendering scope: the four dispatches (two more where the frame takes out specks, removeSpecks, and
+    // six more where it takes out fragments, removeFragments) and their barriers, after waiting for earlier draws
+    // that read the output buffers.
     void record(VkCommandBuffer cmd, float t) const;
 
     // MORPHED_VERTEX_FLOATS floats per vertex, the triangles (3 uint each), the edges (2 uint each), one index per
@@ -48,11 +49,13 @@ private:
     std::uint32_t vertexCapacity_ = 0, quadCapacity_ = 0;
     float reach_ = 0.0f;
     std::uint32_t speckReach_ = 0;
+    std::uint32_t parts_ = 0; // VolumeField::ownerCount; 0: fragments are kept
     float cell_ = 0.0f;
     glm::mat4 model_{1.0f};
     gpu::Buffer fields_, live_, keep_, candidates_, blended_, words_, vertices_, triangles_, edges_, markers_,
-        commands_, table_;
+        commands_, table_, owner_, labels_, pieces_; // owner_, labels_, pieces_ only where parts_ > 0
     gpu::Pipeline blend_, classify_, scan_, emit_, specks_, flip_; // specks_, flip_ only where speckReach_ > 0
+    gpu::Pipeline label_, unite_, depth_, deepest_, keepPieces_, cut_; // only where parts_ > 0
 };
 
 } // namespace vkmorph

@@ -341,3 +341,36 @@ TEST_CASE("A part the blend shrinks away goes once it is a speck, an input's own
     CHECK(vkmorph::countSurfaceNet(field, 0.3f).vertices == x.vertexCount());
     CHECK(pieces(field, 0.5f) == 2);
 }
+
+TEST_CASE("A part that comes off where the blend wears it thin goes; a piece of the mesh of its own stays",
+          "[correspond][volume]") {
+    // A body with a neck a cell across and a knob ten cells across at its end, beside it a box of its own (a
+    // separate piece of the mesh), into the body alone. The blend wears the neck through by t = 0.25, the knob and
+    // the box still thick: the knob, cut off from the body, is a fragment of the body's part, too large for a speck;
+    // the box is the start's own part.
+    const MeshData body = volumetest::revolved(24, {{0.0f, 0.5f}, {1.0f, 0.5f}});
+    const MeshData a = correspondtest::combined(
+        volumetest::revolved(24, {{0.0f, 0.5f}, {1.0f, 0.5f}, {1.0f, 0.09f}, {1.6f, 0.09f}, {1.6f, 0.4f}, {2.2f, 0.4f}}),
+        correspondtest::cube(glm::vec3(0.3f, 0.7f, -0.2f), 0.4f));
+    vkmorph::VolumeField field = vkmorph::buildVolumeField(a, body, 32), kept = field;
+    kept.owner.clear();
+    REQUIRE(0.09f / field.cell == Approx(1.1f).margin(0.05f));
+    auto pieces = [](const vkmorph::VolumeField& f, float t) { return vkmorph::analyse(vkmorph::polygonise(f, t)).components; };
+    CHECK(pieces(field, 0.0f) == 2);
+    CHECK(pieces(kept, 0.25f) == 3);
+    const MeshData x = vkmorph::polygonise(field, 0.25f);
+    CHECK(vkmorph::analyse(x).components == 2);
+    CHECK(openEdges(x) == 0);
+    float reach = -INFINITY;
+    for (const glm::vec3& p : x.positions) reach = std::max(reach, p.x);
+    CHECK(reach < 1.6f); // the knob went, the box stayed
+    CHECK(vkmorph::countSurfaceNet(field, 0.25f).vertices == x.vertexCount());
+    // Only the fragment changes sign; nothing at the ends.
+    const MeshData y = vkmorph::polygonise(kept, 0.25f);
+    CHECK(y.vertexCount() > x.vertexCount());
+    for (float t : {0.0f, 1.0f}) {
+        const MeshData p = vkmorph::polygonise(field, t), q = vkmorph::polygonise(kept, t);
+        CHECK(p.positions == q.positions);
+        CHECK(p.triangles == q.triangles);
+    }
+}

@@ -4,6 +4,9 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
+#include <vector>
+
+#include <glm/vec2.hpp>
 
 #include "mesh/mesh.h"
 
@@ -55,6 +58,33 @@ inline vkmorph::MeshData cylinder(std::uint32_t segments, float length, float r)
     for (std::uint32_t i = 0; i < segments; ++i) {
         std::uint32_t a = i, b = (i + 1) % segments, c = b + segments, d = a + segments;
         m.triangles.insert(m.triangles.end(), {a, b, c, a, c, d, lowCentre, b, a, highCentre, d, c});
+    }
+    m.normals = vkmorph::computeNormals(m.positions, m.triangles);
+    return m;
+}
+
+// A closed surface of revolution about the x axis: ring k at x = profile[k].x, radius profile[k].y, `segments`
+// around, each end closed by a fan, outward and counter-clockwise from outside (x increasing along the profile).
+inline vkmorph::MeshData revolved(std::uint32_t segments, const std::vector<glm::vec2>& profile) {
+    vkmorph::MeshData m;
+    m.source = "revolved";
+    const float tau = 6.28318530718f;
+    for (const glm::vec2& ring : profile)
+        for (std::uint32_t i = 0; i < segments; ++i) {
+            float u = tau * float(i) / float(segments);
+            m.positions.emplace_back(ring.x, ring.y * std::cos(u), ring.y * std::sin(u));
+        }
+    const std::uint32_t rings = std::uint32_t(profile.size()), low = rings * segments, high = low + 1;
+    m.positions.emplace_back(profile.front().x, 0.0f, 0.0f);
+    m.positions.emplace_back(profile.back().x, 0.0f, 0.0f);
+    for (std::uint32_t i = 0; i < segments; ++i) {
+        const std::uint32_t next = (i + 1) % segments;
+        for (std::uint32_t k = 0; k + 1 < rings; ++k) {
+            std::uint32_t a = k * segments + i, b = k * segments + next, c = b + segments, d = a + segments;
+            m.triangles.insert(m.triangles.end(), {a, b, c, a, c, d});
+        }
+        m.triangles.insert(m.triangles.end(), {low, next, i, high, (rings - 1) * segments + i,
+                                               (rings - 1) * segments + next});
     }
     m.normals = vkmorph::computeNormals(m.positions, m.triangles);
     return m;

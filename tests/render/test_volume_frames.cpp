@@ -98,6 +98,25 @@ TEST_CASE("The volume pass takes out the specks polygonise() takes out", "[gpu][
     REQUIRE(validation.messages() == 0);
 }
 
+TEST_CASE("The volume pass takes out the fragments polygonise() takes out", "[gpu][render][volume]") {
+    // A body whose neck the blend wears through, cutting off the knob at its end (a fragment, which goes), and a
+    // box of its own beside it (which stays), into the body alone.
+    gpu::Context& context = test::validatedContext();
+    test::ValidationScope validation(context);
+    const MeshData b = volumetest::revolved(24, {{0.0f, 0.5f}, {1.0f, 0.5f}});
+    const MeshData a = correspondtest::combined(
+        volumetest::revolved(24, {{0.0f, 0.5f}, {1.0f, 0.5f}, {1.0f, 0.09f}, {1.6f, 0.09f}, {1.6f, 0.4f}, {2.2f, 0.4f}}),
+        correspondtest::cube(glm::vec3(0.3f, 0.7f, -0.2f), 0.4f));
+    const VolumeField field = buildVolumeField(a, b, 32);
+    VolumeField kept = field;
+    kept.owner.clear();
+    REQUIRE(analyse(polygonise(kept, 0.25f)).components == 3);
+    REQUIRE(analyse(polygonise(field, 0.25f)).components == 2);
+    VolumePass pass(context, field, glm::mat4(1.0f));
+    for (float t : {0.0f, 0.1f, 0.25f, 0.5f, 0.9f, 1.0f}) requireCpuSurface(context, pass, field, t);
+    REQUIRE(validation.messages() == 0);
+}
+
 TEST_CASE("A volume segment draws the inputs at its ends, the field between, in every style, deterministically",
           "[gpu][render][volume]") {
     gpu::Context& context = test::validatedContext();
