@@ -131,12 +131,12 @@ struct CullParams {
 // removeFragments, where the frame takes them out: the pieces of the blend's inside by union-find (each sample's
 // label ends at the lowest sample of its piece), each input part's deepest sample in the blend, the pieces that
 // hold one, and the rest's change of sign.
-#define VOLUME_STAGE_LABEL 6u    // an invocation per sample: an inside sample is its own piece
-#define VOLUME_STAGE_UNITE 7u    // an invocation per sample: joined to its inside neighbours of higher index
-#define VOLUME_STAGE_DEPTH 8u    // an invocation per sample: its label to its piece's; its parts' deepest value
-#define VOLUME_STAGE_DEEPEST 9u  // an invocation per sample: the lowest sample of each part's deepest value
+#define VOLUME_STAGE_LABEL 6u    // an invocation per 32 samples: each inside sample is its own piece
+#define VOLUME_STAGE_UNITE 7u    // per 32 samples: each inside one joined to its inside neighbours of higher index
+#define VOLUME_STAGE_DEPTH 8u    // per 32 samples: each inside one's label to its piece's; its parts' deepest value
+#define VOLUME_STAGE_DEEPEST 9u  // per 32 samples: the lowest sample of each part's deepest value
 #define VOLUME_STAGE_KEEP 10u    // an invocation per part: the piece of its deepest sample is kept
-#define VOLUME_STAGE_CUT 11u     // an invocation per sample: inside samples of pieces not kept change sign
+#define VOLUME_STAGE_CUT 11u     // per 32 samples: inside samples of pieces not kept change sign
 #define VOLUME_NO_OWNER 0xffffffffu // kNoOwner: VolumeField::owner outside a field, a part with no sample inside
 #define SPECK_REACH_MOST 3       // kSpeckReach: the most removeSpecks takes
 #define VOLUME_WORKGROUP_SIZE 256

@@ -214,19 +214,13 @@ uint findRoot(Labels labels, uint s) {
     return s;
 }
 
-void label() {
-    uint s = LINEAR_INVOCATION_INDEX;
-    if (s >= sampleCount()) return;
-    VolumeBuffers buffers = VolumeBuffers(params.buffers);
-    Labels(buffers.labels).v[s] = Floats(buffers.blended).v[s] < 0.0 ? s : VOLUME_NO_OWNER;
-}
+// The fragments stages but keep() run an invocation per 32 samples, each over its samples inside the blend (the
+// labels of samples outside are never read).
+void label(uint s) { Labels(VolumeBuffers(params.buffers).labels).v[s] = s; }
 
-void unite() {
-    uint s = LINEAR_INVOCATION_INDEX;
-    if (s >= sampleCount()) return;
+void unite(uint s) {
     VolumeBuffers buffers = VolumeBuffers(params.buffers);
     Floats g = Floats(buffers.blended);
-    if (!(g.v[s] < 0.0)) return;
     Labels labels = Labels(buffers.labels);
     ivec3 p = ivec3(position(s)), n = ivec3(params.nx, params.ny, params.nz);
     // The 13 of the 26 neighbours that come after s.
@@ -252,37 +246,51 @@ void unite() {
     }
 }
 
-void depth() {
-    uint s = LINEAR_INVOCATION_INDEX;
-    uint n = sampleCount();
-    if (s >= n) return;
+void depth(uint s, float value) {
     VolumeBuffers buffers = VolumeBuffers(params.buffers);
-    float value = Floats(buffers.blended).v[s];
-    if (!(value < 0.0)) return;
     Labels labels = Labels(buffers.labels);
     labels.v[s] = findRoot(labels, s);
     // A negative float's bits are larger the larger its magnitude.
     Uints owner = Uints(buffers.owner), partDepth = Uints(buffers.partDepth);
     uint bits = floatBitsToUint(value);
     for (uint side = 0u; side < 2u; ++side) {
-        uint part = owner.v[side * n + s];
+        uint part = owner.v[side * sampleCount() + s];
         if (part != VOLUME_NO_OWNER) atomicMax(partDepth.v[part], bits);
     }
 }
 
-void deepest() {
-    uint s = LINEAR_INVOCATION_INDEX;
-    uint n = sampleCount();
-    if (s >= n) return;
+void deepest(uint s, float value) {
     VolumeBuffers buffers = VolumeBuffers(params.buffers);
-    float value = Floats(buffers.blended).v[s];
-    if (!(value < 0.0)) return;
     Uints owner = Uints(buffers.owner), partDepth = Uints(buffers.partDepth);
     Uints partSample = Uints(buffers.partSample);
     uint bits = floatBitsToUint(value);
     for (uint side = 0u; side < 2u; ++side) {
-        uint part = owner.v[side * n + s];
+        uint part = owner.v[side * sampleCount() + s];
         if (part != VOLUME_NO_OWNER && partDepth.v[part] == bits) atomicMin(partSample.v[part], s);
+    }
+}
+
+void cut(uint s, float value) {
+    VolumeBuffers buffers = VolumeBuffers(params.buffers);
+    uint piece = Labels(buffers.labels).v[s];
+    if ((Uints(buffers.keptPieces).v[piece / 32u] & (1u << (piece % 32u))) == 0u)
+        Floats(buffers.blended).v[s] = -value;
+}
+
+void fragments() {
+    uint w = LINEAR_INVOCATION_INDEX;
+    if (w >= wordCount()) return;
+    Floats g = Floats(VolumeBuffers(params.buffers).blended);
+    for (uint j = 0u; j < 32u; ++j) {
+        uint s = 32u * w + j;
+        if (s >= sampleCount()) break;
+        float value = g.v[s];
+        if (!(value < 0.0)) continue;
+        if (stage == VOLUME_STAGE_LABEL) label(s);
+        else if (stage == VOLUME_STAGE_UNITE) unite(s);
+        else if (stage == VOLUME_STAGE_DEPTH) depth(s, value);
+        else if (stage == VOLUME_STAGE_DEEPEST) deepest(s, value);
+        else cut(s, value);
     }
 }
 
@@ -478,11 +486,7 @@ void main() {
     else if (stage == VOLUME_STAGE_FLIP) flip();
     else if (stage == VOLUME_STAGE_CLASSIFY) classify();
     else if (stage == VOLUME_STAGE_SCAN) scan();
-    else if (stage == VOLUME_STAGE_LABEL) label();
-    else if (stage == VOLUME_STAGE_UNITE) unite();
-    else if (stage == VOLUME_STAGE_DEPTH) depth();
-    else if (stage == VOLUME_STAGE_DEEPEST) deepest();
     else if (stage == VOLUME_STAGE_KEEP) keep();
-    else if (stage == VOLUME_STAGE_CUT) cut();
+    else if (stage >= VOLUME_STAGE_LABEL && stage <= VOLUME_STAGE_CUT) fragments();
     else emit();
 }

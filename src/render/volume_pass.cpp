@@ -188,7 +188,7 @@ void VolumePass::record(VkCommandBuffer cmd, float t) const {
     }
     if (params.parts > 0) {
         for (const gpu::Pipeline* pipeline : {&label_, &unite_, &depth_, &deepest_, &keepPieces_, &cut_}) {
-            dispatch(*pipeline, pipeline == &keepPieces_ ? std::uint64_t(parts_) : samples);
+            dispatch(*pipeline, pipeline == &keepPieces_ ? std::uint64_t(parts_) : words);
             volumeBarrier(cmd, kCompute, VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT, kCompute, kReadWrite);
         }
     }
