@@ -5,8 +5,7 @@
 #include "shared.h"
 
 // The volumetric morph's frame: blend the two fields, take out its specks and fragments (removeSpecks,
-// removeFragments), find the cells whose
-// corners change sign (one vertex each, at the mean of the crossings on the cell's edges, normal from the trilinear
+// removeFragments), find the cells whose corners change sign (one vertex each, at the mean of the crossings on the cell's edges, normal from the trilinear
 // field's gradient) and the grid edges that change sign (a quad each between the four cells about it, two
 // triangles counter-clockwise from outside). A prefix sum over 32-sample words puts every vertex and quad in the
 // slot polygonise() gives it on the CPU, so frames are deterministic and the raster passes draw them with indirect
@@ -214,36 +213,54 @@ uint findRoot(Labels labels, uint s) {
     return s;
 }
 
-// The fragments stages but keep() run an invocation per 32 samples, each over its samples inside the blend (the
-// labels of samples outside are never read).
-void label(uint s) { Labels(VolumeBuffers(params.buffers).labels).v[s] = s; }
+// Joins the pieces of samples x and y.
+void join(Labels labels, uint x, uint y) {
+    for (;;) {
+        x = findRoot(labels, x);
+        y = findRoot(labels, y);
+        if (x == y) return;
+        if (x > y) {
+            uint swap = x;
+            x = y;
+            y = swap;
+        }
+        uint old = atomicMin(labels.v[y], x);
+        if (old == y) return;
+        y = old;
+    }
+}
 
-void unite(uint s) {
+// The fragments stages but keep() run an invocation per 32 samples, each over its samples inside the blend (the
+// labels of samples outside are never read). A run of inside samples along x within the 32 is one piece at once.
+void label(uint s, uint j) {
+    Labels labels = Labels(VolumeBuffers(params.buffers).labels);
+    bool joined = j > 0u && s % params.nx > 0u && Floats(VolumeBuffers(params.buffers).blended).v[s - 1u] < 0.0;
+    labels.v[s] = joined ? labels.v[s - 1u] : s;
+}
+
+// Every two inside samples that share a cell end in one piece: a run along x is joined to the run before it across
+// the 32 samples' border, and to each run of the four rows after it (+y; -y, 0, +y at +z) that lies within a sample
+// of it along x: the one at or before its first sample, from that sample, and each that starts beside it, from
+// the sample next to its start.
+void uniteRow(Floats g, Labels labels, uint s, bool first, ivec3 q) {
+    bool here = insideAt(g, q);
+    if (!here && insideAt(g, q + ivec3(1, 0, 0))) join(labels, s, at(uvec3(q + ivec3(1, 0, 0))));
+    if (!first) return;
+    if (insideAt(g, q - ivec3(1, 0, 0))) join(labels, s, at(uvec3(q - ivec3(1, 0, 0))));
+    if (here) join(labels, s, at(uvec3(q)));
+}
+
+void unite(uint s, uint j) {
     VolumeBuffers buffers = VolumeBuffers(params.buffers);
     Floats g = Floats(buffers.blended);
     Labels labels = Labels(buffers.labels);
-    ivec3 p = ivec3(position(s)), n = ivec3(params.nx, params.ny, params.nz);
-    // The 13 of the 26 neighbours that come after s.
-    for (int q = 14; q < 27; ++q) {
-        ivec3 o = p + ivec3(q % 3, (q / 3) % 3, q / 9) - 1;
-        if (any(lessThan(o, ivec3(0))) || any(greaterThanEqual(o, n))) continue;
-        uint d = at(uvec3(o));
-        if (!(g.v[d] < 0.0)) continue;
-        uint x = s, y = d;
-        for (;;) {
-            x = findRoot(labels, x);
-            y = findRoot(labels, y);
-            if (x == y) break;
-            if (x > y) {
-                uint swap = x;
-                x = y;
-                y = swap;
-            }
-            uint old = atomicMin(labels.v[y], x);
-            if (old == y) break;
-            y = old;
-        }
-    }
+    ivec3 p = ivec3(position(s));
+    bool first = !insideAt(g, p - ivec3(1, 0, 0));
+    if (j == 0u && !first) join(labels, s, s - 1u);
+    uniteRow(g, labels, s, first, p + ivec3(0, 1, 0));
+    uniteRow(g, labels, s, first, p + ivec3(0, -1, 1));
+    uniteRow(g, labels, s, first, p + ivec3(0, 0, 1));
+    uniteRow(g, labels, s, first, p + ivec3(0, 1, 1));
 }
 
 void depth(uint s, float value) {
@@ -286,8 +303,8 @@ void fragments() {
         if (s >= sampleCount()) break;
         float value = g.v[s];
         if (!(value < 0.0)) continue;
-        if (stage == VOLUME_STAGE_LABEL) label(s);
-        else if (stage == VOLUME_STAGE_UNITE) unite(s);
+        if (stage == VOLUME_STAGE_LABEL) label(s, j);
+        else if (stage == VOLUME_STAGE_UNITE) unite(s, j);
         else if (stage == VOLUME_STAGE_DEPTH) depth(s, value);
         else if (stage == VOLUME_STAGE_DEEPEST) deepest(s, value);
         else cut(s, value);
@@ -302,17 +319,6 @@ void keep() {
     if (s == VOLUME_NO_OWNER) return;
     uint piece = Labels(buffers.labels).v[s];
     atomicOr(Uints(buffers.keptPieces).v[piece / 32u], 1u << (piece % 32u));
-}
-
-void cut() {
-    uint s = LINEAR_INVOCATION_INDEX;
-    if (s >= sampleCount()) return;
-    VolumeBuffers buffers = VolumeBuffers(params.buffers);
-    Floats g = Floats(buffers.blended);
-    float value = g.v[s];
-    if (!(value < 0.0)) return;
-    uint piece = Labels(buffers.labels).v[s];
-    if ((Uints(buffers.keptPieces).v[piece / 32u] & (1u << (piece % 32u))) == 0u) g.v[s] = -value;
 }
 
 void classify() {
