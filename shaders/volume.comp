@@ -5,9 +5,9 @@
 #include "shared.h"
 
 // The volumetric morph's frame: blend the two fields, take out its specks and fragments (removeSpecks,
-// removeFragments), find the cells whose corners change sign (one vertex each, at the mean of the crossings on the cell's edges, normal from the trilinear
-// field's gradient) and the grid edges that change sign (a quad each between the four cells about it, two
-// triangles counter-clockwise from outside). A prefix sum over 32-sample words puts every vertex and quad in the
+// removeFragments), find the cells whose corners change sign (one vertex each, at the mean of the crossings on the
+// cell's edges, normal from the trilinear field's gradient) and the grid edges that change sign (a quad each between
+// the four cells about it, two triangles counter-clockwise from outside). A prefix sum over 32-sample words puts every vertex and quad in the
 // slot polygonise() gives it on the CPU, so frames are deterministic and the raster passes draw them with indirect
 // draws.
 
