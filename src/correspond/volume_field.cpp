@@ -56,28 +56,23 @@ void forEachInChunks(std::size_t count, const Body& body) {
     });
 }
 
-// The triangles of `mesh` that bound its inside: all but those inside it on both sides (a face of one piece
-// within another, as where the teapot's handle goes into its body, or of a part that passes through another, as
-// the cow's tail through its rump). The inside's distance is to these: a face within the inside would put a
-// valley of values near 0 through it, along which a blend that wears the shape away cuts it into pieces. A
-// triangle is within where both sides of its centroid and of each corner (a twentieth of a cell along its normal)
-// are inside, so one that the inside's surface crosses stays.
+// The triangles of `mesh` that bound its inside: all but those inside it on both sides (a face of one part within
+// another, as where the teapot's handle and spout go into its body, or the cow's tail through its rump). The
+// inside's distance is to these: a face within the inside puts a valley of values near 0 through it, along which a
+// blend that wears the shape away cuts it into pieces. A triangle is within where both sides of its centroid (a
+// twentieth of a cell along its normal) are inside; so one that the inside's surface crosses mostly stays.
 std::vector<std::uint32_t> boundingTriangles(const MeshData& mesh, const WindingNumber& winding, float off) {
     const std::size_t count = mesh.triangleCount();
     std::vector<std::uint8_t> within(count, 0);
     forEachInChunks(count, [&](std::size_t t) {
-        const glm::vec3 corner[3] = {mesh.positions[mesh.triangles[3 * t]], mesh.positions[mesh.triangles[3 * t + 1]],
-                                     mesh.positions[mesh.triangles[3 * t + 2]]};
-        const glm::vec3 cross = glm::cross(corner[1] - corner[0], corner[2] - corner[0]);
+        const glm::vec3 &a = mesh.positions[mesh.triangles[3 * t]], &b = mesh.positions[mesh.triangles[3 * t + 1]],
+                        &c = mesh.positions[mesh.triangles[3 * t + 2]];
+        const glm::vec3 cross = glm::cross(b - a, c - a);
         const float length = glm::length(cross);
         if (!(length > 0.0f)) return;
-        const glm::vec3 n = cross / length;
-        const glm::vec3 points[4] = {(corner[0] + corner[1] + corner[2]) / 3.0f, corner[0], corner[1], corner[2]};
-        bool inside = true;
-        for (int k = 0; k < 1 && inside; ++k)
-            for (float side : {-1.0f, 1.0f})
-                inside = inside && std::abs(winding.at(points[k] + side * off * n, kWindingAccuracy)) > 0.5;
-        within[t] = inside;
+        const glm::vec3 n = cross / length, centroid = (a + b + c) / 3.0f;
+        within[t] = std::abs(winding.at(centroid + off * n, kWindingAccuracy)) > 0.5 &&
+                    std::abs(winding.at(centroid - off * n, kWindingAccuracy)) > 0.5;
     });
     std::vector<std::uint32_t> kept;
     for (std::size_t t = 0; t < count; ++t)
