@@ -43,11 +43,12 @@ struct VolumeField {
     // A bit per sample (as liveWords, a word per 32 samples): the samples of each field's own specks (removeSpecks
     // on a and on b at kSpeckReach), which removeSpecks keeps. Empty: none.
     std::vector<std::uint32_t> keep;
-    // The inputs' own parts, which removeFragments keeps whole: a sample inside a belongs to a part of a's inside
+    // The inputs' own parts, which removeFragments keeps: a sample inside a belongs to a part of a's inside
     // (owner[s]), one inside b to a part of b's (owner[sampleCount() + s]); kNoOwner elsewhere. A part is the
-    // samples of one piece of the mesh (the triangles joined through shared corners; the one nearest the sample)
-    // joined through cells, so a mesh's separate pieces are separate parts even where their insides touch. Parts
-    // are numbered 0 .. ownerCount - 1 over both fields. Empty: fragments are kept.
+    // samples of one piece of the mesh (triangles joined through shared corners, corners at one position one; a
+    // sample's piece is its nearest bounding triangle's) joined through cells, so a mesh's separate pieces are
+    // separate parts even where their insides touch. Parts are numbered 0 .. ownerCount - 1 over both fields, in
+    // the order of their first samples. Empty: fragments are kept.
     std::vector<std::uint32_t> owner;
     std::uint32_t ownerCount = 0;
 
@@ -57,18 +58,18 @@ struct VolumeField {
 // Both fields on a grid of `grid` samples along the longest axis of the union of a's and b's bounds (2 cells of
 // margin each side), cubic cells. The sign is the generalized winding number's (inside where |w| > 1/2: a piece
 // wound inside out counts too; the distance times 1 - 2 |w| stretched and clamped to [-1, 1], which is -d or d off
-// a closed surface and passes through 0 smoothly across an opening), so open, multi-piece and non-manifold meshes get a closed inside; the distance is exact (closest point on the triangles)
-// within a band about each surface and wherever the two fields' signs differ, where a blend's zero set passes,
-// and interpolated from a coarser lattice of exact values elsewhere. Throws an Input Error naming a mesh without
-// triangles.
+// a closed surface and passes through 0 smoothly across an opening), so open, multi-piece and non-manifold meshes
+// get a closed inside; the distance is to the triangles that bound the inside (not those inside it on both sides),
+// exact (closest point on them) within a band about each surface and wherever the two fields' signs differ, where a
+// blend's zero set passes, and interpolated from a coarser lattice of exact values elsewhere; each input's parts
+// (VolumeField::owner) are found too. Throws an Input Error naming a mesh without triangles.
 VolumeField buildVolumeField(const MeshData& a, const MeshData& b, std::uint32_t grid = kDefaultVolumeGrid);
 
 // The closed surface where (1 - t) a + t b = 0 (a and b capped as blendCaps says; between the ends with its specks
-// and fragments taken out: removeSpecks, removeFragments), by surface nets: a vertex in
-// each cell whose corners change sign, at the mean of the crossings on its edges, with the normal of the
-// trilinear field there; a quad (two triangles, counter-clockwise from outside) across each grid edge that
-// changes sign. Vertices in the order of their cells, quads in the order of their edges' lower samples (x, y,
-// then z edges), as the device makes them.
+// and fragments taken out: removeSpecks, removeFragments), by surface nets: a vertex in each cell whose corners
+// change sign, at the mean of the crossings on its edges, with the normal of the trilinear field there; a quad (two
+// triangles, counter-clockwise from outside) across each grid edge that changes sign. Vertices in the order of their
+// cells, quads in the order of their edges' lower samples (x, y, then z edges), as the device makes them.
 MeshData polygonise(const VolumeField& field, float t);
 
 // The most of each field's outside distance (positive values) the blend at t reads: reach / t^2 of a's and
