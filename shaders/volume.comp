@@ -4,10 +4,10 @@
 #extension GL_EXT_buffer_reference_uvec2 : require
 #include "shared.h"
 
-// The volumetric morph's frame: blend the two fields, take out its specks (removeSpecks), find the cells whose
-// corners change sign (one vertex each, at the mean of the crossings on the cell's edges, normal from the trilinear
-// field's gradient) and the grid edges that change sign (a quad each between the four cells about it, two
-// triangles counter-clockwise from outside). A prefix sum over 32-sample words puts every vertex and quad in the
+// The volumetric morph's frame: blend the two fields, take out its specks and fragments (removeSpecks,
+// removeFragments), find the cells whose corners change sign (one vertex each, at the mean of the crossings on the
+// cell's edges, normal from the trilinear field's gradient) and the grid edges that change sign (a quad each between
+// the four cells about it, two triangles counter-clockwise from outside). A prefix sum over 32-sample words puts every vertex and quad in the
 // slot polygonise() gives it on the CPU, so frames are deterministic and the raster passes draw them with indirect
 // draws.
 
@@ -32,7 +32,14 @@ layout(buffer_reference, std430, buffer_reference_align = 8) readonly buffer Vol
     address keep;       // a bit per sample of the inputs' own specks, which stay (VolumeField::keep)
     address speckMasks; // two masks of a bit per sample (removeSpecks): inside ones, then outside ones, to change sign
     address candidates; // a count, then the samples within speckReach cells of 0, for the specks stage
+    address owner;      // VolumeField::owner: the part of each sample inside a, then inside b
+    address labels;     // a uint per sample: its piece's lowest sample once labelled (VOLUME_NO_OWNER outside)
+    address partDepth;  // a uint per part: the bits of its deepest (most negative) value in the blend
+    address partSample; // a uint per part: its lowest sample of that value
+    address keptPieces; // a bit per sample: set at the label of a piece that stays
 };
+
+layout(buffer_reference, std430, buffer_reference_align = 4) coherent buffer Labels { uint v[]; };
 
 PUSH_CONSTANTS(VolumeParams);
 
@@ -193,6 +200,125 @@ void flip() {
             g.v[s] = v > 0.0 ? -v : -FLT_MIN_NORMAL;
         }
     }
+}
+
+// removeFragments. Union-find over the inside's samples (Playne & Hawick 2018): a link always goes from a root to a
+// lower sample, so each piece's root is its lowest sample, whatever the order the invocations run in.
+uint findRoot(Labels labels, uint s) {
+    uint parent = labels.v[s];
+    while (parent != s) {
+        s = parent;
+        parent = labels.v[s];
+    }
+    return s;
+}
+
+// Joins the pieces of samples x and y.
+void join(Labels labels, uint x, uint y) {
+    for (;;) {
+        x = findRoot(labels, x);
+        y = findRoot(labels, y);
+        if (x == y) return;
+        if (x > y) {
+            uint swap = x;
+            x = y;
+            y = swap;
+        }
+        uint old = atomicMin(labels.v[y], x);
+        if (old == y) return;
+        y = old;
+    }
+}
+
+// The fragments stages but keep() run an invocation per 32 samples, each over its samples inside the blend (the
+// labels of samples outside are never read). A run of inside samples along x within the 32 is one piece at once.
+void label(uint s, uint j) {
+    Labels labels = Labels(VolumeBuffers(params.buffers).labels);
+    bool joined = j > 0u && s % params.nx > 0u && Floats(VolumeBuffers(params.buffers).blended).v[s - 1u] < 0.0;
+    labels.v[s] = joined ? labels.v[s - 1u] : s;
+}
+
+// Every two inside samples that share a cell end in one piece: a run along x is joined to the run before it across
+// the 32 samples' border, and to each run of the four rows after it (+y; -y, 0, +y at +z) that lies within a sample
+// of it along x: the one at or before its first sample, from that sample, and each that starts beside it, from
+// the sample next to its start.
+void uniteRow(Floats g, Labels labels, uint s, bool first, ivec3 q) {
+    bool here = insideAt(g, q);
+    if (!here && insideAt(g, q + ivec3(1, 0, 0))) join(labels, s, at(uvec3(q + ivec3(1, 0, 0))));
+    if (!first) return;
+    if (insideAt(g, q - ivec3(1, 0, 0))) join(labels, s, at(uvec3(q - ivec3(1, 0, 0))));
+    if (here) join(labels, s, at(uvec3(q)));
+}
+
+void unite(uint s, uint j) {
+    VolumeBuffers buffers = VolumeBuffers(params.buffers);
+    Floats g = Floats(buffers.blended);
+    Labels labels = Labels(buffers.labels);
+    ivec3 p = ivec3(position(s));
+    bool first = !insideAt(g, p - ivec3(1, 0, 0));
+    if (j == 0u && !first) join(labels, s, s - 1u);
+    uniteRow(g, labels, s, first, p + ivec3(0, 1, 0));
+    uniteRow(g, labels, s, first, p + ivec3(0, -1, 1));
+    uniteRow(g, labels, s, first, p + ivec3(0, 0, 1));
+    uniteRow(g, labels, s, first, p + ivec3(0, 1, 1));
+}
+
+void depth(uint s, float value) {
+    VolumeBuffers buffers = VolumeBuffers(params.buffers);
+    Labels labels = Labels(buffers.labels);
+    labels.v[s] = findRoot(labels, s);
+    // A negative float's bits are larger the larger its magnitude.
+    Uints owner = Uints(buffers.owner), partDepth = Uints(buffers.partDepth);
+    uint bits = floatBitsToUint(value);
+    for (uint side = 0u; side < 2u; ++side) {
+        uint part = owner.v[side * sampleCount() + s];
+        if (part != VOLUME_NO_OWNER) atomicMax(partDepth.v[part], bits);
+    }
+}
+
+void deepest(uint s, float value) {
+    VolumeBuffers buffers = VolumeBuffers(params.buffers);
+    Uints owner = Uints(buffers.owner), partDepth = Uints(buffers.partDepth);
+    Uints partSample = Uints(buffers.partSample);
+    uint bits = floatBitsToUint(value);
+    for (uint side = 0u; side < 2u; ++side) {
+        uint part = owner.v[side * sampleCount() + s];
+        if (part != VOLUME_NO_OWNER && partDepth.v[part] == bits) atomicMin(partSample.v[part], s);
+    }
+}
+
+void cut(uint s, float value) {
+    VolumeBuffers buffers = VolumeBuffers(params.buffers);
+    uint piece = Labels(buffers.labels).v[s];
+    if ((Uints(buffers.keptPieces).v[piece / 32u] & (1u << (piece % 32u))) == 0u)
+        Floats(buffers.blended).v[s] = -value;
+}
+
+void fragments() {
+    uint w = LINEAR_INVOCATION_INDEX;
+    if (w >= wordCount()) return;
+    Floats g = Floats(VolumeBuffers(params.buffers).blended);
+    for (uint j = 0u; j < 32u; ++j) {
+        uint s = 32u * w + j;
+        if (s >= sampleCount()) break;
+        float value = g.v[s];
+        if (!(value < 0.0)) continue;
+        if (stage == VOLUME_STAGE_LABEL) label(s, j);
+        else if (stage == VOLUME_STAGE_UNITE) unite(s, j);
+        else if (stage == VOLUME_STAGE_DEPTH) depth(s, value);
+        else if (stage == VOLUME_STAGE_DEEPEST) deepest(s, value);
+        else cut(s, value);
+    }
+}
+
+void keep() {
+    uint part = LINEAR_INVOCATION_INDEX;
+    if (part >= params.parts) return;
+    VolumeBuffers buffers = VolumeBuffers(params.buffers);
+    uint s = Uints(buffers.partSample).v[part];
+    if (s == VOLUME_NO_OWNER) return;
+    uint piece = Labels(buffers.labels).v[s];
+    atomicOr(Uints(buffers.keptPieces).v[piece / 32u], 1u << (piece % 32u));
 }
 
 void classify() {
@@ -366,5 +492,7 @@ void main() {
     else if (stage == VOLUME_STAGE_FLIP) flip();
     else if (stage == VOLUME_STAGE_CLASSIFY) classify();
     else if (stage == VOLUME_STAGE_SCAN) scan();
+    else if (stage == VOLUME_STAGE_KEEP) keep();
+    else if (stage >= VOLUME_STAGE_LABEL && stage <= VOLUME_STAGE_CUT) fragments();
     else emit();
 }
