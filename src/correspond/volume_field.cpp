@@ -438,6 +438,30 @@ std::vector<std::uint8_t> findSpecks(const VolumeField& f, const std::vector<flo
     return speck;
 }
 
+// The samples joined to `seed` through cells (each to its 26 neighbours) where `joins(from, to)` holds, depth first:
+// `take(s)` for each as it is reached, the seed first; `take(to)` must make `joins(_, to)` false from then on.
+template <class Joins, class Take>
+void floodFill(const VolumeField& f, std::size_t seed, std::vector<std::size_t>& stack, const Joins& joins,
+               const Take& take) {
+    const std::int64_t n[3] = {f.nx, f.ny, f.nz};
+    take(seed);
+    stack.assign(1, seed);
+    while (!stack.empty()) {
+        const std::size_t c = stack.back();
+        stack.pop_back();
+        const std::int64_t i = std::int64_t(c % f.nx), j = std::int64_t(c / f.nx % f.ny),
+                           k = std::int64_t(c / (std::size_t(f.nx) * f.ny));
+        for (int q = 0; q < 27; ++q) {
+            const std::int64_t x = i + q % 3 - 1, y = j + q / 3 % 3 - 1, z = k + q / 9 - 1;
+            if (x < 0 || y < 0 || z < 0 || x >= n[0] || y >= n[1] || z >= n[2]) continue;
+            const std::size_t d = std::size_t(x + n[0] * (y + n[1] * z));
+            if (!joins(c, d)) continue;
+            take(d);
+            stack.push_back(d);
+        }
+    }
+}
+
 // The piece of `mesh` each triangle is on: triangles joined through shared corners, corners at the same position
 // being one (a file often repeats a position for each normal or texture coordinate). Pieces are numbered in the
 // order of their first triangles.
@@ -502,28 +526,15 @@ std::uint32_t ownParts(const VolumeField& f, const MeshQueries& queries, const s
         const SurfaceHit hit = queries.bvh.closest(f.origin + f.cell * p);
         piece[s] = hit.found() ? triangles[hit.triangle] : 0;
     });
-    const std::int64_t n[3] = {f.nx, f.ny, f.nz};
     std::uint32_t parts = 0;
     std::vector<std::size_t> stack;
     for (std::size_t s : inside) {
         if (owner[s] != kNoOwner) continue;
         const std::uint32_t part = first + parts++;
-        owner[s] = part;
-        stack.assign(1, s);
-        while (!stack.empty()) {
-            const std::size_t c = stack.back();
-            stack.pop_back();
-            const std::int64_t i = std::int64_t(c % f.nx), j = std::int64_t(c / f.nx % f.ny),
-                               k = std::int64_t(c / (std::size_t(f.nx) * f.ny));
-            for (int q = 0; q < 27; ++q) {
-                const std::int64_t x = i + q % 3 - 1, y = j + q / 3 % 3 - 1, z = k + q / 9 - 1;
-                if (x < 0 || y < 0 || z < 0 || x >= n[0] || y >= n[1] || z >= n[2]) continue;
-                const std::size_t d = std::size_t(x + n[0] * (y + n[1] * z));
-                if (owner[d] != kNoOwner || piece[d] != piece[c]) continue;
-                owner[d] = part;
-                stack.push_back(d);
-            }
-        }
+        floodFill(
+            f, s, stack,
+            [&](std::size_t from, std::size_t to) { return owner[to] == kNoOwner && piece[to] == piece[from]; },
+            [&](std::size_t to) { owner[to] = part; });
     }
     return parts;
 }
@@ -599,28 +610,14 @@ void removeSpecks(const VolumeField& f, std::vector<float>& g, std::uint32_t rea
 void removeFragments(const VolumeField& f, std::vector<float>& g) {
     if (f.owner.empty()) return;
     const std::size_t count = g.size();
-    const std::int64_t n[3] = {f.nx, f.ny, f.nz};
     // The pieces of the inside, each named by its first sample.
     std::vector<std::uint32_t> piece(count, kNoOwner);
     std::vector<std::size_t> stack;
     for (std::size_t s = 0; s < count; ++s) {
         if (!(g[s] < 0.0f) || piece[s] != kNoOwner) continue;
-        piece[s] = std::uint32_t(s);
-        stack.assign(1, s);
-        while (!stack.empty()) {
-            const std::size_t c = stack.back();
-            stack.pop_back();
-            const std::int64_t i = std::int64_t(c % f.nx), j = std::int64_t(c / f.nx % f.ny),
-                               k = std::int64_t(c / (std::size_t(f.nx) * f.ny));
-            for (int q = 0; q < 27; ++q) {
-                const std::int64_t x = i + q % 3 - 1, y = j + q / 3 % 3 - 1, z = k + q / 9 - 1;
-                if (x < 0 || y < 0 || z < 0 || x >= n[0] || y >= n[1] || z >= n[2]) continue;
-                const std::size_t d = std::size_t(x + n[0] * (y + n[1] * z));
-                if (!(g[d] < 0.0f) || piece[d] != kNoOwner) continue;
-                piece[d] = std::uint32_t(s);
-                stack.push_back(d);
-            }
-        }
+        floodFill(
+            f, s, stack, [&](std::size_t, std::size_t to) { return g[to] < 0.0f && piece[to] == kNoOwner; },
+            [&](std::size_t to) { piece[to] = std::uint32_t(s); });
     }
     // Each part's deepest sample in the blend: the largest bits of a negative float are its largest magnitude.
     std::vector<std::uint32_t> depth(f.ownerCount, 0), deepest(f.ownerCount, kNoOwner);
