@@ -342,7 +342,7 @@ TEST_CASE("A part the blend shrinks away goes once it is a speck, an input's own
     CHECK(pieces(field, 0.5f) == 2);
 }
 
-TEST_CASE("A part that comes off where the blend wears it thin goes; a piece of the mesh of its own stays",
+TEST_CASE("A part that comes off where the blend wears it thin goes, and a piece of the mesh of its own stays",
           "[correspond][volume]") {
     // A body with a neck a cell across and a knob ten cells across at its end, beside it a box of its own (a
     // separate piece of the mesh), into the body alone. The blend wears the neck through by t = 0.25, the knob and
