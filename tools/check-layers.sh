@@ -42,7 +42,7 @@ for layer in core mesh correspond morph io cli python; do
   grep -rn '#include <vulkan/' "$layer" --include='*.h' --include='*.cpp' | while IFS= read -r hit; do
     echo "check-layers: src/$hit: $layer knows no Vulkan" >&2
     echo x
-  done | grep -q x && status=1
+  done | grep x >/dev/null && status=1 # not grep -q: leaving early would kill the loop by SIGPIPE, and pipefail hide the hit
 done
 if grep -n '#include "' vkmorph/vkmorph.hpp | grep -v '"core/'; then fail "the public header includes more than core/"; fi
 for header in $(grep -o '#include "core/[a-z_]*\.h"' vkmorph/vkmorph.hpp | sed -E 's/.*"(.*)"/\1/'); do

@@ -75,7 +75,9 @@ if nm -DC --defined-only "$lib" | grep -E 'vkmorph::(gpu::|MorphRenderer|MorphPa
 fi
 cmake -S "$here/consumer" -B "$work/cmake-shared" -DCMAKE_PREFIX_PATH="$work/shared" >/dev/null
 cmake --build "$work/cmake-shared" >/dev/null
-ldd "$work/cmake-shared/consumer" | grep -q "$soname"
+# (Not `ldd | grep -q`: under pipefail, grep leaving at the first match can make ldd die of SIGPIPE, failing the check.)
+linked=$(ldd "$work/cmake-shared/consumer")
+case "$linked" in *"$soname"*) ;; *) echo "the consumer does not link $soname: $linked" >&2; exit 1 ;; esac
 "$work/cmake-shared/consumer" "$work/cmake-shared.png"
 cmp "$work/cli.png" "$work/cmake-shared.png"
 echo "package check: CMake static, CMake shared ($soname) and pkg-config consumers built, ran and matched the CLI's bytes"
